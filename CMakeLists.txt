@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.25)
+project(tarmac LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(TARMAC_BUILD_TESTS "Build the test suite" ON)
+option(TARMAC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Vulkan REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+# Shaders compile into the build tree as C headers (SPIR-V words) that the binary embeds,
+# so build/tarmac runs from anywhere. --depfile makes edits to included headers rebuild.
+set(SHADER_OUT ${CMAKE_BINARY_DIR}/generated/shaders)
+file(MAKE_DIRECTORY ${SHADER_OUT})
+set(SHADER_HEADERS)
+foreach(src fullscreen.vert markings.frag)
+  string(REPLACE "." "_" var ${src})
+  set(out ${SHADER_OUT}/${src}.spv.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 -g0 --quiet
+            -I${CMAKE_SOURCE_DIR}/shaders --vn spv_${var}
+            --depfile ${out}.d -o ${out} ${CMAKE_SOURCE_DIR}/shaders/${src}
+    DEPENDS ${CMAKE_SOURCE_DIR}/shaders/${src}
+    DEPFILE ${out}.d
+    COMMENT "glslangValidator ${src}"
+    VERBATIM)
+  list(APPEND SHADER_HEADERS ${out})
+endforeach()
+add_custom_target(tarmac_shaders DEPENDS ${SHADER_HEADERS})
+
+# {sType} initialisers zero the rest on purpose, hence no -Wmissing-field-initializers.
+set(TARMAC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wno-missing-field-initializers)
+
+add_library(tarmac_core STATIC
+  app/builtin_scene.cpp
+  app/atomic_file.cpp
+  app/camera.cpp
+  app/cli.cpp
+  app/commands.cpp
+  app/curve.cpp
+  app/device.cpp
+  app/frame.cpp
+  app/gltf_loader.cpp
+  app/gltf_writer.cpp
+  app/gpu_scene.cpp
+  app/grid.cpp
+  app/headless.cpp
+  app/image_io.cpp
+  app/reference.cpp
+  app/renderer.cpp
+  app/resources.cpp
+  app/scene.cpp
+  app/shaders.cpp)
+add_dependencies(tarmac_core tarmac_shaders)
+target_include_directories(tarmac_core PUBLIC app shaders ${SHADER_OUT})
+target_link_libraries(tarmac_core PUBLIC Vulkan::Vulkan TinyGLTF::TinyGLTF PNG::PNG)
+target_compile_options(tarmac_core PRIVATE ${TARMAC_WARNINGS})
+target_compile_definitions(tarmac_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
+
+add_executable(tarmac app/main.cpp)
+target_link_libraries(tarmac PRIVATE tarmac_core)
+target_compile_options(tarmac PRIVATE ${TARMAC_WARNINGS})
+
+if(TARMAC_SANITIZE)
+  foreach(t tarmac_core tarmac)
+    target_compile_options(${t} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${t} PUBLIC -fsanitize=address,undefined)
+  endforeach()
+endif()
+
+if(TARMAC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

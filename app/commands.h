@@ -1,0 +1,12 @@
+// The subcommands. Each returns the process exit code; InputError escapes to main (2).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace tarmac {
+
+int runRender(const std::vector<std::string>& args);
+int runInfo(const std::vector<std::string>& args);
+void printUsage();
+
+} // namespace tarmac

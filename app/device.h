@@ -1,0 +1,55 @@
+// Vulkan instance, debug messenger, physical and logical device, one graphics queue.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tarmac {
+
+struct ValidationStats {
+    std::atomic<int> errors{0};
+    std::atomic<int> warnings{0};
+};
+
+struct DeviceOptions {
+    std::vector<const char*> instanceExtensions; // e.g. surface extensions for a window
+    bool swapchain = false;
+};
+
+struct Device {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;
+    VkCommandPool commandPool = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties properties{};
+    VkPhysicalDeviceDriverProperties driver{};
+    VkPhysicalDeviceMemoryProperties memory{};
+    bool validationActive = false; // the Khronos validation layer is loaded
+    std::unique_ptr<ValidationStats> validation = std::make_unique<ValidationStats>();
+};
+
+// Throws std::runtime_error when no Vulkan 1.3 device with the needed features exists.
+void createDevice(Device& dev, const DeviceOptions& options);
+void destroyDevice(Device& dev);
+
+// "llvmpipe (LLVM 15.0.6, 256 bits) / Mesa 22.3.6 (LLVM 15.0.6)"
+std::string deviceIdentity(const Device& dev);
+
+// Records and submits commands once, waiting for them to finish.
+template <typename F> void submitNow(const Device& dev, F&& record);
+VkCommandBuffer beginOneShot(const Device& dev);
+void endOneShot(const Device& dev, VkCommandBuffer cmd);
+
+template <typename F> void submitNow(const Device& dev, F&& record) {
+    VkCommandBuffer cmd = beginOneShot(dev);
+    record(cmd);
+    endOneShot(dev, cmd);
+}
+
+} // namespace tarmac

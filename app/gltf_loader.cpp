@@ -1,0 +1,273 @@
+#include "gltf_loader.h"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <set>
+
+namespace tarmac {
+
+namespace {
+
+struct Loader {
+    const std::string& path;
+    const tinygltf::Model& model;
+    Scene& scene;
+    std::set<std::string> warned;
+    size_t totalPoints = 0;
+
+    [[noreturn]] void fail(const std::string& what) const { throw InputError(path + ": " + what); }
+
+    void warnOnce(const std::string& kind) {
+        if (warned.insert(kind).second) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), kind.c_str());
+    }
+
+    // Bytes of one accessor element, checked to lie inside its view and buffer.
+    std::vector<glm::dvec3> readVec3(int accessorIndex, const std::string& where) const {
+        if (accessorIndex < 0 || size_t(accessorIndex) >= model.accessors.size())
+            fail(where + ": accessor " + std::to_string(accessorIndex) + " does not exist");
+        const tinygltf::Accessor& a = model.accessors[size_t(accessorIndex)];
+        if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+            fail(where + ": accessor " + std::to_string(accessorIndex) + " must be VEC3 of FLOAT");
+        std::vector<glm::dvec3> out(a.count);
+        if (a.sparse.isSparse) fail(where + ": sparse accessors are not supported");
+        if (a.bufferView < 0) return out; // all zeros, as the spec says
+        const unsigned char* base = checkedRange(a, 12, where);
+        size_t stride = strideOf(a, 12);
+        for (size_t i = 0; i < a.count; ++i) {
+            float v[3];
+            std::memcpy(v, base + i * stride, sizeof v);
+            out[i] = glm::dvec3(v[0], v[1], v[2]);
+        }
+        return out;
+    }
+
+    std::vector<uint32_t> readIndices(int accessorIndex, const std::string& where) const {
+        if (accessorIndex < 0 || size_t(accessorIndex) >= model.accessors.size())
+            fail(where + ": index accessor " + std::to_string(accessorIndex) + " does not exist");
+        const tinygltf::Accessor& a = model.accessors[size_t(accessorIndex)];
+        size_t size = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                                  : 0;
+        if (a.type != TINYGLTF_TYPE_SCALAR || size == 0)
+            fail(where + ": indices must be unsigned byte, short or int scalars");
+        if (a.sparse.isSparse || a.bufferView < 0) fail(where + ": indices need a buffer view");
+        const unsigned char* base = checkedRange(a, size, where);
+        size_t stride = strideOf(a, size);
+        std::vector<uint32_t> out(a.count);
+        for (size_t i = 0; i < a.count; ++i) {
+            uint32_t v = 0;
+            std::memcpy(&v, base + i * stride, size); // little-endian host
+            out[i] = v;
+        }
+        return out;
+    }
+
+    size_t strideOf(const tinygltf::Accessor& a, size_t elem) const {
+        const tinygltf::BufferView& v = model.bufferViews[size_t(a.bufferView)];
+        return v.byteStride ? v.byteStride : elem;
+    }
+
+    const unsigned char* checkedRange(const tinygltf::Accessor& a, size_t elem, const std::string& where) const {
+        if (size_t(a.bufferView) >= model.bufferViews.size())
+            fail(where + ": buffer view " + std::to_string(a.bufferView) + " does not exist");
+        const tinygltf::BufferView& v = model.bufferViews[size_t(a.bufferView)];
+        if (v.buffer < 0 || size_t(v.buffer) >= model.buffers.size())
+            fail(where + ": buffer " + std::to_string(v.buffer) + " does not exist");
+        const std::vector<unsigned char>& data = model.buffers[size_t(v.buffer)].data;
+        if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset)
+            fail(where + ": buffer view " + std::to_string(a.bufferView) + " runs past the end of its buffer");
+        size_t stride = v.byteStride ? v.byteStride : elem;
+        if (stride < elem) fail(where + ": byteStride is smaller than one element");
+        if (a.count == 0) return data.data();
+        if (a.count > v.byteLength || a.byteOffset > v.byteLength ||
+            (a.count - 1) > (v.byteLength - a.byteOffset) / stride ||
+            (a.count - 1) * stride + elem > v.byteLength - a.byteOffset)
+            fail(where + ": accessor runs past the end of its buffer view");
+        return data.data() + v.byteOffset + a.byteOffset;
+    }
+
+    // extras lookup: primitive, else mesh, else node.
+    const tinygltf::Value* extra(const std::vector<const tinygltf::Value*>& chain, const char* key) const {
+        for (const tinygltf::Value* v : chain)
+            if (v->IsObject() && v->Has(key)) return &v->Get(key);
+        return nullptr;
+    }
+
+    void applyStyle(Marking& m, const std::vector<const tinygltf::Value*>& chain, const std::string& where) const {
+        if (const tinygltf::Value* w = extra(chain, "width")) {
+            if (!w->IsNumber()) fail(where + ": extras.width must be a number of metres");
+            m.width = w->GetNumberAsDouble();
+            if (!(std::isfinite(m.width) && m.width > 0)) fail(where + ": extras.width must be positive and finite");
+        }
+        if (const tinygltf::Value* c = extra(chain, "cap")) {
+            std::string cap = c->IsString() ? c->Get<std::string>() : std::string("(not a string)");
+            if (cap == "round") m.cap = Cap::Round;
+            else if (cap == "butt") m.cap = Cap::Butt;
+            else fail(where + ": unknown cap '" + cap + "' (expected \"round\" or \"butt\")");
+        }
+        if (const tinygltf::Value* s = extra(chain, "smooth")) {
+            if (!s->IsBool()) fail(where + ": extras.smooth must be true or false");
+            m.smooth = s->Get<bool>();
+        }
+    }
+
+    void addPrimitive(const tinygltf::Primitive& prim, const tinygltf::Mesh& mesh, const tinygltf::Node& node,
+                      const glm::dmat4& xf, const std::string& where) {
+        if (prim.mode < TINYGLTF_MODE_LINE || prim.mode > TINYGLTF_MODE_LINE_STRIP) {
+            warnOnce(prim.mode == TINYGLTF_MODE_POINTS ? "point primitives are skipped"
+                                                       : "triangle primitives are skipped (ground geometry is not drawn yet)");
+            return;
+        }
+        auto pos = prim.attributes.find("POSITION");
+        if (pos == prim.attributes.end()) fail(where + ": line primitive without POSITION");
+        std::vector<glm::dvec3> p = readVec3(pos->second, where + " POSITION");
+        std::vector<glm::dvec3> nrm;
+        if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
+            nrm = readVec3(it->second, where + " NORMAL");
+            if (nrm.size() != p.size()) fail(where + ": NORMAL and POSITION counts differ");
+        }
+        std::vector<uint32_t> idx;
+        if (prim.indices >= 0) {
+            idx = readIndices(prim.indices, where);
+            for (uint32_t i : idx)
+                if (i >= p.size()) fail(where + ": index " + std::to_string(i) + " is out of range (" +
+                                        std::to_string(p.size()) + " positions)");
+        } else {
+            for (uint32_t i = 0; i < p.size(); ++i) idx.push_back(i);
+        }
+        totalPoints += idx.size();
+        if (totalPoints > kMaxScenePoints)
+            fail("more than " + std::to_string(kMaxScenePoints) + " line points: the scene is too large");
+
+        glm::dmat3 normalXf = glm::transpose(glm::inverse(glm::dmat3(xf)));
+        auto toWorld = [&](glm::dvec3 v) { glm::dvec3 w = glm::dvec3(xf * glm::dvec4(v, 1)); return glm::dvec2(w.x, -w.z); };
+        auto toWorldNormal = [&](glm::dvec3 v) { glm::dvec3 w = normalXf * v; return glm::dvec2(w.x, -w.z); };
+
+        Marking base;
+        if (prim.material >= 0 && size_t(prim.material) < model.materials.size()) {
+            const std::vector<double>& f = model.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorFactor;
+            if (f.size() == 4) base.color = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
+        } else if (prim.material >= 0) {
+            fail(where + ": material " + std::to_string(prim.material) + " does not exist");
+        }
+        applyStyle(base, {&prim.extras, &mesh.extras, &node.extras}, where);
+
+        auto emit = [&](size_t first, size_t count, bool closed, const std::string& name) {
+            Marking m = base;
+            m.name = name;
+            m.closed = closed;
+            for (size_t k = first; k < first + count; ++k) {
+                m.points.push_back(toWorld(p[idx[k]]));
+                if (!nrm.empty()) m.normals.push_back(toWorldNormal(nrm[idx[k]]));
+            }
+            scene.markings.push_back(std::move(m));
+        };
+        if (idx.size() < 2) fail(where + ": a line needs at least two points, it has " + std::to_string(idx.size()));
+        if (prim.mode == TINYGLTF_MODE_LINE) {
+            if (idx.size() % 2) fail(where + ": LINES needs an even number of points, it has " + std::to_string(idx.size()));
+            for (size_t k = 0; k < idx.size(); k += 2) emit(k, 2, false, where + " line " + std::to_string(k / 2));
+        } else {
+            emit(0, idx.size(), prim.mode == TINYGLTF_MODE_LINE_LOOP, where);
+        }
+    }
+
+    void visit(int nodeIndex, const glm::dmat4& parent, int depth) {
+        if (nodeIndex < 0 || size_t(nodeIndex) >= model.nodes.size())
+            fail("node " + std::to_string(nodeIndex) + " does not exist");
+        if (depth > 64) fail("node hierarchy deeper than 64 (a cycle?)");
+        const tinygltf::Node& node = model.nodes[size_t(nodeIndex)];
+        glm::dmat4 local(1.0);
+        if (node.matrix.size() == 16) {
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r) local[c][r] = node.matrix[size_t(c * 4 + r)];
+        } else {
+            if (node.translation.size() == 3)
+                local = glm::translate(local, {node.translation[0], node.translation[1], node.translation[2]});
+            if (node.rotation.size() == 4)
+                local *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+            if (node.scale.size() == 3) local = glm::scale(local, {node.scale[0], node.scale[1], node.scale[2]});
+        }
+        glm::dmat4 xf = parent * local;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!std::isfinite(xf[c][r])) fail("node " + std::to_string(nodeIndex) + " has a non-finite transform");
+        if (node.mesh >= 0) {
+            if (size_t(node.mesh) >= model.meshes.size()) fail("mesh " + std::to_string(node.mesh) + " does not exist");
+            const tinygltf::Mesh& mesh = model.meshes[size_t(node.mesh)];
+            for (size_t i = 0; i < mesh.primitives.size(); ++i) {
+                std::string where = "mesh " + std::to_string(node.mesh) + (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
+                                    " primitive " + std::to_string(i);
+                addPrimitive(mesh.primitives[i], mesh, node, xf, where);
+            }
+        }
+        if (node.skin >= 0) warnOnce("skins are ignored");
+        if (node.camera >= 0) warnOnce("cameras are ignored");
+        for (int child : node.children) visit(child, xf, depth + 1);
+    }
+};
+
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true; // markings need no textures
+}
+
+} // namespace
+
+Scene loadGltf(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a glTF file");
+    uintmax_t bytes = fs::file_size(path, ec);
+    if (ec) throw InputError(path + ": cannot read: " + ec.message());
+    if (bytes > kMaxFileBytes) throw InputError(path + ": file is larger than the " + std::to_string(kMaxFileBytes >> 20) + " MiB limit");
+    char magic[4] = {};
+    {
+        std::ifstream in(path, std::ios::binary);
+        in.read(magic, 4);
+        if (!in && bytes >= 4) throw InputError(path + ": cannot read");
+    }
+    bool binary = std::memcmp(magic, "glTF", 4) == 0;
+
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageLoader(skipImage, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
+                     : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!ok) {
+        std::string first = err.substr(0, err.find('\n'));
+        while (!first.empty() && (first.back() == '\r' || first.back() == ' ')) first.pop_back();
+        throw InputError(path + ": not a valid glTF file: " + (first.empty() ? "parse failed" : first));
+    }
+
+    Scene scene;
+    scene.source = path;
+    Loader loader{path, model, scene, {}, 0};
+    if (!model.animations.empty()) loader.warnOnce("animations are ignored");
+    std::vector<int> roots;
+    if (!model.scenes.empty()) {
+        size_t s = model.defaultScene >= 0 ? size_t(model.defaultScene) : 0;
+        if (s >= model.scenes.size()) loader.fail("default scene " + std::to_string(s) + " does not exist");
+        roots = model.scenes[s].nodes;
+    } else {
+        std::vector<bool> child(model.nodes.size(), false);
+        for (const tinygltf::Node& n : model.nodes)
+            for (int c : n.children)
+                if (c >= 0 && size_t(c) < child.size()) child[size_t(c)] = true;
+        for (size_t i = 0; i < model.nodes.size(); ++i)
+            if (!child[i]) roots.push_back(int(i));
+    }
+    for (int r : roots) loader.visit(r, glm::dmat4(1.0), 0);
+    validateScene(scene);
+    return scene;
+}
+
+} // namespace tarmac

@@ -1,0 +1,113 @@
+#include "gltf_writer.h"
+
+#include <tiny_gltf.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <sstream>
+
+#include "atomic_file.h"
+
+namespace tarmac {
+
+namespace {
+
+struct ModelBuilder {
+    tinygltf::Model model;
+    std::map<std::tuple<float, float, float, float>, int> materials;
+
+    ModelBuilder() {
+        model.asset.version = "2.0";
+        model.asset.generator = "tarmac";
+        model.buffers.emplace_back();
+        model.scenes.emplace_back();
+        model.defaultScene = 0;
+    }
+
+    // Appends float VEC3 data (world Z-up converted to glTF Y-up) and returns its accessor.
+    int addVec3(const std::vector<glm::dvec3>& values, bool withBounds) {
+        std::vector<unsigned char>& data = model.buffers[0].data;
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = data.size();
+        view.byteLength = values.size() * 12;
+        view.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+        tinygltf::Accessor acc;
+        acc.bufferView = int(model.bufferViews.size());
+        acc.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        acc.type = TINYGLTF_TYPE_VEC3;
+        acc.count = values.size();
+        acc.minValues.assign(3, 1e300);
+        acc.maxValues.assign(3, -1e300);
+        for (const glm::dvec3& v : values) {
+            float f[3] = {float(v.x), float(v.z), float(-v.y)};
+            const auto* bytes = reinterpret_cast<const unsigned char*>(f);
+            data.insert(data.end(), bytes, bytes + 12);
+            for (int k = 0; k < 3; ++k) {
+                acc.minValues[size_t(k)] = std::min(acc.minValues[size_t(k)], double(f[k]));
+                acc.maxValues[size_t(k)] = std::max(acc.maxValues[size_t(k)], double(f[k]));
+            }
+        }
+        if (!withBounds) acc.minValues.clear(), acc.maxValues.clear();
+        model.bufferViews.push_back(view);
+        model.accessors.push_back(acc);
+        return int(model.accessors.size() - 1);
+    }
+
+    int material(glm::vec4 c) {
+        auto key = std::make_tuple(c.x, c.y, c.z, c.w);
+        if (auto it = materials.find(key); it != materials.end()) return it->second;
+        tinygltf::Material m;
+        m.pbrMetallicRoughness.baseColorFactor = {double(c.x), double(c.y), double(c.z), double(c.w)};
+        m.pbrMetallicRoughness.metallicFactor = 0;
+        model.materials.push_back(m);
+        return materials[key] = int(model.materials.size() - 1);
+    }
+
+    void addMarking(const Marking& m) {
+        std::vector<glm::dvec3> pts;
+        for (glm::dvec2 p : m.points) pts.emplace_back(p, 0);
+        tinygltf::Primitive prim;
+        prim.mode = m.closed ? TINYGLTF_MODE_LINE_LOOP : TINYGLTF_MODE_LINE_STRIP;
+        prim.attributes["POSITION"] = addVec3(pts, true);
+        if (!m.normals.empty()) {
+            std::vector<glm::dvec3> n;
+            for (glm::dvec2 v : m.normals) n.emplace_back(v, 0);
+            prim.attributes["NORMAL"] = addVec3(n, false);
+        }
+        prim.material = material(m.color);
+        tinygltf::Value::Object extras;
+        extras["width"] = tinygltf::Value(m.width);
+        extras["cap"] = tinygltf::Value(std::string(capName(m.cap)));
+        extras["smooth"] = tinygltf::Value(m.smooth);
+        prim.extras = tinygltf::Value(extras);
+        tinygltf::Mesh mesh;
+        mesh.name = m.name;
+        mesh.primitives.push_back(prim);
+        model.meshes.push_back(mesh);
+        tinygltf::Node node;
+        node.mesh = int(model.meshes.size() - 1);
+        node.name = m.name;
+        model.nodes.push_back(node);
+        model.scenes[0].nodes.push_back(int(model.nodes.size() - 1));
+    }
+};
+
+} // namespace
+
+void writeGltf(const std::string& path, const Scene& scene) {
+    ModelBuilder b;
+    for (const Marking& m : scene.markings) b.addMarking(m);
+    tinygltf::TinyGLTF gltf;
+    std::ostringstream json;
+    if (!gltf.WriteGltfSceneToStream(&b.model, json, true, false)) throw InputError(path + ": cannot encode glTF");
+    std::string text = json.str();
+    writeFileAtomically(path, [&](FILE* f, std::string& err) {
+        if (std::fwrite(text.data(), 1, text.size(), f) == text.size()) return true;
+        err = std::strerror(errno);
+        return false;
+    });
+}
+
+} // namespace tarmac

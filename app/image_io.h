@@ -1,0 +1,20 @@
+// PNG files. Writes go to a temporary file beside the target and are renamed into place,
+// so a failed or interrupted run never leaves a half-written image.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tarmac {
+
+struct PngImage {
+    int width = 0, height = 0, channels = 0, bitDepth = 0; // bitDepth 8 or 16
+    std::vector<uint16_t> samples; // row-major, interleaved channels, at bitDepth's range
+};
+
+// 8-bit sRGB RGBA (channels = 4) or 16-bit greyscale (channels = 1). Throws InputError
+// naming the file when it cannot be written.
+void writePng(const std::string& path, const PngImage& image);
+PngImage readPng(const std::string& path); // throws InputError
+
+} // namespace tarmac

@@ -1,0 +1,30 @@
+// tarmac: subcommand dispatch and the exit-code contract (0 ok, 2 bad input, 1 internal).
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "scene.h"
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        tarmac::printUsage();
+        return args.empty() ? 2 : 0;
+    }
+    std::string command = args[0];
+    args.erase(args.begin());
+    try {
+        if (command == "render") return tarmac::runRender(args);
+        if (command == "info") return tarmac::runInfo(args);
+        std::fprintf(stderr, "tarmac: unknown command '%s' (see tarmac --help)\n", command.c_str());
+        return 2;
+    } catch (const tarmac::InputError& e) {
+        std::fprintf(stderr, "tarmac: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "tarmac: internal error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,27 @@
+// CPU reference renderer for coverage, in double precision: each pixel is supersampled
+// with stratified jittered rays, and each ground hit is tested against every stroke by
+// exact (numerically minimised) distance to the curve. It shares only the curve's
+// definition with the shader, none of its evaluation, grid or footprint code.
+#pragma once
+#include <vector>
+
+#include "camera.h"
+#include "curve.h"
+
+namespace tarmac {
+
+struct ReferenceOptions {
+    int samplesPerAxis = 16; // 16 x 16 stratified samples per pixel
+    unsigned seed = 1;
+};
+
+// Coverage in [0, 1], row-major, row 0 at the top.
+std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segments, const Camera& cam,
+                                      int width, int height, const ReferenceOptions& opt = {});
+
+// Exact distance from p to the segment's curve, and whether p lies in the segment's
+// stroke (half width, round or butt ends as flagged).
+double exactCurveDistance(const CurveSegment& s, glm::dvec2 p, double* nearestX = nullptr);
+bool insideStroke(const CurveSegment& s, glm::dvec2 p);
+
+} // namespace tarmac

@@ -1,0 +1,29 @@
+#include "scene.h"
+
+#include <cmath>
+
+namespace tarmac {
+
+const char* capName(Cap cap) { return cap == Cap::Round ? "round" : "butt"; }
+
+static bool finite(glm::dvec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+void validateScene(const Scene& scene) {
+    for (const Marking& m : scene.markings) {
+        auto fail = [&](const std::string& what) {
+            throw InputError(scene.source + ": " + m.name + ": " + what);
+        };
+        if (!(std::isfinite(m.width) && m.width > 0)) fail("width must be a positive number of metres");
+        if (m.points.size() < 2) fail("a line needs at least two points");
+        for (size_t i = 0; i < m.points.size(); ++i)
+            if (!finite(m.points[i])) fail("point " + std::to_string(i) + " is not a finite number");
+        for (size_t i = 0; i < m.normals.size(); ++i)
+            if (!finite(m.normals[i])) fail("normal " + std::to_string(i) + " is not a finite number");
+        if (!m.normals.empty() && m.normals.size() != m.points.size())
+            fail("the number of normals differs from the number of points");
+        for (int k = 0; k < 4; ++k)
+            if (!std::isfinite(m.color[k])) fail("colour is not a finite number");
+    }
+}
+
+} // namespace tarmac

@@ -1,0 +1,106 @@
+// Buffer layouts, binding numbers and constants shared by the C++ host and the GLSL
+// shaders. Every struct is std430; vec3 is never used, so C++ and GLSL agree without
+// padding rules of their own, and the static_asserts below catch any drift.
+#ifndef TARMAC_LAYOUT_H
+#define TARMAC_LAYOUT_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace tarmac::gpu {
+using vec2 = glm::vec2;
+using vec4 = glm::vec4;
+using uvec2 = glm::uvec2;
+using uint = uint32_t;
+#define TM_CONST constexpr uint32_t
+#define TM_INLINE inline constexpr
+#else
+#define TM_CONST const uint
+#define TM_INLINE
+#endif
+
+TM_CONST kBindingFrame = 0;     // uniform FrameUniforms
+TM_CONST kBindingSegments = 1;  // readonly buffer Segment[]
+TM_CONST kBindingMarkings = 2;  // readonly buffer Marking[]
+TM_CONST kBindingCellTable = 3; // readonly buffer uvec2[] (list1: hash table of cells)
+TM_CONST kBindingCellLists = 4; // readonly buffer uint[] (list2: count, then segment ids)
+
+// Segment.flags
+TM_CONST kSegButtStart = 1u; // open end at p1 with a butt cap
+TM_CONST kSegButtEnd = 2u;   // open end at p2 with a butt cap
+
+// A cell key no real cell can have (cells are 16-bit per axis).
+TM_CONST kEmptyCellKey = 0xFFFFFFFFu;
+TM_CONST kMaxCellsPerAxis = 65535u;
+
+// Cell key: the cell's column and row (its lower-left corner in cell units) packed 16:16.
+TM_INLINE uint tm_cellKey(uint column, uint row) { return column | (row << 16u); }
+
+// Slot of a key in the open-addressing cell table (murmur3's finaliser: cheap, and
+// neighbouring cells land far apart so runs stay short).
+TM_INLINE uint tm_cellHash(uint key) {
+    uint h = key;
+    h ^= h >> 16u;
+    h *= 0x85EBCA6Bu;
+    h ^= h >> 13u;
+    h *= 0xC2B2AE35u;
+    h ^= h >> 16u;
+    return h;
+}
+
+// FrameUniforms.variant: the marking pass's code paths (see shaders/markings.frag)
+TM_CONST kVariantGrid = 0u;       // cell lookup, listed segments only
+TM_CONST kVariantBruteForce = 1u; // every segment for every pixel (the seed without list2)
+
+// FrameUniforms.outputKind
+TM_CONST kOutputColor = 0u;    // sRGB colour image
+TM_CONST kOutputCoverage = 1u; // linear coverage of the union of all markings
+
+// One marking segment in its chord frame: the curve is y(x) over x in [-L/2, L/2] with
+// x along `dir` from the chord midpoint and y along the left normal (method.md's stable
+// closed form; c and s are the cosine and sine terms of the two support circles).
+struct Segment {
+    vec2 mid;        // chord midpoint, scene-local metres
+    vec2 dir;        // unit chord direction e
+    float halfLength;
+    float halfWidth;
+    float c1, s1;    // support circle at p1
+    float c2, s2;    // support circle at p2
+    uint marking;    // index into Marking[]
+    uint flags;      // kSegButt*
+};
+
+struct Marking {
+    vec4 color; // linear RGB, alpha = opacity
+};
+
+struct FrameUniforms {
+    vec4 eye;          // xyz scene-local; w = 2 tan(fov/2) / height (ray step per pixel)
+    vec4 forward;      // unit view direction (w unused)
+    vec4 right;        // unit screen-right (w unused)
+    vec4 up;           // unit screen-up (w unused)
+    vec4 skyColor;     // linear RGB
+    vec4 groundColor;  // linear RGB
+    vec2 gridOrigin;   // scene-local corner of cell (0, 0)
+    float cellSize;    // metres
+    float filterMargin; // largest footprint half-extent the grid was built for, metres
+    uvec2 imageSize;
+    uint hashMask;     // cell table size - 1 (a power of two)
+    uint maxProbe;     // longest probe sequence in the table
+    uint segmentCount;
+    uint outputKind;   // kOutput*
+    uint variant;      // kVariant*
+    uint gridColumns;  // cells per axis: a point outside them is in no cell
+    uint gridRows;
+    uint pad0, pad1, pad2;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(Segment) == 48, "Segment must match std430");
+static_assert(sizeof(Marking) == 16, "Marking must match std430");
+static_assert(sizeof(FrameUniforms) == 160, "FrameUniforms must match std140");
+static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
+} // namespace tarmac::gpu
+#endif
+
+#endif

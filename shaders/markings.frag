@@ -1,0 +1,122 @@
+#version 460
+// The marking pass: each pixel's ray meets the ground plane z = 0 at p0; the cell holding
+// p0 lists the segments whose stroke (widened by the filter margin) can reach it; each of
+// those gives a coverage of the pixel's footprint, computed analytically from the ray.
+#extension GL_GOOGLE_include_directive : require
+#include "layout.h"
+#define tm_real float
+#define tm_real2 vec2
+#include "segment_eval.h"
+
+layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
+layout(std430, binding = kBindingSegments) readonly buffer SegmentBlock { Segment segments[]; };
+layout(std430, binding = kBindingMarkings) readonly buffer MarkingBlock { Marking markings[]; };
+layout(std430, binding = kBindingCellTable) readonly buffer CellTableBlock { uvec2 cellTable[]; };
+layout(std430, binding = kBindingCellLists) readonly buffer CellListBlock { uint cellLists[]; };
+
+layout(location = 0) out vec4 outColor;
+
+// Rays meeting the ground farther than this are treated as the horizon.
+const float kMaxRange = 1.0e7;
+// With end angles below 80 degrees the curve stays within 1.35 half lengths of the chord
+// midpoint: a cheap reject before the full evaluation.
+const float kBulgeReach = 1.35;
+
+struct Accum {
+    vec3 color;
+    float coverage;      // union of all markings so far
+    uint marking;        // marking being accumulated
+    float markingCoverage;
+};
+
+// Markings composite in file order; within one marking its segments overlap at joins, so
+// they combine by max rather than as independent layers.
+void flushMarking(inout Accum a) {
+    if (a.marking == kEmptyCellKey) return;
+    Marking m = markings[a.marking];
+    float c = a.markingCoverage * m.color.a;
+    a.color = mix(a.color, m.color.rgb, c);
+    a.coverage = 1.0 - (1.0 - a.coverage) * (1.0 - a.markingCoverage);
+}
+
+void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) {
+    Segment s = segments[id];
+    if (s.marking != a.marking) {
+        flushMarking(a);
+        a.marking = s.marking;
+        a.markingCoverage = 0.0;
+    }
+    vec2 rel = p0 - s.mid;
+    float r = kBulgeReach * s.halfLength + s.halfWidth + reach;
+    if (dot(rel, rel) > r * r) return;
+    vec2 n = vec2(-s.dir.y, s.dir.x);
+    TM_Shape sh;
+    sh.halfLength = s.halfLength;
+    sh.c1 = s.c1;
+    sh.s1 = s.s1;
+    sh.c2 = s.c2;
+    sh.s2 = s.s2;
+    float c = tm_segmentCoverage(sh, s.halfWidth, s.flags, vec2(dot(rel, s.dir), dot(rel, n)),
+                                 vec2(dot(jx, s.dir), dot(jx, n)), vec2(dot(jy, s.dir), dot(jy, n)));
+    a.markingCoverage = max(a.markingCoverage, c);
+}
+
+// The cell's list in list2, or an empty one.
+uvec2 cellRange(vec2 p0) {
+    vec2 g = (p0 - frame.gridOrigin) / frame.cellSize;
+    if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < float(frame.gridColumns) && g.y < float(frame.gridRows)))
+        return uvec2(0u);
+    uint key = tm_cellKey(uint(g.x), uint(g.y));
+    uint slot = tm_cellHash(key) & frame.hashMask;
+    for (uint probe = 0u; probe <= frame.maxProbe; ++probe) {
+        uvec2 e = cellTable[slot];
+        if (e.x == key) return uvec2(e.y + 1u, cellLists[e.y]);
+        if (e.x == kEmptyCellKey) break;
+        slot = (slot + 1u) & frame.hashMask;
+    }
+    return uvec2(0u);
+}
+
+void main() {
+    float k = frame.eye.w;
+    vec2 c = gl_FragCoord.xy - 0.5 * vec2(frame.imageSize);
+    vec3 right = frame.right.xyz * k, up = frame.up.xyz * k;
+    vec3 dir = frame.forward.xyz + c.x * right - c.y * up;
+    vec3 eye = frame.eye.xyz;
+
+    Accum a;
+    a.coverage = 0.0;
+    a.marking = kEmptyCellKey;
+    a.markingCoverage = 0.0;
+    bool hit = eye.z > 0.0 && -dir.z * kMaxRange > eye.z * length(dir);
+    if (!hit) {
+        a.color = frame.skyColor.rgb;
+    } else {
+        float t0 = eye.z / -dir.z;
+        vec2 p0 = eye.xy + dir.xy * t0;
+        // The pixel's square on the ground: derivative of p0 along the pixel axes, from the
+        // ray itself (d p0 = t0 (dv - v dv.z / v.z)), not from neighbouring fragments.
+        vec2 jx = t0 * (right.xy - dir.xy * (right.z / dir.z));
+        vec2 jy = t0 * (-up.xy + dir.xy * (up.z / dir.z));
+        float reach = 0.5 * (length(jx) + length(jy));
+        if (reach > frame.filterMargin) {
+            // The grid only lists segments within the margin: filter no wider than that.
+            float shrink = frame.filterMargin / reach;
+            jx *= shrink;
+            jy *= shrink;
+            reach = frame.filterMargin;
+        }
+        a.color = frame.groundColor.rgb;
+        if (frame.variant == kVariantBruteForce) {
+            for (uint i = 0u; i < frame.segmentCount; ++i) addSegment(a, i, p0, jx, jy, reach);
+        } else {
+            uvec2 range = cellRange(p0);
+            for (uint i = 0u; i < range.y; ++i) addSegment(a, cellLists[range.x + i], p0, jx, jy, reach);
+        }
+        flushMarking(a);
+    }
+    if (frame.outputKind == kOutputCoverage)
+        outColor = vec4(a.coverage, 0.0, 0.0, 1.0);
+    else
+        outColor = vec4(a.color, 1.0);
+}

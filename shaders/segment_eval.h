@@ -1,0 +1,121 @@
+// Per-segment evaluation: curve offset, Euclidean distance and analytic coverage of one
+// marking segment under a pixel footprint. Written in the common subset of GLSL and
+// C++/GLM so the fragment shader and the CPU unit tests run the same code: C++ includes
+// it inside a namespace that defines tm_real / tm_real2 (float and double variants);
+// GLSL defines them as macros before including it. No include guard on purpose.
+//
+// Frame: the segment's chord frame, origin at the chord midpoint, x along the chord,
+// y along its left normal; the curve is y(x) for x in [-halfLength, halfLength].
+
+#ifndef TM_FN
+#define TM_FN
+#endif
+
+struct TM_Shape {
+    tm_real halfLength;
+    tm_real c1;
+    tm_real s1;
+    tm_real c2;
+    tm_real s2;
+};
+
+struct TM_CurveSample {
+    tm_real y;  // offset of the curve from the chord
+    tm_real dy; // dy/dx
+};
+
+struct TM_Nearest {
+    tm_real signedDistance; // > 0 on the left of the curve
+    tm_real2 gradient;      // unit direction in which the distance grows fastest
+    tm_real x;              // chord-frame parameter of the nearest curve point found
+};
+
+// method.md's stable closed form: the blend of the two support circles' minor arcs. The
+// arc offset -(L/2) q s / (c + sqrt(c^2 + q s^2)) is exactly 0 for a straight segment and
+// has no centre at infinity; its slope simplifies to s u / sqrt(c^2 + q s^2).
+TM_FN TM_CurveSample tm_curveAt(TM_Shape sh, tm_real x) {
+    tm_real u = clamp(x / sh.halfLength, tm_real(-1), tm_real(1));
+    tm_real q = max((tm_real(1) - u) * (tm_real(1) + u), tm_real(0));
+    tm_real d1 = sqrt(sh.c1 * sh.c1 + q * sh.s1 * sh.s1);
+    tm_real d2 = sqrt(sh.c2 * sh.c2 + q * sh.s2 * sh.s2);
+    tm_real y1 = -sh.halfLength * q * sh.s1 / max(sh.c1 + d1, tm_real(1e-30));
+    tm_real y2 = -sh.halfLength * q * sh.s2 / max(sh.c2 + d2, tm_real(1e-30));
+    tm_real slope1 = sh.s1 * u / max(d1, tm_real(1e-30));
+    tm_real slope2 = sh.s2 * u / max(d2, tm_real(1e-30));
+    tm_real t = (u + tm_real(1)) * tm_real(0.5);
+    TM_CurveSample r;
+    r.y = (tm_real(1) - t) * y1 + t * y2;
+    r.dy = (y2 - y1) / (tm_real(2) * sh.halfLength) + (tm_real(1) - t) * slope1 + t * slope2;
+    return r;
+}
+
+// Nearest curve point by Gauss-Newton from the clamped chord projection: each step moves
+// to the foot of p on the current tangent. Inside the slab the first step is the
+// first-order distance |y0 - y(x)| / sqrt(1 + y'^2); the second makes it second order.
+// Clamping the parameter to the segment gives the end discs (round joins and caps).
+TM_FN TM_Nearest tm_nearest(TM_Shape sh, tm_real2 p) {
+    tm_real x = clamp(p.x, -sh.halfLength, sh.halfLength);
+    TM_CurveSample c = tm_curveAt(sh, x);
+    for (int i = 0; i < 2; ++i) {
+        tm_real step = ((p.x - x) + (p.y - c.y) * c.dy) / (tm_real(1) + c.dy * c.dy);
+        x = clamp(x + step, -sh.halfLength, sh.halfLength);
+        c = tm_curveAt(sh, x);
+    }
+    tm_real2 delta = p - tm_real2(x, c.y);
+    tm_real2 normal = normalize(tm_real2(-c.dy, tm_real(1)));
+    tm_real dist = length(delta);
+    tm_real side = dot(delta, normal) >= tm_real(0) ? tm_real(1) : tm_real(-1);
+    TM_Nearest r;
+    r.signedDistance = side * dist;
+    r.gradient = dist > tm_real(1e-6) * sh.halfLength ? side * delta / dist : normal;
+    r.x = x;
+    return r;
+}
+
+// CDF at s of the footprint's extent along a direction: the sum of two uniform variables
+// of widths a and b (the pixel square's edges projected on that direction), a trapezoid.
+TM_FN tm_real tm_footprintCdf(tm_real s, tm_real a, tm_real b) {
+    tm_real hi = max(a, b);
+    tm_real lo = min(a, b);
+    tm_real reach = tm_real(0.5) * (hi + lo);
+    if (s >= reach) return tm_real(1);
+    if (s <= -reach) return tm_real(0);
+    if (lo <= tm_real(1e-4) * hi) return clamp(s / hi + tm_real(0.5), tm_real(0), tm_real(1));
+    tm_real inner = tm_real(0.5) * (hi - lo);
+    tm_real r1 = s + reach;
+    tm_real r2 = max(s + inner, tm_real(0));
+    tm_real r3 = max(s - inner, tm_real(0));
+    return clamp((r1 * r1 - r2 * r2 - r3 * r3) / (tm_real(2) * hi * lo), tm_real(0), tm_real(1));
+}
+
+// Fraction of the footprint (parallelogram with edges jx, jy around p, in the chord frame)
+// covered by the stroke of this segment, treating its edge as straight across the
+// footprint. A butt end is a flush cut perpendicular to the curve's end tangent.
+TM_FN tm_real tm_segmentCoverage(TM_Shape sh, tm_real halfWidth, uint flags, tm_real2 p,
+                           tm_real2 jx, tm_real2 jy) {
+    TM_Nearest n = tm_nearest(sh, p);
+    tm_real sd = n.signedDistance;
+    tm_real2 g = n.gradient;
+    tm_real along = tm_real(1);
+    for (int end = 0; end < 2; ++end) {
+        uint bit = end == 0 ? kSegButtStart : kSegButtEnd;
+        if ((flags & bit) == 0u) continue;
+        tm_real xe = end == 0 ? -sh.halfLength : sh.halfLength;
+        TM_CurveSample ce = tm_curveAt(sh, xe);
+        tm_real2 outward = normalize(tm_real2(tm_real(1), ce.dy)) * (end == 0 ? tm_real(-1) : tm_real(1));
+        tm_real2 rel = p - tm_real2(xe, tm_real(0));
+        tm_real beyond = dot(rel, outward);
+        if (beyond > tm_real(0) && n.x == xe) {
+            // Past the cut the disc around the end point is not part of the stroke: the
+            // width is measured from the end tangent line instead.
+            tm_real2 edgeNormal = tm_real2(-outward.y, outward.x);
+            sd = dot(rel, edgeNormal);
+            g = edgeNormal;
+        }
+        along *= tm_footprintCdf(-beyond, abs(dot(jx, outward)), abs(dot(jy, outward)));
+    }
+    tm_real a = abs(dot(jx, g));
+    tm_real b = abs(dot(jy, g));
+    tm_real band = tm_footprintCdf(halfWidth - sd, a, b) - tm_footprintCdf(-halfWidth - sd, a, b);
+    return clamp(band, tm_real(0), tm_real(1)) * along;
+}

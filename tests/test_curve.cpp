@@ -1,0 +1,227 @@
+// Math unit tests: the closed form, the normal rules and the Euclidean width.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "curve.h"
+#include "segment_math.h"
+
+using namespace tarmac;
+
+namespace {
+
+CurveSegment onlySegment(std::vector<glm::dvec2> pts, bool closed = false, bool smooth = true) {
+    Scene s;
+    Marking m;
+    m.points = std::move(pts);
+    m.closed = closed;
+    m.smooth = smooth;
+    s.markings.push_back(m);
+    return buildSegments(s).at(0);
+}
+
+glm::dvec2 onCircle(glm::dvec2 c, double r, double deg) {
+    double a = deg * M_PI / 180.0;
+    return c + r * glm::dvec2(std::cos(a), std::sin(a));
+}
+
+// Largest |distance to the centre - r| over dense samples of every segment.
+double circleDeviation(const std::vector<CurveSegment>& segs, glm::dvec2 c, double r) {
+    double worst = 0;
+    for (const CurveSegment& s : segs)
+        for (int i = 0; i <= 200; ++i)
+            worst = std::max(worst, std::abs(glm::length(curvePoint(s, s.halfLength * (-1 + i / 100.0)) - c) - r));
+    return worst;
+}
+
+// Distance from p to the ellipse x^2/a^2 + y^2/b^2 = 1 by dense search then refinement.
+double ellipseDistance(glm::dvec2 p, double a, double b) {
+    auto d2 = [&](double t) {
+        glm::dvec2 q{a * std::cos(t), b * std::sin(t)};
+        return glm::dot(p - q, p - q);
+    };
+    double best = 0, bestD = d2(0);
+    for (int i = 1; i < 720; ++i) {
+        double t = 2 * M_PI * i / 720;
+        if (d2(t) < bestD) bestD = d2(t), best = t;
+    }
+    double lo = best - 2 * M_PI / 720, hi = best + 2 * M_PI / 720;
+    for (int i = 0; i < 100; ++i) {
+        double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+        (d2(m1) < d2(m2) ? hi : lo) = (d2(m1) < d2(m2) ? m2 : m1);
+    }
+    return std::sqrt(d2(0.5 * (lo + hi)));
+}
+
+double ellipseError(int n, bool smooth) {
+    Scene s;
+    Marking m;
+    for (int i = 0; i < n; ++i) {
+        double t = 2 * M_PI * i / n;
+        m.points.push_back({20 * std::cos(t), 10 * std::sin(t)});
+    }
+    m.closed = true;
+    m.smooth = smooth;
+    s.markings.push_back(m);
+    double worst = 0;
+    for (const CurveSegment& seg : buildSegments(s))
+        for (int i = 0; i <= 400; ++i)
+            worst = std::max(worst, ellipseDistance(curvePoint(seg, seg.halfLength * (-1 + i / 200.0)), 20, 10));
+    return worst;
+}
+
+} // namespace
+
+TEST(Curve, CircleFromPointsIsExact) {
+    // Unevenly spaced points on one circle: every segment must lie on it.
+    glm::dvec2 c{12, -7};
+    std::vector<glm::dvec2> pts;
+    for (double deg : {0.0, 17.0, 50.0, 61.0, 110.0, 140.0, 200.0, 260.0, 300.0})
+        pts.push_back(onCircle(c, 35, deg));
+    Scene s;
+    s.markings.push_back({.points = pts, .closed = true});
+    std::vector<CurveSegment> segs = buildSegments(s);
+    EXPECT_LT(circleDeviation(segs, c, 35), 1e-9);
+    // Open polyline: end tangents from the mirrored-circle rule are exact as well.
+    s.markings[0].closed = false;
+    EXPECT_LT(circleDeviation(buildSegments(s), c, 35), 1e-9);
+}
+
+TEST(Curve, CircleFromNormalsIsExact) {
+    glm::dvec2 c{0, 0};
+    Marking m;
+    for (double deg : {10.0, 40.0, 95.0})
+        m.points.push_back(onCircle(c, 8, deg)), m.normals.push_back(-glm::normalize(onCircle(c, 8, deg) - c));
+    Scene s;
+    s.markings.push_back(m);
+    EXPECT_LT(circleDeviation(buildSegments(s), c, 8), 1e-9);
+}
+
+TEST(Curve, StraightSegmentsAreExactlyStraight) {
+    CurveSegment s = onlySegment({{-3, 1}, {5, 4}, {13, 7}});
+    EXPECT_EQ(s.s1, 0.0);
+    EXPECT_EQ(s.s2, 0.0);
+    for (int i = 0; i <= 10; ++i) EXPECT_EQ(curveOffset(s, s.halfLength * (-1 + i / 5.0)), 0.0);
+    eval32::TM_Shape f{float(s.halfLength), float(s.c1), float(s.s1), float(s.c2), float(s.s2)};
+    for (int i = 0; i <= 10; ++i) {
+        eval32::TM_CurveSample c = eval32::tm_curveAt(f, f.halfLength * (-1 + i / 5.0f));
+        EXPECT_EQ(c.y, 0.0f);
+        EXPECT_EQ(c.dy, 0.0f);
+    }
+}
+
+TEST(Curve, NearlyStraightIsFiniteAndRight) {
+    // Tangents 1e-9 rad off the chord: the seed's centre would be at ~1e10 m.
+    const double a = 1e-9, L = 100;
+    CurveSegment s = makeSegment({0, 0}, {std::cos(a), std::sin(a)}, {L, 0}, {std::cos(a), -std::sin(a)});
+    // Exact circular sagitta: (L/2) tan(a/2).
+    double sagitta = 0.5 * L * std::tan(0.5 * a);
+    EXPECT_NEAR(curveOffset(s, 0), sagitta, 1e-6 * sagitta);
+    eval32::TM_Shape f{float(s.halfLength), float(s.c1), float(s.s1), float(s.c2), float(s.s2)};
+    for (int i = 0; i <= 20; ++i) {
+        float x = f.halfLength * (-1 + i / 10.0f);
+        eval32::TM_CurveSample c = eval32::tm_curveAt(f, x);
+        ASSERT_TRUE(std::isfinite(c.y) && std::isfinite(c.dy));
+        double exact = curveOffset(s, x);
+        EXPECT_NEAR(c.y, exact, 1e-5 * sagitta + 1e-30);
+    }
+    eval32::TM_Nearest n = eval32::tm_nearest(f, {10.0f, 0.07f});
+    EXPECT_NEAR(n.signedDistance, 0.07f, 1e-6f);
+}
+
+TEST(Curve, EllipseFiguresOfMethodMd) {
+    // method.md: N = 6: 0.86 m (polyline 2.03 m); 16: 0.055 m (0.36 m); 32: 0.0056 m (0.095 m).
+    struct Row { int n; double smooth, poly; } rows[] = {{6, 0.86, 2.03}, {16, 0.055, 0.36}, {32, 0.0056, 0.095}};
+    for (const Row& r : rows) {
+        double e = ellipseError(r.n, true), p = ellipseError(r.n, false);
+        EXPECT_NEAR(e, r.smooth, 0.03 * r.smooth) << "N=" << r.n;
+        EXPECT_NEAR(p, r.poly, 0.03 * r.poly) << "N=" << r.n;
+    }
+}
+
+TEST(Curve, EuclideanWidthOnArcsUpTo60Degrees) {
+    // Arc of radius R whose tangent meets the chord at `deg`: the shader's distance must
+    // be the true distance |R - |p - c|| (the seed's guide distance is 1.96x at 60 deg).
+    const double R = 30;
+    for (double deg : {5.0, 15.0, 30.0, 45.0, 60.0}) {
+        double a = deg * M_PI / 180.0;
+        glm::dvec2 c{0, 0};
+        glm::dvec2 p1 = onCircle(c, R, 90 + deg), p2 = onCircle(c, R, 90 - deg);
+        // Travelling clockwise (p1 left, p2 right) over the top of the circle.
+        CurveSegment s = makeSegment(p1, {std::cos(a), std::sin(a)}, p2, {std::cos(-a), std::sin(-a)});
+        eval64::TM_Shape d{s.halfLength, s.c1, s.s1, s.c2, s.s2};
+        eval32::TM_Shape f{float(s.halfLength), float(s.c1), float(s.s1), float(s.c2), float(s.s2)};
+        double worst64 = 0, worst32 = 0;
+        for (int i = 0; i <= 40; ++i)
+            for (double off : {-0.3, -0.075, 0.075, 0.3}) {
+                double ang = (90 + deg) - 2 * deg * (0.02 + 0.96 * i / 40.0);
+                glm::dvec2 p = onCircle(c, R + off, ang);
+                glm::dvec2 local = toChordFrame(s, p);
+                double truth = off; // outside the circle is the left of the clockwise curve
+                worst64 = std::max(worst64, std::abs(eval64::tm_nearest(d, local).signedDistance - truth));
+                worst32 = std::max(worst32, std::abs(eval32::tm_nearest(f, glm::vec2(local)).signedDistance - truth));
+            }
+        EXPECT_LT(worst64, 1e-4) << deg << " deg";
+        EXPECT_LT(worst32, 5e-4) << deg << " deg";
+    }
+}
+
+TEST(Curve, SteepSegmentsAreSplitAndStayFinite) {
+    // Three points of a circle 170 degrees apart: the arcs' end angles (85 degrees) exceed
+    // the limit, so they are split, and the result still lies on the circle.
+    glm::dvec2 c{5, 5};
+    Scene s;
+    s.markings.push_back({.points = {onCircle(c, 10, 0), onCircle(c, 10, 170), onCircle(c, 10, 340)}});
+    std::vector<CurveSegment> segs = buildSegments(s);
+    EXPECT_GT(segs.size(), 2u);
+    for (const CurveSegment& seg : segs) {
+        EXPECT_GE(seg.c1, std::cos(kMaxEndAngleDeg * M_PI / 180) - 1e-12);
+        EXPECT_GE(seg.c2, std::cos(kMaxEndAngleDeg * M_PI / 180) - 1e-12);
+    }
+    EXPECT_LT(circleDeviation(segs, c, 10), 1e-9);
+}
+
+TEST(Curve, DegenerateInputStaysFinite) {
+    Scene s;
+    s.markings.push_back({.points = {{0, 0}, {0, 0}, {1, 0}, {0, 0}, {0, 0}, {1e-12, 0}, {5, 5}}});
+    for (const CurveSegment& seg : buildSegments(s)) {
+        for (double v : {seg.c1, seg.s1, seg.c2, seg.s2, seg.halfLength}) ASSERT_TRUE(std::isfinite(v));
+        for (int i = 0; i <= 10; ++i) ASSERT_TRUE(std::isfinite(curveOffset(seg, seg.halfLength * (-1 + i / 5.0))));
+    }
+}
+
+TEST(Coverage, FootprintCdfIsTheTrapezoid) {
+    // Against numeric integration of the sum of two uniform variables.
+    for (double a : {0.0, 0.3, 1.0}) {
+        for (double b : {0.0, 0.2, 1.7}) {
+            for (double s : {-2.0, -0.8, -0.3, 0.0, 0.1, 0.6, 1.5}) {
+                int n = 1000, hits = 0;
+                for (int i = 0; i < n; ++i)
+                    for (int j = 0; j < n; ++j) {
+                        double x = a * ((i + 0.5) / n - 0.5), y = b * ((j + 0.5) / n - 0.5);
+                        hits += (x + y <= s);
+                    }
+                EXPECT_NEAR(eval64::tm_footprintCdf(s, a, b), double(hits) / (n * n), 2e-3)
+                    << a << " " << b << " " << s;
+            }
+        }
+    }
+}
+
+TEST(Coverage, ButtEndCutsFlush) {
+    // A straight bar from x = 0 to 10 (half width 0.5) under a 1 m axis-aligned footprint:
+    // at the butt end the coverage halves exactly where the pixel centre is on the cut.
+    CurveSegment s = makeSegment({0, 0}, {1, 0}, {10, 0}, {1, 0});
+    eval64::TM_Shape d{s.halfLength, s.c1, s.s1, s.c2, s.s2};
+    auto cov = [&](glm::dvec2 world, uint32_t flags) {
+        return eval64::tm_segmentCoverage(d, 0.5, flags, toChordFrame(s, world), {1, 0}, {0, 1});
+    };
+    uint32_t butt = gpu::kSegButtStart | gpu::kSegButtEnd;
+    EXPECT_NEAR(cov({5, 0}, butt), 1.0, 1e-12);
+    EXPECT_NEAR(cov({10, 0}, butt), 0.5, 1e-12);
+    EXPECT_NEAR(cov({10.25, 0}, butt), 0.25, 1e-12);
+    EXPECT_NEAR(cov({10.6, 0}, butt), 0.0, 1e-12);
+    EXPECT_NEAR(cov({10, 0.5}, butt), 0.25, 1e-12); // corner: half times half
+    EXPECT_GT(cov({10.4, 0}, 0), 0.3);              // a round cap reaches past the end
+}

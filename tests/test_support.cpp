@@ -1,0 +1,82 @@
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace tarmac::test {
+
+namespace {
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+std::string slurp(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+} // namespace
+
+std::string outputDir(const std::string& name) {
+    std::filesystem::path dir = std::filesystem::path(TARMAC_TEST_OUTPUT) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir.string();
+}
+
+std::string sourcePath(const std::string& relative) { return std::string(TARMAC_SOURCE_DIR) + "/" + relative; }
+
+RunResult runTarmac(const std::vector<std::string>& args) {
+    static int counter = 0;
+    std::string base = std::string(TARMAC_TEST_OUTPUT) + "/run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    std::string cmd = quote(TARMAC_EXE);
+    for (const std::string& a : args) cmd += " " + quote(a);
+    cmd += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
+    int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = slurp(base + ".out");
+    r.err = slurp(base + ".err");
+    std::filesystem::remove(base + ".out");
+    std::filesystem::remove(base + ".err");
+    return r;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream ss(text);
+    for (std::string l; std::getline(ss, l);) out.push_back(l);
+    while (!out.empty() && out.back().empty()) out.pop_back();
+    return out;
+}
+
+void expectValidated(const RunResult& r) {
+    EXPECT_NE(r.err.find("validation layer: active"), std::string::npos)
+        << "the Khronos validation layer is not loaded: install vulkan-validationlayers\n" << r.err;
+    EXPECT_NE(r.err.find("validation errors: 0"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("validation error:"), std::string::npos) << r.err;
+}
+
+std::string base64(const std::vector<unsigned char>& bytes) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        uint32_t v = uint32_t(bytes[i]) << 16;
+        if (i + 1 < bytes.size()) v |= uint32_t(bytes[i + 1]) << 8;
+        if (i + 2 < bytes.size()) v |= bytes[i + 2];
+        out += table[(v >> 18) & 63];
+        out += table[(v >> 12) & 63];
+        out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
+        out += i + 2 < bytes.size() ? table[v & 63] : '=';
+    }
+    return out;
+}
+
+} // namespace tarmac::test
