@@ -27,7 +27,7 @@ void validateCamera(const Camera& cam) {
         if (!std::isfinite(cam.eye[i]) || !std::isfinite(cam.target[i]))
             throw InputError("camera: --eye and --target must be finite numbers");
     if (glm::length(cam.target - cam.eye) < 1e-6) throw InputError("camera: --eye and --target are the same point");
-    if (!(cam.fovDeg > 0.01 && cam.fovDeg < 179)) throw InputError("camera: --fov must be between 0.01 and 179 degrees");
+    if (!(cam.fovDeg >= 0.01 && cam.fovDeg <= 179)) throw InputError("camera: --fov must be between 0.01 and 179 degrees");
 }
 
 } // namespace tarmac

@@ -141,9 +141,10 @@ std::vector<CurveSegment> buildSegments(const Scene& scene) {
             out[k].marking = static_cast<uint32_t>(mi);
             out[k].flags = 0;
         }
-        if (!closed && m.cap == Cap::Butt && out.size() > first) {
-            out[first].flags |= gpu::kSegButtStart;
-            out.back().flags |= gpu::kSegButtEnd;
+        if (!closed && out.size() > first) {
+            bool butt = m.cap == Cap::Butt;
+            out[first].flags |= butt ? gpu::kSegButtStart : gpu::kSegRoundStart;
+            out.back().flags |= butt ? gpu::kSegButtEnd : gpu::kSegRoundEnd;
         }
     }
     return out;

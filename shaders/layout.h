@@ -28,6 +28,8 @@ TM_CONST kBindingCellLists = 4; // readonly buffer uint[] (list2: count, then se
 // Segment.flags
 TM_CONST kSegButtStart = 1u; // open end at p1 with a butt cap
 TM_CONST kSegButtEnd = 2u;   // open end at p2 with a butt cap
+TM_CONST kSegRoundStart = 4u; // open end at p1 with a round cap
+TM_CONST kSegRoundEnd = 8u;   // open end at p2 with a round cap
 
 // A cell key no real cell can have (cells are 16-bit per axis).
 TM_CONST kEmptyCellKey = 0xFFFFFFFFu;

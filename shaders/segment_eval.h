@@ -88,34 +88,59 @@ TM_FN tm_real tm_footprintCdf(tm_real s, tm_real a, tm_real b) {
     return clamp((r1 * r1 - r2 * r2 - r3 * r3) / (tm_real(2) * hi * lo), tm_real(0), tm_real(1));
 }
 
+// Coverage by a round cap's half disc (radius r, centre at -rel from p) of the part of the
+// footprint beyond the cut. The disc's edge is curved on the scale of the footprint, so
+// the straight-edge model runs on the four half-size quarters of the pixel square (a 2x2
+// midpoint rule); where the footprint dwarfs the disc, its area bounds what it can cover.
+TM_FN tm_real tm_halfDiscCoverage(tm_real2 rel, tm_real2 outward, tm_real cut, tm_real r, tm_real2 jx,
+                                  tm_real2 jy, tm_real area) {
+    tm_real sum = tm_real(0);
+    tm_real2 hx = tm_real(0.5) * jx, hy = tm_real(0.5) * jy;
+    for (int q = 0; q < 4; ++q) {
+        tm_real2 c = rel + (q % 2 == 0 ? tm_real(-0.5) : tm_real(0.5)) * hx + (q < 2 ? tm_real(-0.5) : tm_real(0.5)) * hy;
+        tm_real dist = length(c);
+        tm_real2 radial = dist > tm_real(1e-6) * r ? c / dist : outward;
+        tm_real a = abs(dot(hx, radial)), b = abs(dot(hy, radial));
+        sum += tm_footprintCdf(r - dist, a, b) - tm_footprintCdf(-r - dist, a, b);
+    }
+    tm_real halfDiscShare = tm_real(1.5707963) * r * r / max(area, tm_real(1e-30));
+    return min(tm_real(0.25) * sum * (tm_real(1) - cut), halfDiscShare);
+}
+
 // Fraction of the footprint (parallelogram with edges jx, jy around p, in the chord frame)
 // covered by the stroke of this segment, treating its edge as straight across the
-// footprint. A butt end is a flush cut perpendicular to the curve's end tangent.
+// footprint. Joins are the discs of the clamped distance; an open end is a flush cut
+// perpendicular to the curve's end tangent, plus for a round cap the half disc beyond it.
 TM_FN tm_real tm_segmentCoverage(TM_Shape sh, tm_real halfWidth, uint flags, tm_real2 p,
-                           tm_real2 jx, tm_real2 jy) {
+                                 tm_real2 jx, tm_real2 jy) {
     TM_Nearest n = tm_nearest(sh, p);
     tm_real sd = n.signedDistance;
     tm_real2 g = n.gradient;
-    tm_real along = tm_real(1);
+    tm_real inside = tm_real(1); // fraction of the footprint on the stroke's side of both cuts
+    tm_real caps = tm_real(0);   // coverage by the half discs of round caps
+    tm_real area = abs(jx.x * jy.y - jx.y * jy.x);
     for (int end = 0; end < 2; ++end) {
-        uint bit = end == 0 ? kSegButtStart : kSegButtEnd;
-        if ((flags & bit) == 0u) continue;
+        uint butt = end == 0 ? kSegButtStart : kSegButtEnd;
+        uint round = end == 0 ? kSegRoundStart : kSegRoundEnd;
+        if ((flags & (butt | round)) == 0u) continue;
         tm_real xe = end == 0 ? -sh.halfLength : sh.halfLength;
         TM_CurveSample ce = tm_curveAt(sh, xe);
         tm_real2 outward = normalize(tm_real2(tm_real(1), ce.dy)) * (end == 0 ? tm_real(-1) : tm_real(1));
         tm_real2 rel = p - tm_real2(xe, tm_real(0));
         tm_real beyond = dot(rel, outward);
         if (beyond > tm_real(0) && n.x == xe) {
-            // Past the cut the disc around the end point is not part of the stroke: the
-            // width is measured from the end tangent line instead.
+            // Past the cut the width is measured from the end tangent line, not from the
+            // end point: the stroke's edges run on straight to the cut.
             tm_real2 edgeNormal = tm_real2(-outward.y, outward.x);
             sd = dot(rel, edgeNormal);
             g = edgeNormal;
         }
-        along *= tm_footprintCdf(-beyond, abs(dot(jx, outward)), abs(dot(jy, outward)));
+        tm_real cut = tm_footprintCdf(-beyond, abs(dot(jx, outward)), abs(dot(jy, outward)));
+        inside *= cut;
+        if ((flags & round) != 0u) caps += tm_halfDiscCoverage(rel, outward, cut, halfWidth, jx, jy, area);
     }
     tm_real a = abs(dot(jx, g));
     tm_real b = abs(dot(jy, g));
     tm_real band = tm_footprintCdf(halfWidth - sd, a, b) - tm_footprintCdf(-halfWidth - sd, a, b);
-    return clamp(band, tm_real(0), tm_real(1)) * along;
+    return clamp(band * inside + caps, tm_real(0), tm_real(1));
 }

@@ -20,24 +20,6 @@ namespace {
 
 const std::string kShared = std::string(TARMAC_SOURCE_DIR) + "/../shared/data/gltf";
 
-// A one-primitive glTF with float VEC3 positions in a data URI.
-std::string lineGltf(const std::vector<float>& xyz, int mode, const std::string& primitiveExtras = "",
-                     const std::string& nodeExtras = "", const std::string& nodeTransform = "") {
-    std::vector<unsigned char> bytes(xyz.size() * 4);
-    std::memcpy(bytes.data(), xyz.data(), bytes.size());
-    std::string extras = primitiveExtras.empty() ? "" : ", \"extras\": " + primitiveExtras;
-    std::string nextras = nodeExtras.empty() ? "" : ", \"extras\": " + nodeExtras;
-    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
-      "nodes": [{"mesh": 0)" + nodeTransform + nextras + R"(}],
-      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": )" + std::to_string(mode) + extras + R"(, "material": 0}]}],
-      "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1.0, 0.5, 0.25, 1.0]}}],
-      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": )" +
-           std::to_string(xyz.size() / 3) + R"(}],
-      "bufferViews": [{"buffer": 0, "byteLength": )" + std::to_string(bytes.size()) + R"(}],
-      "buffers": [{"byteLength": )" + std::to_string(bytes.size()) +
-           R"(, "uri": "data:application/octet-stream;base64,)" + test::base64(bytes) + R"("}]})";
-}
-
 std::string writeTemp(const std::string& name, const std::string& text) {
     std::string dir = test::outputDir("loader-" + name);
     std::string path = dir + "/" + name;
@@ -49,7 +31,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 
 TEST(Loader, YUpBecomesZUpAndStyleComesFromExtras) {
     // glTF (x, y, z) is world (x, -z, y); points projected onto the ground.
-    std::string p = writeTemp("style.gltf", lineGltf({1, 5, -2, 4, 0, -6, 9, 1, 3}, 3,
+    std::string p = writeTemp("style.gltf", test::lineGltf({1, 5, -2, 4, 0, -6, 9, 1, 3}, 3,
                                                      R"({"width": 0.4, "cap": "butt"})", R"({"smooth": false})"));
     Scene s = loadGltf(p);
     ASSERT_EQ(s.markings.size(), 1u);
@@ -66,14 +48,14 @@ TEST(Loader, YUpBecomesZUpAndStyleComesFromExtras) {
 
 TEST(Loader, ModesAndNodeTransforms) {
     std::vector<float> square = {0, 0, 0, 10, 0, 0, 10, 0, -10, 0, 0, -10};
-    Scene loop = loadGltf(writeTemp("loop.gltf", lineGltf(square, 2)));
+    Scene loop = loadGltf(writeTemp("loop.gltf", test::lineGltf(square, 2)));
     ASSERT_EQ(loop.markings.size(), 1u);
     EXPECT_TRUE(loop.markings[0].closed);
-    Scene lines = loadGltf(writeTemp("lines.gltf", lineGltf(square, 1)));
+    Scene lines = loadGltf(writeTemp("lines.gltf", test::lineGltf(square, 1)));
     EXPECT_EQ(lines.markings.size(), 2u); // LINES: a 2-point strip per pair
     // Translation by (100, 0, -50) in glTF is world (+100, +50); a 90 degree turn about
     // glTF +Y (world +Z) maps glTF +X to glTF -Z, i.e. world +Y.
-    Scene moved = loadGltf(writeTemp("moved.gltf", lineGltf({1, 0, 0, 2, 0, 0}, 3, "", "",
+    Scene moved = loadGltf(writeTemp("moved.gltf", test::lineGltf({1, 0, 0, 2, 0, 0}, 3, "", "",
         R"(, "translation": [100, 0, -50], "rotation": [0, 0.70710678, 0, 0.70710678])")));
     ASSERT_EQ(moved.markings.size(), 1u);
     EXPECT_NEAR(moved.markings[0].points[0].x, 100, 1e-6);
@@ -119,12 +101,12 @@ struct BadCase {
 TEST(Loader, RefusesBadInputWithAClearMessage) {
     float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
     std::vector<BadCase> cases = {
-        {"one_point.gltf", lineGltf({0, 0, 0}, 3), "at least two points"},
-        {"nan.gltf", lineGltf({0, 0, 0, nan, 0, 1}, 3), "not a finite number"},
-        {"inf.gltf", lineGltf({0, 0, 0, 1, 0, inf}, 3), "not a finite number"},
-        {"cap.gltf", lineGltf({0, 0, 0, 1, 0, 1}, 3, R"({"cap": "square"})"), "unknown cap 'square'"},
-        {"width.gltf", lineGltf({0, 0, 0, 1, 0, 1}, 3, R"({"width": 0})"), "width"},
-        {"odd_lines.gltf", lineGltf({0, 0, 0, 1, 0, 1, 2, 0, 2}, 1), "even number"},
+        {"one_point.gltf", test::lineGltf({0, 0, 0}, 3), "at least two points"},
+        {"nan.gltf", test::lineGltf({0, 0, 0, nan, 0, 1}, 3), "not a finite number"},
+        {"inf.gltf", test::lineGltf({0, 0, 0, 1, 0, inf}, 3), "not a finite number"},
+        {"cap.gltf", test::lineGltf({0, 0, 0, 1, 0, 1}, 3, R"({"cap": "square"})"), "unknown cap 'square'"},
+        {"width.gltf", test::lineGltf({0, 0, 0, 1, 0, 1}, 3, R"({"width": 0})"), "width"},
+        {"odd_lines.gltf", test::lineGltf({0, 0, 0, 1, 0, 1, 2, 0, 2}, 1), "even number"},
         {"not_gltf.gltf", "this is not json", "not a valid glTF file"},
     };
     for (const BadCase& c : cases) {

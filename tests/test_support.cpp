@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,7 +37,11 @@ std::string sourcePath(const std::string& relative) { return std::string(TARMAC_
 RunResult runTarmac(const std::vector<std::string>& args) {
     static int counter = 0;
     std::string base = std::string(TARMAC_TEST_OUTPUT) + "/run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    std::string cmd = quote(TARMAC_EXE);
+    // Every run is pinned to lavapipe under the validation layer, however the test binary
+    // itself was started (DEVELOPERS.md: render tests).
+    std::string cmd = "env VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+                      " VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation NODEVICE_SELECT=1 LVP_POISON_MEMORY=true " +
+                      quote(TARMAC_EXE);
     for (const std::string& a : args) cmd += " " + quote(a);
     cmd += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
     int status = std::system(cmd.c_str());
@@ -77,6 +82,23 @@ std::string base64(const std::vector<unsigned char>& bytes) {
         out += i + 2 < bytes.size() ? table[v & 63] : '=';
     }
     return out;
+}
+
+std::string lineGltf(const std::vector<float>& xyz, int mode, const std::string& primitiveExtras,
+                     const std::string& nodeExtras, const std::string& nodeTransform) {
+    std::vector<unsigned char> bytes(xyz.size() * 4);
+    std::memcpy(bytes.data(), xyz.data(), bytes.size());
+    std::string extras = primitiveExtras.empty() ? "" : ", \"extras\": " + primitiveExtras;
+    std::string nextras = nodeExtras.empty() ? "" : ", \"extras\": " + nodeExtras;
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+      "nodes": [{"mesh": 0)" + nodeTransform + nextras + R"(}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": )" + std::to_string(mode) + extras + R"(, "material": 0}]}],
+      "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1.0, 0.5, 0.25, 1.0]}}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": )" +
+           std::to_string(xyz.size() / 3) + R"(}],
+      "bufferViews": [{"buffer": 0, "byteLength": )" + std::to_string(bytes.size()) + R"(}],
+      "buffers": [{"byteLength": )" + std::to_string(bytes.size()) +
+           R"(, "uri": "data:application/octet-stream;base64,)" + base64(bytes) + R"("}]})";
 }
 
 } // namespace tarmac::test

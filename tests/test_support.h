@@ -28,4 +28,9 @@ void expectValidated(const RunResult& r);
 
 std::string base64(const std::vector<unsigned char>& bytes);
 
+// A one-primitive glTF (JSON text) with float VEC3 positions in a data URI; the extras
+// and transform are spliced in as JSON fragments.
+std::string lineGltf(const std::vector<float>& xyz, int mode, const std::string& primitiveExtras = "",
+                     const std::string& nodeExtras = "", const std::string& nodeTransform = "");
+
 } // namespace tarmac::test

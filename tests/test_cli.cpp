@@ -1,0 +1,136 @@
+// The command line as a user meets it: exit codes, one clear line for bad input, no
+// half-written output, both option forms, and cameras that must not break the frame.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "image_io.h"
+#include "test_support.h"
+
+using namespace tarmac;
+namespace fs = std::filesystem;
+
+namespace {
+
+size_t filesIn(const std::string& dir) {
+    size_t n = 0;
+    for ([[maybe_unused]] const fs::directory_entry& e : fs::directory_iterator(dir)) ++n;
+    return n;
+}
+
+// Exit 2, one stderr line that contains `mention`, and no output file (nor a temp file).
+void expectRefused(const std::vector<std::string>& args, const std::string& mention, const std::string& dir) {
+    size_t before = filesIn(dir);
+    test::RunResult r = test::runTarmac(args);
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    std::vector<std::string> errLines = test::lines(r.err);
+    ASSERT_EQ(errLines.size(), 1u) << r.err;
+    EXPECT_NE(errLines[0].find(mention), std::string::npos) << errLines[0];
+    EXPECT_EQ(filesIn(dir), before) << "an output file was left behind";
+}
+
+} // namespace
+
+TEST(Cli, BadSceneFilesAreRefused) {
+    std::string dir = test::outputDir("cli-bad");
+    std::string out = dir + "/out.png";
+    float nan = std::numeric_limits<float>::quiet_NaN();
+    struct Case {
+        std::string file, text, mention;
+    } cases[] = {
+        {"not_gltf.gltf", "hello, I am not glTF", "not a valid glTF file"},
+        {"one_point.gltf", test::lineGltf({0, 0, 0}, 3), "at least two points"},
+        {"nan.gltf", test::lineGltf({0, 0, 0, 1, nan, 1}, 3), "not a finite number"},
+        {"cap.gltf", test::lineGltf({0, 0, 0, 1, 0, 1}, 3, R"({"cap": "bevel"})"), "unknown cap 'bevel'"},
+    };
+    std::string inputs = test::outputDir("cli-bad-inputs");
+    for (const Case& c : cases) {
+        std::string path = inputs + "/" + c.file;
+        std::ofstream(path) << c.text;
+        SCOPED_TRACE(c.file);
+        expectRefused({"render", path, "--out", out}, path, dir);
+        expectRefused({"render", path, "--out", out}, c.mention, dir);
+        expectRefused({"info", path}, path, dir);
+    }
+    expectRefused({"render", dir + "/missing.gltf", "--out", out}, "missing.gltf: no such file", dir);
+}
+
+TEST(Cli, BadOptionsAreRefused) {
+    std::string dir = test::outputDir("cli-options");
+    std::string out = dir + "/out.png";
+    expectRefused({"render", "--eye", "1,2", "--out", out}, "--eye", dir);
+    expectRefused({"render", "--eye=1,2,x", "--out", out}, "--eye", dir);
+    expectRefused({"render", "--size", "0x5", "--out", out}, "--size", dir);
+    expectRefused({"render", "--fov", "200", "--out", out}, "--fov", dir);
+    expectRefused({"render", "--eye", "0,0,5", "--target", "0,0,5", "--out", out}, "same point", dir);
+    expectRefused({"render", "--frobnicate", "--out", out}, "unknown option --frobnicate", dir);
+    expectRefused({"render"}, "--out", dir);
+    expectRefused({"render", "--out", dir + "/no/such/dir/x.png"}, "does not exist", dir);
+    expectRefused({"render", "a.gltf", "b.gltf", "--out", out}, "at most one SCENE", dir);
+    expectRefused({"launch"}, "unknown command", dir);
+}
+
+TEST(Cli, HelpAndInfo) {
+    for (auto args : {std::vector<std::string>{"--help"}, {"render", "--help"}, {"info", "--help"}}) {
+        test::RunResult r = test::runTarmac(args);
+        EXPECT_EQ(r.exitCode, 0);
+        EXPECT_NE(r.out.find("usage: tarmac"), std::string::npos) << r.out;
+    }
+    test::RunResult r = test::runTarmac({"render", "--help"});
+    EXPECT_NE(r.out.find("--coverage"), std::string::npos);
+    EXPECT_NE(r.out.find("Limits:"), std::string::npos);
+    test::RunResult info = test::runTarmac({"info"});
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    for (const char* field : {"segments: ", "grid: ", "segments per occupied cell: mean", "GPU buffers: segments",
+                              "cell table (list1)", "cell lists (list2)", "preprocessing: "})
+        EXPECT_NE(info.out.find(field), std::string::npos) << field << "\n" << info.out;
+}
+
+TEST(Cli, BothOptionFormsAndNegativeNumbers) {
+    std::string dir = test::outputDir("cli-forms");
+    test::RunResult a = test::runTarmac({"render", "--eye=-5,-40,6", "--target=30,0,0", "--fov=50", "--size=64x48",
+                                         "--coverage", "--out=" + dir + "/a.png"});
+    test::RunResult b = test::runTarmac({"render", "--eye", "-5,-40,6", "--target", "30,0,0", "--fov", "50", "--size",
+                                         "64x48", "--coverage", "--out", dir + "/b.png"});
+    ASSERT_EQ(a.exitCode, 0) << a.err;
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    test::expectValidated(a);
+    PngImage ia = readPng(dir + "/a.png"), ib = readPng(dir + "/b.png");
+    EXPECT_EQ(ia.samples, ib.samples);
+    EXPECT_EQ(ia.width, 64);
+    size_t ink = 0;
+    for (uint16_t v : ia.samples) ink += v;
+    EXPECT_GT(ink, 0u) << "the built-in scene must be in view";
+}
+
+TEST(Cli, ExtremeCamerasRenderCleanly) {
+    // Horizon, below ground, straight up and down, very high with a very wide lens: every
+    // one renders, validation-clean, and rays that cannot reach the ground show nothing.
+    std::string dir = test::outputDir("cli-extreme");
+    struct Case {
+        std::string eye, target, fov;
+        bool expectEmpty;
+    } cases[] = {
+        {"0,-50,2", "0,1000,2", "45", false},       // horizon through the middle of the image
+        {"0,0,-1", "10,10,-1", "90", true},          // below the ground plane
+        {"100,0,30", "100,0,1000", "60", true},      // straight up
+        {"100,0,40", "100,0,0", "45", false},        // straight down
+        {"150,20,100000", "150,20,0", "179", false}, // a pixel the size of a field
+        {"150,20,1e-6", "160,20,0", "10", false},    // grazing at a micrometre
+    };
+    int i = 0;
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.eye + " -> " + c.target);
+        std::string out = dir + "/" + std::to_string(i++) + ".png";
+        test::RunResult r = test::runTarmac({"render", "--eye", c.eye, "--target", c.target, "--fov", c.fov, "--size",
+                                             "96x64", "--coverage", "--out", out});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        test::expectValidated(r);
+        PngImage img = readPng(out);
+        size_t ink = 0;
+        for (uint16_t v : img.samples) ink += v;
+        if (c.expectEmpty) EXPECT_EQ(ink, 0u);
+    }
+}

@@ -1,0 +1,121 @@
+// Lavapipe's --coverage output against the CPU reference (double precision, 16 x 16
+// stratified samples per pixel, exact distance to the curve), for top-down, oblique and
+// low views of straight, curved, round-capped and butt-capped markings.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "curve.h"
+#include "gltf_loader.h"
+#include "image_io.h"
+#include "reference.h"
+#include "test_scenes.h"
+#include "test_support.h"
+
+using namespace tarmac;
+
+namespace {
+
+struct View {
+    const char* name;
+    Camera cam;
+    double filterMargin; // wide enough that the footprint is never clamped in this view
+    double maxMeanError, maxP99Error;
+};
+
+const int kWidth = 192, kHeight = 128;
+
+const View kViews[] = {
+    // Bounds from measurement (see the closing note of the core issue) with ~20% headroom.
+    // The low view is 5 degrees above the ground with 1-2 m footprints on 0.15-1.8 m
+    // strokes: the straight-edge model is weakest there (butt corners under skewed
+    // footprints, tight curves).
+    {"top", {{0.3, 0.2, 42}, {0.3, 0.2, 0}, 45}, 2, 0.008, 0.06},
+    {"oblique", {{-20, -28, 18}, {0, 0, 0}, 45}, 2, 0.010, 0.08},
+    {"low", {{2, -17, 1.6}, {0, 0, 0}, 45}, 16, 0.016, 0.18},
+};
+
+struct Metrics {
+    double meanError = 0, p99Error = 0, maxError = 0, ink = 0;
+    size_t activePixels = 0;
+};
+
+// Errors over the pixels where either image has any coverage (the rest agree on zero).
+Metrics compare(const std::vector<double>& truth, const PngImage& gpu) {
+    Metrics m;
+    std::vector<double> errors;
+    double inkGpu = 0, inkRef = 0;
+    for (size_t i = 0; i < truth.size(); ++i) {
+        double g = gpu.samples[i] / 65535.0;
+        inkGpu += g, inkRef += truth[i];
+        if (g == 0 && truth[i] == 0) continue;
+        errors.push_back(std::abs(g - truth[i]));
+    }
+    std::sort(errors.begin(), errors.end());
+    m.activePixels = errors.size();
+    for (double e : errors) m.meanError += e;
+    if (!errors.empty()) {
+        m.meanError /= double(errors.size());
+        m.p99Error = errors[std::min(errors.size() - 1, size_t(0.99 * double(errors.size())))];
+        m.maxError = errors.back();
+    }
+    m.ink = inkRef > 0 ? inkGpu / inkRef : 0;
+    return m;
+}
+
+void checkScene(const std::string& name, const Scene& scene) {
+    std::string file = test::sceneFile(name, scene);
+    std::vector<CurveSegment> segs = buildSegments(loadGltf(file));
+    std::string dir = test::outputDir("accuracy-" + name);
+    for (const View& v : kViews) {
+        SCOPED_TRACE(name + "/" + v.name);
+        std::string out = dir + "/" + v.name + ".png";
+        char eye[128], target[128];
+        std::snprintf(eye, sizeof eye, "%.17g,%.17g,%.17g", v.cam.eye.x, v.cam.eye.y, v.cam.eye.z);
+        std::snprintf(target, sizeof target, "%.17g,%.17g,%.17g", v.cam.target.x, v.cam.target.y, v.cam.target.z);
+        test::RunResult r = test::runTarmac({"render", file, "--coverage", "--eye", eye, "--target", target,
+                                             "--size", std::to_string(kWidth) + "x" + std::to_string(kHeight),
+                                             "--filter-margin", std::to_string(v.filterMargin), "--out", out});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        test::expectValidated(r);
+        PngImage gpu = readPng(out);
+        ASSERT_EQ(gpu.bitDepth, 16);
+        ASSERT_EQ(gpu.channels, 1);
+        ASSERT_EQ(gpu.width, kWidth);
+        std::vector<double> truth = referenceCoverage(segs, v.cam, kWidth, kHeight);
+        Metrics m = compare(truth, gpu);
+        std::printf("[accuracy] %-8s %-8s active %5zu px  mean |err| %.4f  p99 %.4f  max %.4f  ink %.4f\n",
+                    name.c_str(), v.name, m.activePixels, m.meanError, m.p99Error, m.maxError, m.ink);
+        std::ofstream(dir + "/" + v.name + ".metrics.txt")
+            << "active " << m.activePixels << "\nmean " << m.meanError << "\np99 " << m.p99Error << "\nmax "
+            << m.maxError << "\nink " << m.ink << "\n";
+        EXPECT_GT(m.activePixels, 200u) << "the view must show the markings";
+        EXPECT_NEAR(m.ink, 1.0, 0.02);
+        EXPECT_LT(m.meanError, v.maxMeanError);
+        EXPECT_LT(m.p99Error, v.maxP99Error);
+    }
+}
+
+} // namespace
+
+TEST(Accuracy, Straight) { checkScene("straight", test::straightScene()); }
+TEST(Accuracy, Curved) { checkScene("curved", test::curvedScene()); }
+TEST(Accuracy, RoundCaps) { checkScene("roundcap", test::roundCapScene()); }
+TEST(Accuracy, ButtCaps) { checkScene("buttcap", test::buttCapScene()); }
+
+TEST(Accuracy, BruteForceMatchesGrid) {
+    // The grid is an acceleration only: the image must be identical without it.
+    std::string file = test::sceneFile("bruteforce", test::curvedScene());
+    std::string dir = test::outputDir("bruteforce");
+    std::vector<std::string> common = {"render", file, "--coverage", "--eye", "-20,-28,18", "--target", "0,0,0",
+                                       "--size", "192x128"};
+    std::vector<std::string> a = common, b = common;
+    a.insert(a.end(), {"--out", dir + "/grid.png"});
+    b.insert(b.end(), {"--brute-force", "--out", dir + "/brute.png"});
+    ASSERT_EQ(test::runTarmac(a).exitCode, 0);
+    ASSERT_EQ(test::runTarmac(b).exitCode, 0);
+    EXPECT_EQ(readPng(dir + "/grid.png").samples, readPng(dir + "/brute.png").samples);
+}
