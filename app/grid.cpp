@@ -135,7 +135,7 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
         if (!makeFrame(ext, opt.cellSize, f))
             throw InputError("cell size " + std::to_string(opt.cellSize) + " m gives more than 65535 cells per axis");
     } else {
-        size_t budget = size_t(opt.entriesPerSegment * double(segs.size()));
+        size_t budget = std::max(opt.minEntries, size_t(opt.entriesPerSegment * double(segs.size())));
         bool found = false;
         for (int k = 10; k >= -2; --k) {
             Frame candidate{};

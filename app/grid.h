@@ -16,8 +16,10 @@ struct GridOptions {
     double filterMargin = 2.0; // metres: the largest pixel footprint half-extent served
     double cellSize = 0;       // 0: choose from the scene
     // Cell size choice: the smallest power of two whose lists hold at most this many
-    // entries per segment (each segment in a few cells, few segments per cell).
+    // entries per segment (each segment in a few cells, few segments per cell), or
+    // minEntries, whichever is more: a small scene can afford fine cells.
     double entriesPerSegment = 4.0;
+    size_t minEntries = 16384;
 };
 
 struct Grid {

@@ -118,12 +118,17 @@ TEST(Grid, ChosenCellSizeKeepsListsShort) {
     std::mt19937 rng(3);
     Scene scene = randomScene(rng, 60);
     std::vector<CurveSegment> segs = buildSegments(scene);
-    Grid g = buildGrid(segs, {});
-    size_t entries = g.lists.size() - g.occupiedCells;
-    EXPECT_LE(double(entries), 4.0 * double(segs.size()));
-    // The next smaller power of two would have exceeded the budget (or hit the floor).
-    if (g.cellSize > 0.25) {
-        Grid finer = buildGrid(segs, {.cellSize = g.cellSize / 2});
-        EXPECT_GT(double(finer.lists.size() - finer.occupiedCells), 4.0 * double(segs.size()));
+    for (size_t floor : {size_t(0), size_t(16384)}) {
+        GridOptions opt;
+        opt.minEntries = floor;
+        Grid g = buildGrid(segs, opt);
+        double budget = std::max(double(floor), 4.0 * double(segs.size()));
+        EXPECT_LE(double(g.lists.size() - g.occupiedCells), budget);
+        // The next smaller power of two would have exceeded the budget (or hit the floor).
+        if (g.cellSize > 0.25) {
+            opt.cellSize = g.cellSize / 2;
+            Grid finer = buildGrid(segs, opt);
+            EXPECT_GT(double(finer.lists.size() - finer.occupiedCells), budget);
+        }
     }
 }
