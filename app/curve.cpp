@@ -136,10 +136,14 @@ std::vector<CurveSegment> buildSegments(const Scene& scene) {
             else
                 out.push_back(makeSegment(pts[i], chordDir, pts[j], chordDir));
         }
+        double arc = 0;
         for (size_t k = first; k < out.size(); ++k) {
             out[k].halfWidth = 0.5 * m.width;
+            out[k].reach = out[k].halfWidth + 0.5 * (m.lines - 1) * m.spacing;
+            out[k].arcStart = arc;
             out[k].marking = static_cast<uint32_t>(mi);
             out[k].flags = 0;
+            arc += 2 * out[k].halfLength;
         }
         if (!closed && out.size() > first) {
             bool butt = m.cap == Cap::Butt;

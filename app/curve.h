@@ -16,8 +16,10 @@ struct CurveSegment {
     double halfLength;
     double c1, s1, c2, s2; // support circles: c = t.e, s1 = -(t1.n), s2 = t2.n
     double halfWidth;
+    double reach;       // half width plus the offset of the outermost parallel copy
+    double arcStart;    // running chord length of the polyline at p1 (dash phase)
     uint32_t marking;   // index into Scene::markings
-    uint32_t flags;     // gpu::kSegButt*
+    uint32_t flags;     // gpu::kSegButt*, gpu::kSegRound*
 };
 
 // A tangent-to-chord angle above this splits the segment on its support circle: the

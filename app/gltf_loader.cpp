@@ -117,6 +117,26 @@ struct Loader {
             if (!s->IsBool()) fail(where + ": extras.smooth must be true or false");
             m.smooth = s->Get<bool>();
         }
+        if (const tinygltf::Value* d = extra(chain, "dash")) {
+            if (!d->IsArray() || d->ArrayLen() != 2 || !d->Get(0).IsNumber() || !d->Get(1).IsNumber())
+                fail(where + ": extras.dash must be [on, off] in metres");
+            m.dashOn = d->Get(0).GetNumberAsDouble();
+            m.dashOff = d->Get(1).GetNumberAsDouble();
+            if (!(m.dashOn > 0 && m.dashOff >= 0 && std::isfinite(m.dashOn + m.dashOff)))
+                fail(where + ": extras.dash needs on > 0 and off >= 0 (a zero period is refused)");
+        }
+        if (const tinygltf::Value* l = extra(chain, "lines")) {
+            double n = l->IsNumber() ? l->GetNumberAsDouble() : -1;
+            if (n != std::floor(n) || n < 1 || n > kMaxParallelLines)
+                fail(where + ": extras.lines must be a whole number from 1 to " + std::to_string(kMaxParallelLines));
+            m.lines = int(n);
+        }
+        if (const tinygltf::Value* sp = extra(chain, "spacing")) {
+            if (!sp->IsNumber()) fail(where + ": extras.spacing must be a number of metres");
+            m.spacing = sp->GetNumberAsDouble();
+        }
+        if (m.lines > 1 && !(std::isfinite(m.spacing) && m.spacing >= m.width))
+            fail(where + ": extras.spacing must be at least the width when lines > 1");
     }
 
     void addPrimitive(const tinygltf::Primitive& prim, const tinygltf::Mesh& mesh, const tinygltf::Node& node,

@@ -81,6 +81,12 @@ struct ModelBuilder {
         extras["width"] = tinygltf::Value(m.width);
         extras["cap"] = tinygltf::Value(std::string(capName(m.cap)));
         extras["smooth"] = tinygltf::Value(m.smooth);
+        if (m.dashOn > 0)
+            extras["dash"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(m.dashOn), tinygltf::Value(m.dashOff)});
+        if (m.lines > 1) {
+            extras["lines"] = tinygltf::Value(m.lines);
+            extras["spacing"] = tinygltf::Value(m.spacing);
+        }
         prim.extras = tinygltf::Value(extras);
         tinygltf::Mesh mesh;
         mesh.name = m.name;

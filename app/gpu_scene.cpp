@@ -21,9 +21,12 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
         g.c1 = float(s.c1), g.s1 = float(s.s1), g.c2 = float(s.c2), g.s2 = float(s.s2);
         g.marking = s.marking;
         g.flags = s.flags;
+        g.arcStart = float(s.arcStart);
+        g.reach = float(s.reach);
         p.gpuSegments.push_back(g);
     }
-    for (const Marking& m : p.scene.markings) p.gpuMarkings.push_back({m.color});
+    for (const Marking& m : p.scene.markings)
+        p.gpuMarkings.push_back({m.color, float(m.dashOn), float(m.dashOff), float(m.spacing), uint32_t(m.lines)});
     p.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return p;
 }

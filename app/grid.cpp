@@ -87,7 +87,7 @@ size_t countEntries(const std::vector<CurveHull>& hulls, const std::vector<Curve
     std::vector<uint32_t> keys;
     for (size_t i = 0; i < segs.size(); ++i) {
         keys.clear();
-        appendCells(hulls[i], segs[i].halfWidth + margin, f, keys);
+        appendCells(hulls[i], segs[i].reach + margin, f, keys);
         std::sort(keys.begin(), keys.end());
         total += size_t(std::unique(keys.begin(), keys.end()) - keys.begin());
         if (total > budget) return SIZE_MAX;
@@ -120,7 +120,7 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     Extent ext;
     for (const CurveSegment& s : segs) {
         hulls.push_back(curveHull(s));
-        double reach = s.halfWidth + opt.filterMargin + hulls.back().slack;
+        double reach = s.reach + opt.filterMargin + hulls.back().slack;
         for (glm::dvec2 v : hulls.back().vertices) {
             ext.lo = glm::min(ext.lo, v - reach);
             ext.hi = glm::max(ext.hi, v + reach);
@@ -162,7 +162,7 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     std::vector<uint32_t> keys;
     for (size_t i = 0; i < segs.size(); ++i) {
         keys.clear();
-        appendCells(hulls[i], segs[i].halfWidth + opt.filterMargin, f, keys);
+        appendCells(hulls[i], segs[i].reach + opt.filterMargin, f, keys);
         for (uint32_t k : keys) entries.push_back((uint64_t(k) << 32) | i);
     }
     std::sort(entries.begin(), entries.end());

@@ -62,27 +62,52 @@ double exactCurveDistance(const CurveSegment& s, glm::dvec2 world, double* neare
     return std::sqrt(d2(x));
 }
 
-bool insideStroke(const CurveSegment& s, glm::dvec2 p) {
+bool insideStroke(const CurveSegment& s, const Marking& style, glm::dvec2 p) {
     double x;
-    if (exactCurveDistance(s, p, &x) > s.halfWidth) return false;
+    if (exactCurveDistance(s, p, &x) > s.reach) return false;
+    glm::dvec2 r = p - s.mid;
+    glm::dvec2 local{glm::dot(r, s.dir), glm::dot(r, glm::dvec2(-s.dir.y, s.dir.x))};
+    // Signed distance to the base curve, positive on its left: from the curve's normal
+    // at the nearest point, found by a central difference here.
+    double h = 1e-6 * s.halfLength;
+    glm::dvec2 q = localPoint(s, x);
+    glm::dvec2 tangent = glm::normalize(localPoint(s, std::min(x + h, s.halfLength)) - localPoint(s, std::max(x - h, -s.halfLength)));
+    glm::dvec2 normal{-tangent.y, tangent.x};
+    bool atStart = std::abs(x + s.halfLength) <= 1e-7 * s.halfLength;
+    bool atEnd = std::abs(x - s.halfLength) <= 1e-7 * s.halfLength;
+    bool openEnd = (atStart && (s.flags & (gpu::kSegButtStart | gpu::kSegRoundStart))) ||
+                   (atEnd && (s.flags & (gpu::kSegButtEnd | gpu::kSegRoundEnd)));
+    // Past a join the neighbour's own curve holds the parallel copies (their joins are not
+    // rounded); a single line's join is the disc around the vertex.
+    if ((atStart || atEnd) && !openEnd && style.lines > 1) return false;
+    double side = glm::dot(local - q, normal) >= 0 ? 1.0 : -1.0;
+    double signedDistance = (atStart || atEnd) ? side * glm::length(local - q) : glm::dot(local - q, normal);
+    bool inAny = false;
+    for (int k = 0; k < style.lines && !inAny; ++k) {
+        double offset = (k - 0.5 * (style.lines - 1)) * style.spacing;
+        // Each copy is the parallel curve at `offset`. At an open end its cap is the disc
+        // around its own end point; elsewhere (joins included, where the parallel curve's
+        // round join is an arc around the vertex) it is the band |sd - offset| <= w/2.
+        double d = openEnd ? glm::length(local - (q + offset * normal)) : std::abs(signedDistance - offset);
+        inAny = d <= s.halfWidth;
+    }
+    if (!inAny) return false;
     // A butt end removes the part of the end disc that lies past the end's normal line.
     for (int end = 0; end < 2; ++end) {
         if (!(s.flags & (end == 0 ? gpu::kSegButtStart : gpu::kSegButtEnd))) continue;
-        double xe = end == 0 ? -s.halfLength : s.halfLength;
-        if (std::abs(x - xe) > 1e-7 * s.halfLength) continue;
-        glm::dvec2 pe = localPoint(s, xe);
-        double h = 1e-6 * s.halfLength;
-        glm::dvec2 inward = localPoint(s, end == 0 ? xe + h : xe - h);
-        glm::dvec2 outward = glm::normalize(pe - inward);
-        glm::dvec2 r = p - s.mid;
-        glm::dvec2 local{glm::dot(r, s.dir), glm::dot(r, glm::dvec2(-s.dir.y, s.dir.x))};
-        if (glm::dot(local - pe, outward) > 0) return false;
+        if (!(end == 0 ? atStart : atEnd)) continue;
+        glm::dvec2 outward = end == 0 ? -tangent : tangent;
+        if (glm::dot(local - q, outward) > 0) return false;
+    }
+    if (style.dashOn > 0) {
+        double arc = s.arcStart + x + s.halfLength;
+        if (std::fmod(arc, style.dashOn + style.dashOff) >= style.dashOn) return false;
     }
     return true;
 }
 
-std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, const Camera& cam, int width,
-                                      int height, const ReferenceOptions& opt) {
+std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, const Scene& scene, const Camera& cam,
+                                      int width, int height, const ReferenceOptions& opt) {
     CameraBasis basis = cameraBasis(cam);
     std::vector<Box> boxes;
     for (const CurveSegment& s : segs) {
@@ -93,7 +118,7 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, con
             b.lo = glm::min(b.lo, w), b.hi = glm::max(b.hi, w);
         }
         // Sampling at 1/128 of the chord misses at most a sliver of bulge.
-        double pad = s.halfWidth + 1e-3 * s.halfLength + 1e-9;
+        double pad = s.reach + 1e-3 * s.halfLength + 1e-9;
         boxes.push_back({b.lo - pad, b.hi + pad});
     }
     auto ground = [&](double px, double py, glm::dvec2& hit) {
@@ -132,7 +157,7 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, con
                         if (!ground(x + (sx + jitter(rng)) / n, y + (sy + jitter(rng)) / n, h)) continue;
                         for (size_t i : near)
                             if (h.x >= boxes[i].lo.x && h.x <= boxes[i].hi.x && h.y >= boxes[i].lo.y &&
-                                h.y <= boxes[i].hi.y && insideStroke(segs[i], h)) {
+                                h.y <= boxes[i].hi.y && insideStroke(segs[i], scene.markings[segs[i].marking], h)) {
                                 ++hits;
                                 break;
                             }

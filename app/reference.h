@@ -16,12 +16,13 @@ struct ReferenceOptions {
 };
 
 // Coverage in [0, 1], row-major, row 0 at the top.
-std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segments, const Camera& cam,
-                                      int width, int height, const ReferenceOptions& opt = {});
+// `scene` supplies the markings' styles (parallel copies, dashes).
+std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segments, const Scene& scene,
+                                      const Camera& cam, int width, int height, const ReferenceOptions& opt = {});
 
-// Exact distance from p to the segment's curve, and whether p lies in the segment's
-// stroke (half width, round or butt ends as flagged).
+// Exact distance from p to the segment's curve (and the chord-frame parameter of the
+// nearest point), and whether p lies in the segment's strokes as the style defines them.
 double exactCurveDistance(const CurveSegment& s, glm::dvec2 p, double* nearestX = nullptr);
-bool insideStroke(const CurveSegment& s, glm::dvec2 p);
+bool insideStroke(const CurveSegment& s, const Marking& style, glm::dvec2 p);
 
 } // namespace tarmac

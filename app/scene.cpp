@@ -23,6 +23,16 @@ void validateScene(const Scene& scene) {
             fail("the number of normals differs from the number of points");
         for (int k = 0; k < 4; ++k)
             if (!std::isfinite(m.color[k])) fail("colour is not a finite number");
+        if (!(std::isfinite(m.dashOn) && std::isfinite(m.dashOff) && m.dashOn >= 0 && m.dashOff >= 0))
+            fail("dash lengths must be finite and not negative");
+        if (m.dashOn > 0 || m.dashOff > 0) {
+            if (m.dashOn <= 0) fail("a dash needs a positive painted length");
+            if (m.dashOn + m.dashOff <= 0) fail("a dash with a zero period");
+        }
+        if (m.lines < 1 || m.lines > kMaxParallelLines)
+            fail("lines must be 1 to " + std::to_string(kMaxParallelLines));
+        if (m.lines > 1 && !(std::isfinite(m.spacing) && m.spacing >= m.width))
+            fail("spacing of parallel lines must be at least their width");
     }
 }
 

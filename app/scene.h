@@ -14,6 +14,8 @@ struct InputError : std::runtime_error {
 
 enum class Cap { Round, Butt };
 
+constexpr int kMaxParallelLines = 8;
+
 struct Marking {
     std::string name;                // for messages: "mesh 'x' primitive 0"
     std::vector<glm::dvec2> points;  // world xy, metres
@@ -23,6 +25,9 @@ struct Marking {
     double width = 0.15;
     Cap cap = Cap::Round;
     glm::vec4 color{1, 1, 1, 1}; // linear RGB + opacity
+    double dashOn = 0, dashOff = 0; // metres along the running chord length; 0 = solid
+    int lines = 1;                  // parallel copies offset along the normal
+    double spacing = 0;             // between the copies' centre lines, metres
 };
 
 struct Scene {
@@ -35,7 +40,8 @@ struct Scene {
 const char* capName(Cap cap);
 
 // Throws InputError (prefixed with the scene's source) when a marking cannot be drawn:
-// fewer than two distinct points, non-finite numbers, non-positive width.
+// fewer than two distinct points, non-finite numbers, non-positive width, a dash with a
+// zero period, parallel copies that would overlap.
 void validateScene(const Scene& scene);
 
 } // namespace tarmac

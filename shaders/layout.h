@@ -69,11 +69,17 @@ struct Segment {
     float c1, s1;    // support circle at p1
     float c2, s2;    // support circle at p2
     uint marking;    // index into Marking[]
-    uint flags;      // kSegButt*
+    uint flags;      // kSegButt*, kSegRound*
+    float arcStart;  // running chord length of the polyline at p1 (dash phase)
+    float reach;     // half width plus the offset of the outermost parallel copy
 };
 
 struct Marking {
-    vec4 color; // linear RGB, alpha = opacity
+    vec4 color;    // linear RGB, alpha = opacity
+    float dashOn;  // metres painted, 0 = solid
+    float dashOff; // metres left out
+    float spacing; // distance between parallel copies' centre lines
+    uint lines;    // number of parallel copies (1 = a single line)
 };
 
 struct FrameUniforms {
@@ -98,8 +104,8 @@ struct FrameUniforms {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(Segment) == 48, "Segment must match std430");
-static_assert(sizeof(Marking) == 16, "Marking must match std430");
+static_assert(sizeof(Segment) == 56, "Segment must match std430");
+static_assert(sizeof(Marking) == 32, "Marking must match std430");
 static_assert(sizeof(FrameUniforms) == 160, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
 } // namespace tarmac::gpu

@@ -27,6 +27,7 @@ struct Accum {
     float coverage;      // union of all markings so far
     uint marking;        // marking being accumulated
     float markingCoverage;
+    TM_Style style;      // its style
 };
 
 // Markings composite in file order; within one marking its segments overlap at joins, so
@@ -45,9 +46,14 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
         flushMarking(a);
         a.marking = s.marking;
         a.markingCoverage = 0.0;
+        Marking m = markings[s.marking];
+        a.style.lines = m.lines;
+        a.style.spacing = m.spacing;
+        a.style.dashOn = m.dashOn;
+        a.style.dashOff = m.dashOff;
     }
     vec2 rel = p0 - s.mid;
-    float r = kBulgeReach * s.halfLength + s.halfWidth + reach;
+    float r = kBulgeReach * s.halfLength + s.reach + reach;
     if (dot(rel, rel) > r * r) return;
     vec2 n = vec2(-s.dir.y, s.dir.x);
     TM_Shape sh;
@@ -56,7 +62,9 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     sh.s1 = s.s1;
     sh.c2 = s.c2;
     sh.s2 = s.s2;
-    float c = tm_segmentCoverage(sh, s.halfWidth, s.flags, vec2(dot(rel, s.dir), dot(rel, n)),
+    a.style.halfWidth = s.halfWidth;
+    a.style.arcStart = s.arcStart;
+    float c = tm_segmentCoverage(sh, a.style, s.flags, vec2(dot(rel, s.dir), dot(rel, n)),
                                  vec2(dot(jx, s.dir), dot(jx, n)), vec2(dot(jy, s.dir), dot(jy, n)));
     a.markingCoverage = max(a.markingCoverage, c);
 }
@@ -88,6 +96,10 @@ void main() {
     a.coverage = 0.0;
     a.marking = kEmptyCellKey;
     a.markingCoverage = 0.0;
+    a.style.lines = 1u;
+    a.style.spacing = 0.0;
+    a.style.dashOn = 0.0;
+    a.style.dashOff = 0.0;
     bool hit = eye.z > 0.0 && -dir.z * kMaxRange > eye.z * length(dir);
     if (!hit) {
         a.color = frame.skyColor.rgb;

@@ -88,6 +88,16 @@ TM_FN tm_real tm_footprintCdf(tm_real s, tm_real a, tm_real b) {
     return clamp((r1 * r1 - r2 * r2 - r3 * r3) / (tm_real(2) * hi * lo), tm_real(0), tm_real(1));
 }
 
+// A marking's style as the coverage needs it.
+struct TM_Style {
+    tm_real halfWidth;
+    uint lines;       // parallel copies, offset (k - (lines - 1) / 2) * spacing along the normal
+    tm_real spacing;
+    tm_real dashOn;   // 0: solid
+    tm_real dashOff;
+    tm_real arcStart; // running chord length at the segment's start
+};
+
 // Coverage by a round cap's half disc (radius r, centre at -rel from p) of the part of the
 // footprint beyond the cut. The disc's edge is curved on the scale of the footprint, so
 // the straight-edge model runs on the four half-size quarters of the pixel square (a 2x2
@@ -107,40 +117,90 @@ TM_FN tm_real tm_halfDiscCoverage(tm_real2 rel, tm_real2 outward, tm_real cut, t
     return min(tm_real(0.25) * sum * (tm_real(1) - cut), halfDiscShare);
 }
 
+// Whether arc position s is on a dash.
+TM_FN bool tm_onDash(tm_real s, tm_real on, tm_real period) { return s - floor(s / period) * period < on; }
+
+// Fraction of the footprint along the curve that falls on dashes: the periodic on/off
+// pattern integrated against the footprint's extent (widths a, b) around arc position s.
+// The pattern lives on [lo, hi], the polyline's open ends (or far away past joins);
+// beyond them it keeps its value at the end, so the end's own cut alone shapes the end.
+// A footprint spanning many periods sees the pattern's mean.
+TM_FN tm_real tm_dashCoverage(tm_real s, tm_real on, tm_real off, tm_real a, tm_real b, tm_real lo, tm_real hi) {
+    tm_real period = on + off;
+    tm_real reach = tm_real(0.5) * (a + b);
+    if (reach > tm_real(4) * period) return on / period;
+    tm_real sum = tm_onDash(lo, on, period) ? tm_footprintCdf(lo - s, a, b) : tm_real(0);
+    if (tm_onDash(hi, on, period)) sum += tm_real(1) - tm_footprintCdf(hi - s, a, b);
+    tm_real first = floor((max(s - reach, lo)) / period);
+    for (int j = 0; j < 10; ++j) {
+        tm_real start = (first + tm_real(j)) * period;
+        if (start > min(s + reach, hi)) break;
+        tm_real from = max(start, lo), to = min(start + on, hi);
+        if (to > from) sum += tm_footprintCdf(to - s, a, b) - tm_footprintCdf(from - s, a, b);
+    }
+    return clamp(sum, tm_real(0), tm_real(1));
+}
+
 // Fraction of the footprint (parallelogram with edges jx, jy around p, in the chord frame)
-// covered by the stroke of this segment, treating its edge as straight across the
-// footprint. Joins are the discs of the clamped distance; an open end is a flush cut
-// perpendicular to the curve's end tangent, plus for a round cap the half disc beyond it.
-TM_FN tm_real tm_segmentCoverage(TM_Shape sh, tm_real halfWidth, uint flags, tm_real2 p,
-                                 tm_real2 jx, tm_real2 jy) {
+// covered by this segment's strokes, treating each edge as straight across the footprint.
+// Joins are the discs of the clamped distance; an open end is a flush cut perpendicular
+// to the curve's end tangent, plus for a round cap the half disc beyond it. Parallel
+// copies share the nearest point (offset curves share normals) and do not overlap.
+TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 p, tm_real2 jx, tm_real2 jy) {
     TM_Nearest n = tm_nearest(sh, p);
     tm_real sd = n.signedDistance;
     tm_real2 g = n.gradient;
     tm_real inside = tm_real(1); // fraction of the footprint on the stroke's side of both cuts
     tm_real caps = tm_real(0);   // coverage by the half discs of round caps
     tm_real area = abs(jx.x * jy.y - jx.y * jy.x);
+    tm_real firstOffset = -tm_real(0.5) * tm_real(st.lines - 1u) * st.spacing;
     for (int end = 0; end < 2; ++end) {
         uint butt = end == 0 ? kSegButtStart : kSegButtEnd;
         uint round = end == 0 ? kSegRoundStart : kSegRoundEnd;
-        if ((flags & (butt | round)) == 0u) continue;
+        bool join = (flags & (butt | round)) == 0u;
+        // A single line's join is the disc of the clamped distance. Parallel copies would
+        // make that disc a ring around the vertex; past a join they run on straight
+        // along the end tangent for one footprint reach instead, where the neighbour
+        // segment takes over (no seam, no ring).
+        if (join && st.lines == 1u) continue;
         tm_real xe = end == 0 ? -sh.halfLength : sh.halfLength;
         TM_CurveSample ce = tm_curveAt(sh, xe);
         tm_real2 outward = normalize(tm_real2(tm_real(1), ce.dy)) * (end == 0 ? tm_real(-1) : tm_real(1));
-        tm_real2 rel = p - tm_real2(xe, tm_real(0));
+        tm_real2 edgeNormal = tm_real2(-outward.y, outward.x) * (end == 0 ? tm_real(-1) : tm_real(1));
+        tm_real2 rel = p - tm_real2(xe, ce.y);
         tm_real beyond = dot(rel, outward);
         if (beyond > tm_real(0) && n.x == xe) {
             // Past the cut the width is measured from the end tangent line, not from the
             // end point: the stroke's edges run on straight to the cut.
-            tm_real2 edgeNormal = tm_real2(-outward.y, outward.x);
             sd = dot(rel, edgeNormal);
             g = edgeNormal;
         }
-        tm_real cut = tm_footprintCdf(-beyond, abs(dot(jx, outward)), abs(dot(jy, outward)));
+        tm_real ao = abs(dot(jx, outward)), bo = abs(dot(jy, outward));
+        tm_real cut = tm_footprintCdf((join ? tm_real(0.5) * (ao + bo) : tm_real(0)) - beyond, ao, bo);
         inside *= cut;
-        if ((flags & round) != 0u) caps += tm_halfDiscCoverage(rel, outward, cut, halfWidth, jx, jy, area);
+        if ((flags & round) != 0u)
+            for (uint k = 0u; k < st.lines; ++k) {
+                tm_real offset = firstOffset + tm_real(k) * st.spacing;
+                caps += tm_halfDiscCoverage(rel - offset * edgeNormal, outward, cut, st.halfWidth, jx, jy, area);
+            }
     }
     tm_real a = abs(dot(jx, g));
     tm_real b = abs(dot(jy, g));
-    tm_real band = tm_footprintCdf(halfWidth - sd, a, b) - tm_footprintCdf(-halfWidth - sd, a, b);
-    return clamp(band * inside + caps, tm_real(0), tm_real(1));
+    tm_real band = tm_real(0);
+    for (uint k = 0u; k < st.lines; ++k) {
+        tm_real d = sd - (firstOffset + tm_real(k) * st.spacing);
+        band += tm_footprintCdf(st.halfWidth - d, a, b) - tm_footprintCdf(-st.halfWidth - d, a, b);
+    }
+    tm_real cover = clamp(band, tm_real(0), tm_real(1)) * inside + caps;
+    if (st.dashOn > tm_real(0)) {
+        TM_CurveSample cn = tm_curveAt(sh, n.x);
+        tm_real2 tangent = normalize(tm_real2(tm_real(1), cn.dy));
+        tm_real s = st.arcStart + n.x + sh.halfLength;
+        bool openStart = (flags & (kSegButtStart | kSegRoundStart)) != 0u;
+        bool openEnd = (flags & (kSegButtEnd | kSegRoundEnd)) != 0u;
+        tm_real lo = openStart ? st.arcStart : tm_real(-1e30);
+        tm_real hi = openEnd ? st.arcStart + tm_real(2) * sh.halfLength : tm_real(1e30);
+        cover *= tm_dashCoverage(s, st.dashOn, st.dashOff, abs(dot(jx, tangent)), abs(dot(jy, tangent)), lo, hi);
+    }
+    return clamp(cover, tm_real(0), tm_real(1));
 }

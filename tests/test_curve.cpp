@@ -215,7 +215,8 @@ TEST(Coverage, ButtEndCutsFlush) {
     CurveSegment s = makeSegment({0, 0}, {1, 0}, {10, 0}, {1, 0});
     eval64::TM_Shape d{s.halfLength, s.c1, s.s1, s.c2, s.s2};
     auto cov = [&](glm::dvec2 world, uint32_t flags) {
-        return eval64::tm_segmentCoverage(d, 0.5, flags, toChordFrame(s, world), {1, 0}, {0, 1});
+        eval64::TM_Style st{0.5, 1u, 0.0, 0.0, 0.0, 0.0};
+        return eval64::tm_segmentCoverage(d, st, flags, toChordFrame(s, world), {1, 0}, {0, 1});
     };
     uint32_t butt = gpu::kSegButtStart | gpu::kSegButtEnd;
     EXPECT_NEAR(cov({5, 0}, butt), 1.0, 1e-12);
@@ -223,5 +224,5 @@ TEST(Coverage, ButtEndCutsFlush) {
     EXPECT_NEAR(cov({10.25, 0}, butt), 0.25, 1e-12);
     EXPECT_NEAR(cov({10.6, 0}, butt), 0.0, 1e-12);
     EXPECT_NEAR(cov({10, 0.5}, butt), 0.25, 1e-12); // corner: half times half
-    EXPECT_GT(cov({10.4, 0}, 0), 0.3);              // a round cap reaches past the end
+    EXPECT_GT(cov({10.4, 0}, gpu::kSegRoundEnd), 0.3); // a round cap reaches past the end
 }

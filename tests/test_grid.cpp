@@ -43,7 +43,7 @@ Scenario scenario(const Scene& scene, double margin) {
             glm::dvec2 p = curvePoint(s, s.halfLength * (-1 + i / 200.0));
             lo = glm::min(lo, p), hi = glm::max(hi, p);
         }
-        double r = s.halfWidth + margin + 0.01 * s.halfLength + 1e-6;
+        double r = s.reach + margin + 0.01 * s.halfLength + 1e-6;
         sc.boxes.emplace_back(lo - r, hi + r);
     }
     return sc;
@@ -58,7 +58,7 @@ void expectListed(const Grid& g, const Scenario& sc, glm::dvec2 p) {
         const glm::dvec4& b = sc.boxes[i];
         if (p.x < b.x || p.y < b.y || p.x > b.z || p.y > b.w) continue;
         double d = exactCurveDistance(segs[i], p);
-        if (d <= segs[i].halfWidth + g.filterMargin) {
+        if (d <= segs[i].reach + g.filterMargin) {
             ASSERT_TRUE(std::find(listed.begin(), listed.end(), uint32_t(i)) != listed.end())
                 << "segment " << i << " at distance " << d << " from (" << p.x << ", " << p.y << ") not listed";
         }

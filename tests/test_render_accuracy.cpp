@@ -66,9 +66,12 @@ Metrics compare(const std::vector<double>& truth, const PngImage& gpu) {
     return m;
 }
 
-void checkScene(const std::string& name, const Scene& scene) {
+// `looser` scales the view's error bounds for scenes with many more edges per stroke (dash
+// corners take the separable width-times-along model at its weakest).
+void checkScene(const std::string& name, const Scene& scene, double looser = 1.0) {
     std::string file = test::sceneFile(name, scene);
-    std::vector<CurveSegment> segs = buildSegments(loadGltf(file));
+    Scene loaded = loadGltf(file);
+    std::vector<CurveSegment> segs = buildSegments(loaded);
     std::string dir = test::outputDir("accuracy-" + name);
     for (const View& v : kViews) {
         SCOPED_TRACE(name + "/" + v.name);
@@ -85,7 +88,7 @@ void checkScene(const std::string& name, const Scene& scene) {
         ASSERT_EQ(gpu.bitDepth, 16);
         ASSERT_EQ(gpu.channels, 1);
         ASSERT_EQ(gpu.width, kWidth);
-        std::vector<double> truth = referenceCoverage(segs, v.cam, kWidth, kHeight);
+        std::vector<double> truth = referenceCoverage(segs, loaded, v.cam, kWidth, kHeight);
         Metrics m = compare(truth, gpu);
         std::printf("[accuracy] %-8s %-8s active %5zu px  mean |err| %.4f  p99 %.4f  max %.4f  ink %.4f\n",
                     name.c_str(), v.name, m.activePixels, m.meanError, m.p99Error, m.maxError, m.ink);
@@ -94,8 +97,8 @@ void checkScene(const std::string& name, const Scene& scene) {
             << m.maxError << "\nink " << m.ink << "\n";
         EXPECT_GT(m.activePixels, 200u) << "the view must show the markings";
         EXPECT_NEAR(m.ink, 1.0, 0.02);
-        EXPECT_LT(m.meanError, v.maxMeanError);
-        EXPECT_LT(m.p99Error, v.maxP99Error);
+        EXPECT_LT(m.meanError, v.maxMeanError * looser);
+        EXPECT_LT(m.p99Error, v.maxP99Error * looser);
     }
 }
 
@@ -105,6 +108,7 @@ TEST(Accuracy, Straight) { checkScene("straight", test::straightScene()); }
 TEST(Accuracy, Curved) { checkScene("curved", test::curvedScene()); }
 TEST(Accuracy, RoundCaps) { checkScene("roundcap", test::roundCapScene()); }
 TEST(Accuracy, ButtCaps) { checkScene("buttcap", test::buttCapScene()); }
+TEST(Accuracy, DashesAndParallelLines) { checkScene("styled", test::styledScene(), 1.6); }
 
 TEST(Accuracy, BruteForceMatchesGrid) {
     // The grid is an acceleration only: the image must be identical without it.

@@ -59,6 +59,21 @@ Scene buttCapScene() {
     return s;
 }
 
+Scene styledScene() {
+    Scene s;
+    s.source = "styled";
+    s.markings.push_back({.name = "dashed", .points = {{-14, -8}, {14, -8}}, .width = 0.3, .cap = Cap::Butt,
+                          .color = kWhite, .dashOn = 3, .dashOff = 2});
+    s.markings.push_back({.name = "double", .points = {{-14, -4}, {-4, -2}, {6, -4}, {14, -3}}, .width = 0.25,
+                          .color = kYellow, .lines = 2, .spacing = 0.6});
+    s.markings.push_back({.name = "hold", .points = {{-6, 0}, {-6, 12}}, .smooth = false, .width = 0.3, .cap = Cap::Butt,
+                          .color = kYellow, .dashOn = 1, .dashOff = 1, .lines = 2, .spacing = 0.6});
+    Marking arc{.name = "dashed arc", .width = 0.4, .color = kWhite, .dashOn = 2.5, .dashOff = 1.5, .lines = 3, .spacing = 0.9};
+    for (int i = 0; i <= 6; ++i) arc.points.push_back(glm::dvec2(4, 2) + polar(8, 20.0 + 20.0 * i));
+    s.markings.push_back(arc);
+    return s;
+}
+
 std::string sceneFile(const std::string& name, const Scene& scene) {
     std::string path = outputDir("scene-" + name) + "/" + name + ".gltf";
     writeGltf(path, scene);
