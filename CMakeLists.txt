@@ -14,6 +14,8 @@ option(TARMAC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 find_package(Vulkan REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # Shaders compile into the build tree as C headers (SPIR-V words) that the binary embeds,
@@ -21,7 +23,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/generated/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})
 set(SHADER_HEADERS)
-foreach(src fullscreen.vert markings.frag)
+foreach(src fullscreen.vert markings.frag background.frag ground.vert ground.frag)
   string(REPLACE "." "_" var ${src})
   set(out ${SHADER_OUT}/${src}.spv.h)
   add_custom_command(
@@ -52,6 +54,7 @@ add_library(tarmac_core STATIC
   app/frame.cpp
   app/gltf_loader.cpp
   app/gltf_writer.cpp
+  app/ground.cpp
   app/gpu_scene.cpp
   app/grid.cpp
   app/headless.cpp
@@ -63,7 +66,7 @@ add_library(tarmac_core STATIC
   app/shaders.cpp)
 add_dependencies(tarmac_core tarmac_shaders)
 target_include_directories(tarmac_core PUBLIC app shaders ${SHADER_OUT})
-target_link_libraries(tarmac_core PUBLIC Vulkan::Vulkan TinyGLTF::TinyGLTF PNG::PNG)
+target_link_libraries(tarmac_core PUBLIC Vulkan::Vulkan TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB)
 target_compile_options(tarmac_core PRIVATE ${TARMAC_WARNINGS})
 target_compile_definitions(tarmac_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
 

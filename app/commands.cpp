@@ -141,11 +141,13 @@ int runRender(const std::vector<std::string>& args) {
     destroyRenderer(session.dev, renderer);
 
     if (p.has("--time")) {
-        std::vector<double> ms = frame.passMs;
+        std::vector<double> ms = frame.passMs, ground = frame.groundMs;
         std::sort(ms.begin(), ms.end());
+        std::sort(ground.begin(), ground.end());
         std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames at %ux%u (%s, %zu segments)\n",
                     ms[ms.size() / 2], ms.front(), ms.size(), size.x, size.y,
                     variant == gpu::kVariantGrid ? "grid" : "brute force", scene.segments.size());
+        std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], scene.groundTriangles);
     }
     int code = session.finish(0);
     if (code != 0) return code; // no output from a run the validation layer faulted
@@ -166,15 +168,26 @@ int runInfo(const std::vector<std::string>& args) {
     size_t listBytes = g.lists.size() * sizeof(uint32_t);
     std::printf("scene: %s\n", s.scene.source.c_str());
     std::printf("markings: %zu\nsegments: %zu\n", s.scene.markings.size(), s.segments.size());
+    glm::dvec2 lo, hi;
+    sceneBounds(s.scene, lo, hi);
+    std::printf("extent: (%.1f, %.1f) to (%.1f, %.1f), %.0f x %.0f m\n", lo.x, lo.y, hi.x, hi.y, hi.x - lo.x, hi.y - lo.y);
+    std::printf("ground: %zu meshes, %zu triangles (%zu flat, %zu raised draws), %zu textures\n", s.scene.ground.size(),
+                s.groundTriangles, s.flatDraws.size(), s.raisedDraws.size(), s.scene.textures.size());
+    size_t textureBytes = 0;
+    for (const Texture& t : s.scene.textures) textureBytes += t.rgba.size() * 4 / 3; // with mips
     std::printf("grid: %u x %u cells of %g m, origin (%.3f, %.3f); filter margin %g m\n", g.columns, g.rows,
                 g.cellSize, g.origin.x, g.origin.y, g.filterMargin);
     std::printf("occupied cells: %u; cell table: %zu slots, longest probe %u\n", g.occupiedCells, g.table.size(),
                 g.maxProbe);
     std::printf("segments per occupied cell: mean %.2f, max %u\n", g.meanSegmentsPerCell, g.maxSegmentsPerCell);
+    size_t vertexBytes = s.groundVertices.size() * sizeof(gpu::GroundVertex);
+    size_t indexBytes = s.groundIndices.size() * sizeof(uint32_t);
     std::printf("GPU buffers: segments %zu B, markings %zu B, cell table (list1) %zu B, cell lists (list2) %zu B, "
-                "frame uniforms %zu B; total %zu B\n",
-                segBytes, markBytes, tableBytes, listBytes, sizeof(gpu::FrameUniforms),
-                segBytes + markBytes + tableBytes + listBytes + sizeof(gpu::FrameUniforms));
+                "frame uniforms %zu B, ground vertices %zu B, ground indices %zu B, textures %zu B; total %zu B\n",
+                segBytes, markBytes, tableBytes, listBytes, sizeof(gpu::FrameUniforms), vertexBytes, indexBytes,
+                textureBytes,
+                segBytes + markBytes + tableBytes + listBytes + sizeof(gpu::FrameUniforms) + vertexBytes + indexBytes +
+                    textureBytes);
     std::printf("preprocessing: %.2f ms\n", s.prepareMs);
     return 0;
 }

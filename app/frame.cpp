@@ -7,68 +7,161 @@
 namespace tarmac {
 
 namespace {
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                  VkImageLayout from, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout to) {
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = srcStage;
-    b.srcAccessMask = srcAccess;
-    b.dstStageMask = dstStage;
-    b.dstAccessMask = dstAccess;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+
+struct Transition {
+    VkImage image;
+    VkImageAspectFlags aspect;
+    VkPipelineStageFlags2 srcStage;
+    VkAccessFlags2 srcAccess;
+    VkImageLayout from;
+    VkPipelineStageFlags2 dstStage;
+    VkAccessFlags2 dstAccess;
+    VkImageLayout to;
+};
+
+void transition(VkCommandBuffer cmd, std::initializer_list<Transition> list) {
+    VkImageMemoryBarrier2 barriers[4];
+    uint32_t n = 0;
+    for (const Transition& t : list) {
+        VkImageMemoryBarrier2& b = barriers[n++];
+        b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        b.srcStageMask = t.srcStage;
+        b.srcAccessMask = t.srcAccess;
+        b.dstStageMask = t.dstStage;
+        b.dstAccessMask = t.dstAccess;
+        b.oldLayout = t.from;
+        b.newLayout = t.to;
+        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = t.image;
+        b.subresourceRange = {t.aspect, 0, 1, 0, 1};
+    }
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &b;
+    dep.imageMemoryBarrierCount = n;
+    dep.pImageMemoryBarriers = barriers;
     vkCmdPipelineBarrier2(cmd, &dep);
 }
+
+void setViewport(VkCommandBuffer cmd, VkExtent2D e) {
+    VkViewport viewport{0, 0, float(e.width), float(e.height), 0, 1};
+    VkRect2D scissor{{0, 0}, e};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void drawGround(VkCommandBuffer cmd, const Renderer& r, const std::vector<GroundDraw>& draws, bool raised) {
+    for (const GroundDraw& d : draws) {
+        size_t m = materialSlot(r.ground, d.material);
+        gpu::GroundPush push = r.ground.materialPush[m];
+        push.raised = raised ? 1u : 0u;
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 1, 1, &r.ground.materialSets[m], 0,
+                                nullptr);
+        vkCmdPushConstants(cmd, r.pipelineLayout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+        vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, 0, 0);
+    }
+}
+
 } // namespace
 
 void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniforms,
-                 const Image& target) {
+                 const FrameTarget& target) {
     std::memcpy(r.slots[slot].uniforms.mapped, &uniforms, sizeof uniforms);
-    vkCmdResetQueryPool(cmd, r.timestamps, 2 * slot, 2);
-    // The previous frame's copy or blit read this image; its contents are not needed.
-    imageBarrier(cmd, target.image, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, r.timestamps, 2 * slot);
+    uint32_t q = kTimestampsPerSlot * slot;
+    vkCmdResetQueryPool(cmd, r.timestamps, q, kTimestampsPerSlot);
+    const bool resolve = target.ground.image != VK_NULL_HANDLE;
+    const VkImage ground = resolve ? target.ground.image : target.groundMsaa.image;
+    const VkPipelineStageFlags2 attach = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    const VkPipelineStageFlags2 depthStages =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    // Last frame's marking pass sampled the ground image and its copy or blit read the
+    // output; this frame overwrites all of them, so only execution order matters.
+    transition(cmd, {{target.groundMsaa.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
+                     {target.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, depthStages, VK_ACCESS_2_NONE,
+                      VK_IMAGE_LAYOUT_UNDEFINED, depthStages,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL}});
+    if (resolve)
+        transition(cmd, {{ground, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                          VK_IMAGE_LAYOUT_UNDEFINED, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}});
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, r.timestamps, q);
 
+    // Ground pass.
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = target.view;
+    color.imageView = target.groundMsaa.view;
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the pass writes every pixel
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the background writes every pixel
+    color.storeOp = resolve ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    if (resolve) {
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = target.ground.view;
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = target.depth.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {0.0f, 0}; // reversed Z: 0 is infinitely far
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
     ri.renderArea = {{0, 0}, target.extent};
     ri.layerCount = 1;
     ri.colorAttachmentCount = 1;
     ri.pColorAttachments = &color;
+    ri.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &ri);
-    VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0, 1};
-    VkRect2D scissor{{0, 0}, target.extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    setViewport(cmd, target.extent);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &r.slots[slot].set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.backgroundPipeline);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+    if (!r.flatDraws.empty() || !r.raisedDraws.empty()) {
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &r.ground.vertices.buffer, &offset);
+        vkCmdBindIndexBuffer(cmd, r.ground.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.flatPipeline);
+        drawGround(cmd, r, r.flatDraws, false);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.raisedPipeline);
+        drawGround(cmd, r, r.raisedDraws, true);
+    }
+    vkCmdEndRendering(cmd);
+    vkCmdWriteTimestamp2(cmd, attach, r.timestamps, q + 1);
+
+    // Marking pass: reads the resolved ground image, writes the output.
+    transition(cmd, {{ground, VK_IMAGE_ASPECT_COLOR_BIT, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+                     {target.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                      VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}});
+    VkRenderingAttachmentInfo out{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    out.imageView = target.output.view;
+    out.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    out.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the pass writes every pixel
+    out.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo mi{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    mi.renderArea = {{0, 0}, target.extent};
+    mi.layerCount = 1;
+    mi.colorAttachmentCount = 1;
+    mi.pColorAttachments = &out;
+    vkCmdBeginRendering(cmd, &mi);
+    setViewport(cmd, target.extent);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       uniforms.outputKind == gpu::kOutputCoverage ? r.coveragePipeline : r.colorPipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &r.slots[slot].set, 0, nullptr);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
-
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, r.timestamps, 2 * slot + 1);
-    imageBarrier(cmd, target.image, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    vkCmdWriteTimestamp2(cmd, attach, r.timestamps, q + 2);
+    transition(cmd, {{target.output.image, VK_IMAGE_ASPECT_COLOR_BIT, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                      VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}});
 }
 
-double framePassMilliseconds(const Device& dev, const Renderer& r, uint32_t slot) {
-    uint64_t ticks[2];
-    VK_CHECK(vkGetQueryPoolResults(dev.device, r.timestamps, 2 * slot, 2, sizeof ticks, ticks, sizeof(uint64_t),
-                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-    return double(ticks[1] - ticks[0]) * dev.properties.limits.timestampPeriod * 1e-6;
+PassTimes framePassTimes(const Device& dev, const Renderer& r, uint32_t slot) {
+    uint64_t ticks[kTimestampsPerSlot];
+    VK_CHECK(vkGetQueryPoolResults(dev.device, r.timestamps, kTimestampsPerSlot * slot, kTimestampsPerSlot, sizeof ticks,
+                                   ticks, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    double ms = dev.properties.limits.timestampPeriod * 1e-6;
+    return {double(ticks[1] - ticks[0]) * ms, double(ticks[2] - ticks[1]) * ms};
 }
 
 } // namespace tarmac

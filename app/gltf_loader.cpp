@@ -1,5 +1,6 @@
 #include "gltf_loader.h"
 
+#include <stb_image.h>
 #include <tiny_gltf.h>
 
 #include <cmath>
@@ -45,6 +46,32 @@ struct Loader {
             std::memcpy(v, base + i * stride, sizeof v);
             out[i] = glm::dvec3(v[0], v[1], v[2]);
         }
+        return out;
+    }
+
+    // TEXCOORD_n: float, or normalised unsigned byte / short (glTF 2.0 3.7.2.1).
+    std::vector<glm::vec2> readTexcoords(int accessorIndex, const std::string& where) const {
+        if (accessorIndex < 0 || size_t(accessorIndex) >= model.accessors.size())
+            fail(where + ": accessor " + std::to_string(accessorIndex) + " does not exist");
+        const tinygltf::Accessor& a = model.accessors[size_t(accessorIndex)];
+        size_t comp = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4
+                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && a.normalized ? 2
+                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.normalized ? 1
+                                                                                                : 0;
+        if (a.type != TINYGLTF_TYPE_VEC2 || comp == 0)
+            fail(where + ": texture coordinates must be VEC2 of float or normalised unsigned byte/short");
+        if (a.sparse.isSparse) fail(where + ": sparse accessors are not supported");
+        std::vector<glm::vec2> out(a.count, glm::vec2(0));
+        if (a.bufferView < 0) return out;
+        const unsigned char* base = checkedRange(a, 2 * comp, where);
+        size_t stride = strideOf(a, 2 * comp);
+        for (size_t i = 0; i < a.count; ++i)
+            for (int k = 0; k < 2; ++k) {
+                const unsigned char* at = base + i * stride + size_t(k) * comp;
+                if (comp == 4) std::memcpy(&out[i][k], at, 4);
+                else if (comp == 2) { uint16_t v; std::memcpy(&v, at, 2); out[i][k] = float(v) / 65535.0f; }
+                else out[i][k] = float(*at) / 255.0f;
+            }
         return out;
     }
 
@@ -141,11 +168,16 @@ struct Loader {
 
     void addPrimitive(const tinygltf::Primitive& prim, const tinygltf::Mesh& mesh, const tinygltf::Node& node,
                       const glm::dmat4& xf, const std::string& where) {
-        if (prim.mode < TINYGLTF_MODE_LINE || prim.mode > TINYGLTF_MODE_LINE_STRIP) {
-            warnOnce(prim.mode == TINYGLTF_MODE_POINTS ? "point primitives are skipped"
-                                                       : "triangle primitives are skipped (ground geometry is not drawn yet)");
+        if (prim.mode == TINYGLTF_MODE_POINTS) {
+            warnOnce("point primitives are skipped");
             return;
         }
+        if (prim.mode >= TINYGLTF_MODE_TRIANGLES && prim.mode <= TINYGLTF_MODE_TRIANGLE_FAN) {
+            addGround(prim, xf, where);
+            return;
+        }
+        if (prim.mode < TINYGLTF_MODE_LINE || prim.mode > TINYGLTF_MODE_TRIANGLE_FAN)
+            fail(where + ": unknown primitive mode " + std::to_string(prim.mode));
         auto pos = prim.attributes.find("POSITION");
         if (pos == prim.attributes.end()) fail(where + ": line primitive without POSITION");
         std::vector<glm::dvec3> p = readVec3(pos->second, where + " POSITION");
@@ -199,6 +231,103 @@ struct Loader {
         }
     }
 
+    std::vector<int> materialMap, textureMap; // glTF index -> scene index (-2: not yet)
+
+    int sceneTexture(int gltfTexture, const std::string& where) {
+        if (gltfTexture < 0) return -1;
+        if (size_t(gltfTexture) >= model.textures.size()) fail(where + ": texture " + std::to_string(gltfTexture) + " does not exist");
+        if (textureMap.empty()) textureMap.assign(model.textures.size(), -2);
+        int& mapped = textureMap[size_t(gltfTexture)];
+        if (mapped != -2) return mapped;
+        const tinygltf::Texture& t = model.textures[size_t(gltfTexture)];
+        if (t.source < 0 || size_t(t.source) >= model.images.size())
+            fail(where + ": texture " + std::to_string(gltfTexture) + " has no image");
+        const tinygltf::Image& img = model.images[size_t(t.source)];
+        if (img.image.empty() || img.width <= 0 || img.height <= 0 || img.component != 4 || img.bits != 8) {
+            warnOnce("an image could not be decoded; its texture is left out");
+            return mapped = -1;
+        }
+        Texture tex;
+        tex.width = img.width;
+        tex.height = img.height;
+        tex.rgba = img.image;
+        if (t.sampler >= 0) {
+            if (size_t(t.sampler) >= model.samplers.size()) fail(where + ": sampler " + std::to_string(t.sampler) + " does not exist");
+            const tinygltf::Sampler& s = model.samplers[size_t(t.sampler)];
+            if (s.magFilter > 0) tex.magFilter = s.magFilter;
+            if (s.minFilter > 0) tex.minFilter = s.minFilter;
+            tex.wrapS = s.wrapS;
+            tex.wrapT = s.wrapT;
+        }
+        scene.textures.push_back(std::move(tex));
+        return mapped = int(scene.textures.size() - 1);
+    }
+
+    int sceneMaterial(int gltfMaterial, const std::string& where) {
+        if (gltfMaterial < 0) return -1;
+        if (size_t(gltfMaterial) >= model.materials.size()) fail(where + ": material " + std::to_string(gltfMaterial) + " does not exist");
+        if (materialMap.empty()) materialMap.assign(model.materials.size(), -2);
+        int& mapped = materialMap[size_t(gltfMaterial)];
+        if (mapped != -2) return mapped;
+        const tinygltf::Material& m = model.materials[size_t(gltfMaterial)];
+        const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+        GroundMaterial out;
+        if (pbr.baseColorFactor.size() == 4)
+            out.color = glm::vec4(float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]),
+                                  float(pbr.baseColorFactor[2]), float(pbr.baseColorFactor[3]));
+        if (pbr.baseColorTexture.index >= 0) {
+            if (pbr.baseColorTexture.texCoord != 0) warnOnce("texture coordinate sets other than 0 are ignored");
+            out.texture = pbr.baseColorTexture.texCoord == 0 ? sceneTexture(pbr.baseColorTexture.index, where) : -1;
+        }
+        if (pbr.metallicRoughnessTexture.index >= 0 || m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0 ||
+            m.emissiveTexture.index >= 0)
+            warnOnce("material properties beyond the base colour are ignored");
+        scene.materials.push_back(out);
+        return mapped = int(scene.materials.size() - 1);
+    }
+
+    void addGround(const tinygltf::Primitive& prim, const glm::dmat4& xf, const std::string& where) {
+        auto pos = prim.attributes.find("POSITION");
+        if (pos == prim.attributes.end()) fail(where + ": triangle primitive without POSITION");
+        std::vector<glm::dvec3> p = readVec3(pos->second, where + " POSITION");
+        GroundMesh mesh;
+        mesh.name = where;
+        mesh.material = sceneMaterial(prim.material, where);
+        bool textured = mesh.material >= 0 && scene.materials[size_t(mesh.material)].texture >= 0;
+        if (auto uv = prim.attributes.find("TEXCOORD_0"); uv != prim.attributes.end() && textured) {
+            mesh.uvs = readTexcoords(uv->second, where + " TEXCOORD_0");
+            if (mesh.uvs.size() != p.size()) fail(where + ": TEXCOORD_0 and POSITION counts differ");
+        }
+        std::vector<uint32_t> idx;
+        if (prim.indices >= 0) {
+            idx = readIndices(prim.indices, where);
+            for (uint32_t i : idx)
+                if (i >= p.size())
+                    fail(where + ": index " + std::to_string(i) + " is out of range (" + std::to_string(p.size()) + " positions)");
+        } else {
+            for (uint32_t i = 0; i < p.size(); ++i) idx.push_back(i);
+        }
+        // Strips and fans become lists; the spec's winding does not matter (no culling).
+        if (prim.mode == TINYGLTF_MODE_TRIANGLES) {
+            if (idx.size() % 3) fail(where + ": TRIANGLES needs a multiple of 3 indices, it has " + std::to_string(idx.size()));
+            mesh.indices = idx;
+        } else {
+            if (idx.size() < 3) fail(where + ": a triangle strip or fan needs at least 3 indices");
+            for (size_t i = 2; i < idx.size(); ++i) {
+                if (prim.mode == TINYGLTF_MODE_TRIANGLE_FAN) mesh.indices.insert(mesh.indices.end(), {idx[0], idx[i - 1], idx[i]});
+                else mesh.indices.insert(mesh.indices.end(), {idx[i - 2], idx[i - 1], idx[i]});
+            }
+        }
+        totalPoints += mesh.indices.size();
+        if (totalPoints > kMaxScenePoints)
+            fail("more than " + std::to_string(kMaxScenePoints) + " points and indices: the scene is too large");
+        for (glm::dvec3 v : p) {
+            glm::dvec3 w = glm::dvec3(xf * glm::dvec4(v, 1));
+            mesh.positions.push_back({w.x, -w.z, w.y});
+        }
+        scene.ground.push_back(std::move(mesh));
+    }
+
     void visit(int nodeIndex, const glm::dmat4& parent, int depth) {
         if (nodeIndex < 0 || size_t(nodeIndex) >= model.nodes.size())
             fail("node " + std::to_string(nodeIndex) + " does not exist");
@@ -228,14 +357,87 @@ struct Loader {
                 addPrimitive(mesh.primitives[i], mesh, node, xf, where);
             }
         }
-        if (node.skin >= 0) warnOnce("skins are ignored");
-        if (node.camera >= 0) warnOnce("cameras are ignored");
         for (int child : node.children) visit(child, xf, depth + 1);
     }
 };
 
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-    return true; // markings need no textures
+// Decodes every image to 8-bit RGBA with stb_image. A file whose image cannot be decoded
+// still loads: the texture is left out with a warning.
+bool decodeImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                 int size, void*) {
+    int w = 0, h = 0, comp = 0;
+    stbi_uc* pixels = size > 0 ? stbi_load_from_memory(bytes, size, &w, &h, &comp, 4) : nullptr;
+    if (!pixels) return true;
+    image->width = w;
+    image->height = h;
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
+    stbi_image_free(pixels);
+    return true;
+}
+
+glm::vec3 colorExtra(const tinygltf::Value& v, const char* key, glm::vec3 fallback, const std::string& path) {
+    if (!v.Has(key)) return fallback;
+    const tinygltf::Value& c = v.Get(key);
+    if (!c.IsArray() || c.ArrayLen() != 3) throw InputError(path + ": scene extras." + key + " must be [r, g, b]");
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i) {
+        if (!c.Get(i).IsNumber()) throw InputError(path + ": scene extras." + key + " must be [r, g, b]");
+        out[i] = float(c.Get(i).GetNumberAsDouble());
+        if (!(out[i] >= 0 && out[i] <= 1)) throw InputError(path + ": scene extras." + key + " values must be 0 to 1");
+    }
+    return out;
+}
+
+std::vector<double> numbersExtra(const tinygltf::Value& v, const std::string& what, const std::string& path) {
+    std::vector<double> out;
+    if (!v.IsArray()) throw InputError(path + ": scene extras." + what + " must be an array of numbers");
+    for (size_t i = 0; i < v.ArrayLen(); ++i) {
+        const tinygltf::Value& x = v.Get(int(i));
+        if (!x.IsNumber() || !std::isfinite(x.GetNumberAsDouble()))
+            throw InputError(path + ": scene extras." + what + " must be an array of finite numbers");
+        out.push_back(x.GetNumberAsDouble());
+    }
+    return out;
+}
+
+// Scene extras: "sky"/"ground" colours (linear), "extent" [xmin, ymin, xmax, ymax], and
+// "runways" / "taxiRoute" in world metres (Z-up, as tarmac writes them).
+void readSceneExtras(const tinygltf::Value& e, Scene& scene, const std::string& path) {
+    if (!e.IsObject()) return;
+    scene.skyColor = colorExtra(e, "sky", scene.skyColor, path);
+    scene.groundColor = colorExtra(e, "ground", scene.groundColor, path);
+    if (e.Has("extent")) {
+        std::vector<double> x = numbersExtra(e.Get("extent"), "extent", path);
+        if (x.size() != 4 || !(x[0] < x[2] && x[1] < x[3]))
+            throw InputError(path + ": scene extras.extent must be [xmin, ymin, xmax, ymax]");
+        scene.hasExtent = true;
+        scene.extentMin = {x[0], x[1]};
+        scene.extentMax = {x[2], x[3]};
+    }
+    if (e.Has("runways")) {
+        const tinygltf::Value& r = e.Get("runways");
+        if (!r.IsArray()) throw InputError(path + ": scene extras.runways must be an array");
+        for (size_t i = 0; i < r.ArrayLen(); ++i) {
+            const tinygltf::Value& rw = r.Get(int(i));
+            if (!rw.IsObject() || !rw.Has("ends")) throw InputError(path + ": scene extras.runways[" + std::to_string(i) + "] needs ends");
+            std::vector<double> ends = numbersExtra(rw.Get("ends"), "runways.ends", path);
+            if (ends.size() != 4) throw InputError(path + ": scene extras.runways ends must be [x1, y1, x2, y2]");
+            Runway run;
+            run.threshold1 = {ends[0], ends[1]};
+            run.threshold2 = {ends[2], ends[3]};
+            if (rw.Has("name") && rw.Get("name").IsString()) run.name = rw.Get("name").Get<std::string>();
+            if (rw.Has("width") && rw.Get("width").IsNumber()) run.width = rw.Get("width").GetNumberAsDouble();
+            scene.runways.push_back(run);
+        }
+    }
+    if (e.Has("taxiRoute")) {
+        std::vector<double> pts = numbersExtra(e.Get("taxiRoute"), "taxiRoute", path);
+        if (pts.size() % 2) throw InputError(path + ": scene extras.taxiRoute must be [x, y, x, y, ...]");
+        for (size_t i = 0; i + 1 < pts.size(); i += 2) scene.taxiRoute.push_back({pts[i], pts[i + 1]});
+    }
 }
 
 } // namespace
@@ -248,20 +450,23 @@ Scene loadGltf(const std::string& path) {
     uintmax_t bytes = fs::file_size(path, ec);
     if (ec) throw InputError(path + ": cannot read: " + ec.message());
     if (bytes > kMaxFileBytes) throw InputError(path + ": file is larger than the " + std::to_string(kMaxFileBytes >> 20) + " MiB limit");
-    char magic[4] = {};
-    {
-        std::ifstream in(path, std::ios::binary);
-        in.read(magic, 4);
-        if (!in && bytes >= 4) throw InputError(path + ": cannot read");
-    }
-    bool binary = std::memcmp(magic, "glTF", 4) == 0;
+    std::vector<unsigned char> data(bytes);
+    std::ifstream in(path, std::ios::binary);
+    if (!in.read(reinterpret_cast<char*>(data.data()), std::streamsize(bytes))) throw InputError(path + ": cannot read");
+    fs::path dir = fs::path(path).parent_path();
+    return loadGltfFromMemory(data, path, dir.empty() ? "." : dir.string());
+}
 
+Scene loadGltfFromMemory(const std::vector<unsigned char>& data, const std::string& path, const std::string& baseDir) {
+    if (data.size() > kMaxFileBytes) throw InputError(path + ": larger than the " + std::to_string(kMaxFileBytes >> 20) + " MiB limit");
+    bool binary = data.size() >= 4 && std::memcmp(data.data(), "glTF", 4) == 0;
     tinygltf::TinyGLTF gltf;
-    gltf.SetImageLoader(skipImage, nullptr);
+    gltf.SetImageLoader(decodeImage, nullptr);
     tinygltf::Model model;
     std::string err, warn;
-    bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
-                     : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data.data(), unsigned(data.size()), baseDir)
+                     : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data.data()),
+                                                unsigned(data.size()), baseDir);
     if (!ok) {
         std::string first = err.substr(0, err.find('\n'));
         while (!first.empty() && (first.back() == '\r' || first.back() == ' ')) first.pop_back();
@@ -272,11 +477,17 @@ Scene loadGltf(const std::string& path) {
     scene.source = path;
     Loader loader{path, model, scene, {}, 0};
     if (!model.animations.empty()) loader.warnOnce("animations are ignored");
+    if (!model.skins.empty()) loader.warnOnce("skins are ignored");
+    if (!model.cameras.empty()) loader.warnOnce("cameras are ignored");
+    if (!model.lights.empty()) loader.warnOnce("lights are ignored");
+    for (const std::string& ext : model.extensionsUsed)
+        if (ext != "KHR_materials_unlit") loader.warnOnce("extension " + ext + " is ignored");
     std::vector<int> roots;
     if (!model.scenes.empty()) {
         size_t s = model.defaultScene >= 0 ? size_t(model.defaultScene) : 0;
         if (s >= model.scenes.size()) loader.fail("default scene " + std::to_string(s) + " does not exist");
         roots = model.scenes[s].nodes;
+        readSceneExtras(model.scenes[s].extras, scene, path);
     } else {
         std::vector<bool> child(model.nodes.size(), false);
         for (const tinygltf::Node& n : model.nodes)

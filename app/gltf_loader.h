@@ -3,6 +3,7 @@
 // with one line naming it, never read past a buffer.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "scene.h"
 
@@ -15,5 +16,8 @@ constexpr size_t kMaxScenePoints = 4u << 20;
 // Throws InputError ("FILE: what is wrong"). Prints one warning line per kind of content
 // that it skips.
 Scene loadGltf(const std::string& path);
+// The same from bytes in memory; `path` names it in messages, `baseDir` resolves external
+// buffers and images.
+Scene loadGltfFromMemory(const std::vector<unsigned char>& data, const std::string& path, const std::string& baseDir);
 
 } // namespace tarmac

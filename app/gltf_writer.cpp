@@ -55,6 +55,46 @@ struct ModelBuilder {
         return int(model.accessors.size() - 1);
     }
 
+    int addIndices(const std::vector<uint32_t>& idx) {
+        std::vector<unsigned char>& data = model.buffers[0].data;
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = data.size();
+        view.byteLength = idx.size() * 4;
+        view.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
+        const auto* bytes = reinterpret_cast<const unsigned char*>(idx.data());
+        data.insert(data.end(), bytes, bytes + view.byteLength);
+        tinygltf::Accessor acc;
+        acc.bufferView = int(model.bufferViews.size());
+        acc.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+        acc.type = TINYGLTF_TYPE_SCALAR;
+        acc.count = idx.size();
+        model.bufferViews.push_back(view);
+        model.accessors.push_back(acc);
+        return int(model.accessors.size() - 1);
+    }
+
+    void addNode(tinygltf::Mesh mesh, const std::string& name) {
+        mesh.name = name;
+        model.meshes.push_back(std::move(mesh));
+        tinygltf::Node node;
+        node.mesh = int(model.meshes.size() - 1);
+        node.name = name;
+        model.nodes.push_back(node);
+        model.scenes[0].nodes.push_back(int(model.nodes.size() - 1));
+    }
+
+    void addGround(const GroundMesh& g, const Scene& scene) {
+        tinygltf::Primitive prim;
+        prim.mode = TINYGLTF_MODE_TRIANGLES;
+        prim.attributes["POSITION"] = addVec3(g.positions, true);
+        prim.indices = addIndices(g.indices);
+        prim.material = material(g.material >= 0 ? scene.materials[size_t(g.material)].color : glm::vec4(1));
+        tinygltf::Mesh mesh;
+        mesh.primitives.push_back(prim);
+        addNode(mesh, g.name);
+    }
+
     int material(glm::vec4 c) {
         auto key = std::make_tuple(c.x, c.y, c.z, c.w);
         if (auto it = materials.find(key); it != materials.end()) return it->second;
@@ -89,14 +129,36 @@ struct ModelBuilder {
         }
         prim.extras = tinygltf::Value(extras);
         tinygltf::Mesh mesh;
-        mesh.name = m.name;
         mesh.primitives.push_back(prim);
-        model.meshes.push_back(mesh);
-        tinygltf::Node node;
-        node.mesh = int(model.meshes.size() - 1);
-        node.name = m.name;
-        model.nodes.push_back(node);
-        model.scenes[0].nodes.push_back(int(model.nodes.size() - 1));
+        addNode(mesh, m.name);
+    }
+
+    // Background, extent and the runways and taxi route (world metres, Z up).
+    void addSceneExtras(const Scene& s) {
+        using V = tinygltf::Value;
+        auto color = [](glm::vec3 c) { return V(V::Array{V(double(c.x)), V(double(c.y)), V(double(c.z))}); };
+        V::Object e;
+        e["sky"] = color(s.skyColor);
+        e["ground"] = color(s.groundColor);
+        if (s.hasExtent)
+            e["extent"] = V(V::Array{V(s.extentMin.x), V(s.extentMin.y), V(s.extentMax.x), V(s.extentMax.y)});
+        if (!s.runways.empty()) {
+            V::Array runways;
+            for (const Runway& r : s.runways) {
+                V::Object o;
+                o["name"] = V(r.name);
+                o["ends"] = V(V::Array{V(r.threshold1.x), V(r.threshold1.y), V(r.threshold2.x), V(r.threshold2.y)});
+                o["width"] = V(r.width);
+                runways.push_back(V(o));
+            }
+            e["runways"] = V(runways);
+        }
+        if (!s.taxiRoute.empty()) {
+            V::Array route;
+            for (glm::dvec2 p : s.taxiRoute) route.push_back(V(p.x)), route.push_back(V(p.y));
+            e["taxiRoute"] = V(route);
+        }
+        model.scenes[0].extras = V(e);
     }
 };
 
@@ -104,7 +166,9 @@ struct ModelBuilder {
 
 void writeGltf(const std::string& path, const Scene& scene) {
     ModelBuilder b;
+    for (const GroundMesh& g : scene.ground) b.addGround(g, scene);
     for (const Marking& m : scene.markings) b.addMarking(m);
+    b.addSceneExtras(scene);
     tinygltf::TinyGLTF gltf;
     std::ostringstream json;
     if (!gltf.WriteGltfSceneToStream(&b.model, json, true, false)) throw InputError(path + ": cannot encode glTF");

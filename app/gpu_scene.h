@@ -10,6 +10,12 @@
 
 namespace tarmac {
 
+// A run of ground triangles with one material, drawn in file order.
+struct GroundDraw {
+    uint32_t firstIndex, indexCount;
+    int material; // -1: white, untextured
+};
+
 struct PreparedScene {
     Scene scene;
     std::vector<CurveSegment> segments; // double precision, world frame
@@ -17,6 +23,11 @@ struct PreparedScene {
     glm::dvec2 localOrigin{0};           // world point that scene-local coordinates start from
     std::vector<gpu::Segment> gpuSegments;
     std::vector<gpu::Marking> gpuMarkings;
+    std::vector<gpu::GroundVertex> groundVertices; // scene-local
+    std::vector<uint32_t> groundIndices;
+    std::vector<GroundDraw> flatDraws;   // lying on z = 0: painter's order, no depth
+    std::vector<GroundDraw> raisedDraws; // standing above it: depth-tested, hide markings
+    size_t groundTriangles = 0, droppedTriangles = 0; // dropped: wholly below the ground
     double prepareMs = 0;
 };
 

@@ -7,11 +7,11 @@
 
 namespace tarmac {
 
-HeadlessFrame renderHeadless(const Device& dev, const Renderer& r, const gpu::FrameUniforms& u, int repeats) {
+HeadlessFrame renderHeadless(const Device& dev, Renderer& r, const gpu::FrameUniforms& u, int repeats) {
     bool coverage = u.outputKind == gpu::kOutputCoverage;
     VkExtent2D extent{u.imageSize.x, u.imageSize.y};
-    Image target = createColorImage(dev, extent, coverage ? kCoverageFormat : kColorFormat,
-                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    FrameTarget target = createFrameTarget(dev, r, extent, coverage ? kCoverageFormat : kColorFormat);
+    bindFrameTarget(dev, r, 0, target);
     uint32_t texel = coverage ? 2 : 4;
     Buffer readback = createHostBuffer(dev, VkDeviceSize(extent.width) * extent.height * texel,
                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -25,7 +25,7 @@ HeadlessFrame renderHeadless(const Device& dev, const Renderer& r, const gpu::Fr
             VkBufferImageCopy region{};
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.imageExtent = {extent.width, extent.height, 1};
-            vkCmdCopyImageToBuffer(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &region);
+            vkCmdCopyImageToBuffer(cmd, target.output.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &region);
             VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
             b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
             b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
@@ -39,7 +39,9 @@ HeadlessFrame renderHeadless(const Device& dev, const Renderer& r, const gpu::Fr
             dep.pBufferMemoryBarriers = &b;
             vkCmdPipelineBarrier2(cmd, &dep);
         });
-        out.passMs.push_back(framePassMilliseconds(dev, r, 0));
+        PassTimes times = framePassTimes(dev, r, 0);
+        out.passMs.push_back(times.markingMs);
+        out.groundMs.push_back(times.groundMs);
     }
     size_t count = size_t(extent.width) * extent.height * out.channels;
     out.samples.resize(count);
@@ -50,7 +52,7 @@ HeadlessFrame renderHeadless(const Device& dev, const Renderer& r, const gpu::Fr
         for (size_t i = 0; i < count; ++i) out.samples[i] = bytes[i];
     }
     destroyBuffer(dev, readback);
-    destroyImage(dev, target);
+    destroyFrameTarget(dev, target);
     return out;
 }
 

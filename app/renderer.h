@@ -1,10 +1,12 @@
-// Everything the marking pass needs on the GPU: scene buffers, descriptor sets (one per
-// frame in flight), the colour and coverage pipelines and a timestamp query pool.
+// Everything a frame needs on the GPU: scene buffers, ground geometry, descriptor sets
+// (one per frame in flight), the pipelines, and timestamp queries. Size-dependent images
+// live in a FrameTarget, one per frame slot.
 #pragma once
 #include <vulkan/vulkan.h>
 
 #include "camera.h"
 #include "gpu_scene.h"
+#include "ground.h"
 #include "layout.h"
 #include "resources.h"
 
@@ -13,6 +15,15 @@ namespace tarmac {
 constexpr uint32_t kFramesInFlight = 2;
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB; // linear shader output, sRGB stored
 constexpr VkFormat kCoverageFormat = VK_FORMAT_R16_UNORM;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr uint32_t kTimestampsPerSlot = 3; // start, ground pass done, marking pass done
+
+// The images one frame renders through: the ground pass's multisampled colour and depth,
+// their resolve (read by the marking pass), and the output (colour or coverage).
+struct FrameTarget {
+    VkExtent2D extent{};
+    Image groundMsaa, depth, ground, output;
+};
 
 struct FrameSlot {
     Buffer uniforms;
@@ -21,13 +32,18 @@ struct FrameSlot {
 
 struct Renderer {
     Buffer segments, markings, cellTable, cellLists;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    GroundResources ground;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // ground pass multisampling
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;         // set 0: frame and scene
+    VkDescriptorSetLayout materialLayout = VK_NULL_HANDLE;    // set 1: material texture
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
-    VkPipeline colorPipeline = VK_NULL_HANDLE;
-    VkPipeline coveragePipeline = VK_NULL_HANDLE;
+    VkPipeline backgroundPipeline = VK_NULL_HANDLE, flatPipeline = VK_NULL_HANDLE, raisedPipeline = VK_NULL_HANDLE;
+    VkPipeline colorPipeline = VK_NULL_HANDLE, coveragePipeline = VK_NULL_HANDLE;
+    VkSampler groundSampler = VK_NULL_HANDLE;
     VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
     FrameSlot slots[kFramesInFlight];
-    VkQueryPool timestamps = VK_NULL_HANDLE; // two per frame slot: before and after the pass
+    VkQueryPool timestamps = VK_NULL_HANDLE;
+    std::vector<GroundDraw> flatDraws, raisedDraws;
     glm::dvec2 localOrigin{0};
     gpu::FrameUniforms sceneUniforms{}; // the scene's part of the uniforms
 };
@@ -35,8 +51,15 @@ struct Renderer {
 void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r);
 void destroyRenderer(const Device& dev, Renderer& r);
 
+// A target of `extent` whose output has `outputFormat` (kColorFormat or kCoverageFormat);
+// `outputUsage` adds to the output's usage (the transfer source for copy and blit is set).
+FrameTarget createFrameTarget(const Device& dev, const Renderer& r, VkExtent2D extent, VkFormat outputFormat);
+void destroyFrameTarget(const Device& dev, FrameTarget& t);
+// Points the slot's descriptor set at the target's ground image; the slot must be idle.
+void bindFrameTarget(const Device& dev, Renderer& r, uint32_t slot, const FrameTarget& t);
+
 // The frame's uniforms for a camera; `variant` selects grid lookup or brute force.
 gpu::FrameUniforms frameUniforms(const Renderer& r, const Camera& cam, VkExtent2D size, uint32_t outputKind,
-                                 uint32_t variant = 0);
+                                 uint32_t variant = gpu::kVariantGrid);
 
 } // namespace tarmac

@@ -74,7 +74,9 @@ void destroyBuffer(const Device& dev, Buffer& b) {
     b = Buffer{};
 }
 
-Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage) {
+namespace {
+Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, uint32_t mipLevels,
+                VkSampleCountFlagBits samples, VkImageAspectFlags aspect) {
     Image img;
     img.format = format;
     img.extent = extent;
@@ -82,9 +84,9 @@ Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, Vk
     ii.imageType = VK_IMAGE_TYPE_2D;
     ii.format = format;
     ii.extent = {extent.width, extent.height, 1};
-    ii.mipLevels = 1;
+    ii.mipLevels = mipLevels;
     ii.arrayLayers = 1;
-    ii.samples = VK_SAMPLE_COUNT_1_BIT;
+    ii.samples = samples;
     ii.tiling = VK_IMAGE_TILING_OPTIMAL;
     ii.usage = usage;
     ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -100,9 +102,19 @@ Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, Vk
     vi.image = img.image;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = format;
-    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vi.subresourceRange = {aspect, 0, mipLevels, 0, 1};
     VK_CHECK(vkCreateImageView(dev.device, &vi, nullptr, &img.view));
     return img;
+}
+} // namespace
+
+Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                       uint32_t mipLevels, VkSampleCountFlagBits samples) {
+    return makeImage(dev, extent, format, usage, mipLevels, samples, VK_IMAGE_ASPECT_COLOR_BIT);
+}
+
+Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples) {
+    return makeImage(dev, extent, format, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, 1, samples, VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 
 void destroyImage(const Device& dev, Image& img) {

@@ -29,7 +29,9 @@ Buffer createHostBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags
 Buffer createDeviceBuffer(const Device& dev, const void* data, size_t size, VkBufferUsageFlags usage);
 void destroyBuffer(const Device& dev, Buffer& b);
 
-Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage);
+Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                       uint32_t mipLevels = 1, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples);
 void destroyImage(const Device& dev, Image& img);
 
 } // namespace tarmac

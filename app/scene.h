@@ -1,5 +1,6 @@
 // The scene as loaded: markings as polylines in world metres (Z up, ground z = 0).
 #pragma once
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <stdexcept>
 #include <string>
@@ -30,14 +31,56 @@ struct Marking {
     double spacing = 0;             // between the copies' centre lines, metres
 };
 
+// A decoded texture and how the file asks for it to be sampled (glTF sampler codes).
+struct Texture {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba; // 8-bit sRGB, row 0 at the top
+    int magFilter = 9729, minFilter = 9987; // LINEAR, LINEAR_MIPMAP_LINEAR
+    int wrapS = 10497, wrapT = 10497;       // REPEAT
+};
+
+struct GroundMaterial {
+    glm::vec4 color{1, 1, 1, 1}; // linear base colour factor
+    int texture = -1;            // index into Scene::textures, or -1
+};
+
+// Ground geometry: triangles in world metres (Z up). Triangles lying on z = 0 are
+// pavement and grass (markings paint over them); raised ones (a building) hide markings.
+struct GroundMesh {
+    std::string name;
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::vec2> uvs;  // empty, or one per position
+    std::vector<uint32_t> indices; // triangle list
+    int material = -1;           // index into Scene::materials, or -1 for white
+};
+
+// Where the scene says its runways and taxi routes are (glTF scene extras), for camera
+// paths and info.
+struct Runway {
+    std::string name;       // "09/27"
+    glm::dvec2 threshold1;  // landing threshold of the first designator
+    glm::dvec2 threshold2;
+    double width = 45;
+};
+
 struct Scene {
     std::string source; // file name, or "<built-in>"
     std::vector<Marking> markings;
+    std::vector<GroundMesh> ground;
+    std::vector<GroundMaterial> materials;
+    std::vector<Texture> textures;
+    std::vector<Runway> runways;
+    std::vector<glm::dvec2> taxiRoute; // from a runway exit to a stand
     glm::vec3 skyColor{0.36f, 0.55f, 0.85f};    // linear
-    glm::vec3 groundColor{0.05f, 0.05f, 0.055f}; // linear: dark asphalt
+    glm::vec3 groundColor{0.05f, 0.05f, 0.055f}; // linear, outside any polygon
+    bool hasExtent = false;
+    glm::dvec2 extentMin{0}, extentMax{0};       // the scene's ground area, if given
 };
 
 const char* capName(Cap cap);
+
+// The markings' and ground's extent in the plane (or the scene's own, when it gives one).
+void sceneBounds(const Scene& scene, glm::dvec2& lo, glm::dvec2& hi);
 
 // Throws InputError (prefixed with the scene's source) when a marking cannot be drawn:
 // fewer than two distinct points, non-finite numbers, non-positive width, a dash with a

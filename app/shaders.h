@@ -1,4 +1,4 @@
-// SPIR-V compiled at build time (embedded in the binary) and the marking pipeline.
+// SPIR-V compiled at build time (embedded in the binary) and the pipelines built from it.
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -6,7 +6,15 @@
 
 namespace tarmac {
 
-// One full-screen triangle running the marking pass into a colour attachment of `format`.
-VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format);
+enum class FullscreenPass { Background, Markings };
+enum class GroundKind { Flat, Raised };
+
+// A full-screen triangle into one colour attachment.
+VkPipeline createFullscreenPipeline(const Device& dev, VkPipelineLayout layout, FullscreenPass pass, VkFormat format,
+                                    VkSampleCountFlagBits samples, VkFormat depthFormat);
+// Ground triangles: flat ones paint in order without depth; raised ones test and write
+// reversed-Z depth.
+VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,
+                                VkSampleCountFlagBits samples, VkFormat depthFormat);
 
 } // namespace tarmac

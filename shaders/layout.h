@@ -9,7 +9,9 @@
 #include <glm/glm.hpp>
 namespace tarmac::gpu {
 using vec2 = glm::vec2;
+using vec3 = glm::vec3;
 using vec4 = glm::vec4;
+using mat4 = glm::mat4;
 using uvec2 = glm::uvec2;
 using uint = uint32_t;
 #define TM_CONST constexpr uint32_t
@@ -24,6 +26,15 @@ TM_CONST kBindingSegments = 1;  // readonly buffer Segment[]
 TM_CONST kBindingMarkings = 2;  // readonly buffer Marking[]
 TM_CONST kBindingCellTable = 3; // readonly buffer uvec2[] (list1: hash table of cells)
 TM_CONST kBindingCellLists = 4; // readonly buffer uint[] (list2: count, then segment ids)
+TM_CONST kBindingGround = 5;    // sampler2D: the ground pass's resolved image (alpha: raised)
+// Set 1, ground pass only: the material's base colour texture.
+TM_CONST kBindingMaterialTexture = 0;
+
+// Ground triangles with every vertex within this height of z = 0 lie on the ground; the
+// rest are raised (buildings) and hide the markings behind them.
+#ifdef __cplusplus
+constexpr float kFlatHeight = 0.01f;
+#endif
 
 // Segment.flags
 TM_CONST kSegButtStart = 1u; // open end at p1 with a butt cap
@@ -83,6 +94,7 @@ struct Marking {
 };
 
 struct FrameUniforms {
+    mat4 clipFromLocal; // scene-local to clip space (reversed infinite Z), for rasterised geometry
     vec4 eye;          // xyz scene-local; w = 2 tan(fov/2) / height (ray step per pixel)
     vec4 forward;      // unit view direction (w unused)
     vec4 right;        // unit screen-right (w unused)
@@ -103,10 +115,25 @@ struct FrameUniforms {
     uint pad0, pad1, pad2;
 };
 
+// Ground pass push constants (std430 push-constant block).
+struct GroundPush {
+    vec4 baseColor; // linear
+    uint raised;    // 1: writes the "raised" mask (alpha) that hides markings
+    uint textured;
+    uint pad0, pad1;
+};
+
 #ifdef __cplusplus
+// Vertex buffer layout of ground geometry (a vertex input, not a GLSL block).
+struct GroundVertex {
+    glm::vec3 position; // scene-local metres
+    glm::vec2 uv;
+};
+static_assert(sizeof(GroundVertex) == 20, "GroundVertex is tightly packed");
+static_assert(sizeof(GroundPush) == 32, "GroundPush must match std430");
 static_assert(sizeof(Segment) == 56, "Segment must match std430");
 static_assert(sizeof(Marking) == 32, "Marking must match std430");
-static_assert(sizeof(FrameUniforms) == 160, "FrameUniforms must match std140");
+static_assert(sizeof(FrameUniforms) == 224, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
 } // namespace tarmac::gpu
 #endif

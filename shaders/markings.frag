@@ -7,24 +7,26 @@
 #define tm_real float
 #define tm_real2 vec2
 #include "segment_eval.h"
+#include "ray.h"
 
 layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingSegments) readonly buffer SegmentBlock { Segment segments[]; };
 layout(std430, binding = kBindingMarkings) readonly buffer MarkingBlock { Marking markings[]; };
 layout(std430, binding = kBindingCellTable) readonly buffer CellTableBlock { uvec2 cellTable[]; };
 layout(std430, binding = kBindingCellLists) readonly buffer CellListBlock { uint cellLists[]; };
+layout(binding = kBindingGround) uniform sampler2D groundImage;
 
 layout(location = 0) out vec4 outColor;
 
-// Rays meeting the ground farther than this are treated as the horizon.
-const float kMaxRange = 1.0e7;
 // With end angles below 80 degrees the curve stays within 1.35 half lengths of the chord
 // midpoint: a cheap reject before the full evaluation.
 const float kBulgeReach = 1.35;
 
+// Markings accumulate premultiplied over a transparent start, so the result composites
+// over whatever the ground pass left (pavement, texture) in one step.
 struct Accum {
-    vec3 color;
-    float coverage;      // union of all markings so far
+    vec3 color;          // premultiplied colour of the markings so far
+    float coverage;      // union of all markings so far (their alpha)
     uint marking;        // marking being accumulated
     float markingCoverage;
     TM_Style style;      // its style
@@ -36,7 +38,7 @@ void flushMarking(inout Accum a) {
     if (a.marking == kEmptyCellKey) return;
     Marking m = markings[a.marking];
     float c = a.markingCoverage * m.color.a;
-    a.color = mix(a.color, m.color.rgb, c);
+    a.color = m.color.rgb * c + a.color * (1.0 - c);
     a.coverage = 1.0 - (1.0 - a.coverage) * (1.0 - a.markingCoverage);
 }
 
@@ -86,13 +88,10 @@ uvec2 cellRange(vec2 p0) {
 }
 
 void main() {
-    float k = frame.eye.w;
-    vec2 c = gl_FragCoord.xy - 0.5 * vec2(frame.imageSize);
-    vec3 right = frame.right.xyz * k, up = frame.up.xyz * k;
-    vec3 dir = frame.forward.xyz + c.x * right - c.y * up;
-    vec3 eye = frame.eye.xyz;
-
+    vec4 ground = texelFetch(groundImage, ivec2(gl_FragCoord.xy), 0);
+    GroundHit h = groundHit(frame, gl_FragCoord.xy);
     Accum a;
+    a.color = vec3(0.0);
     a.coverage = 0.0;
     a.marking = kEmptyCellKey;
     a.markingCoverage = 0.0;
@@ -100,16 +99,14 @@ void main() {
     a.style.spacing = 0.0;
     a.style.dashOn = 0.0;
     a.style.dashOff = 0.0;
-    bool hit = eye.z > 0.0 && -dir.z * kMaxRange > eye.z * length(dir);
-    if (!hit) {
-        a.color = frame.skyColor.rgb;
-    } else {
-        float t0 = eye.z / -dir.z;
-        vec2 p0 = eye.xy + dir.xy * t0;
+    // Raised geometry (ground.a = 1) in front of the ground hides the markings entirely.
+    if (h.hit && ground.a < 1.0) {
+        float k = frame.eye.w;
+        vec3 right = frame.right.xyz * k, up = frame.up.xyz * k;
         // The pixel's square on the ground: derivative of p0 along the pixel axes, from the
         // ray itself (d p0 = t0 (dv - v dv.z / v.z)), not from neighbouring fragments.
-        vec2 jx = t0 * (right.xy - dir.xy * (right.z / dir.z));
-        vec2 jy = t0 * (-up.xy + dir.xy * (up.z / dir.z));
+        vec2 jx = h.t * (right.xy - h.dir.xy * (right.z / h.dir.z));
+        vec2 jy = h.t * (-up.xy + h.dir.xy * (up.z / h.dir.z));
         float reach = 0.5 * (length(jx) + length(jy));
         if (reach > frame.filterMargin) {
             // The grid only lists segments within the margin: filter no wider than that.
@@ -118,17 +115,17 @@ void main() {
             jy *= shrink;
             reach = frame.filterMargin;
         }
-        a.color = frame.groundColor.rgb;
         if (frame.variant == kVariantBruteForce) {
-            for (uint i = 0u; i < frame.segmentCount; ++i) addSegment(a, i, p0, jx, jy, reach);
+            for (uint i = 0u; i < frame.segmentCount; ++i) addSegment(a, i, h.p0, jx, jy, reach);
         } else {
-            uvec2 range = cellRange(p0);
-            for (uint i = 0u; i < range.y; ++i) addSegment(a, cellLists[range.x + i], p0, jx, jy, reach);
+            uvec2 range = cellRange(h.p0);
+            for (uint i = 0u; i < range.y; ++i) addSegment(a, cellLists[range.x + i], h.p0, jx, jy, reach);
         }
         flushMarking(a);
     }
+    float visible = 1.0 - ground.a;
     if (frame.outputKind == kOutputCoverage)
-        outColor = vec4(a.coverage, 0.0, 0.0, 1.0);
+        outColor = vec4(a.coverage * visible, 0.0, 0.0, 1.0);
     else
-        outColor = vec4(a.color, 1.0);
+        outColor = vec4(a.color * visible + ground.rgb * (1.0 - a.coverage * visible), 1.0);
 }

@@ -18,7 +18,7 @@ add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp)
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_test_support GTest::gtest_main)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
 
-add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_scenes.cpp)
+add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_scenes.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_test_support GTest::gtest_main)
 add_dependencies(tarmac_render_tests tarmac)
 gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)

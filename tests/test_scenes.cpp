@@ -74,6 +74,33 @@ Scene styledScene() {
     return s;
 }
 
+GroundMesh boxMesh(glm::dvec3 lo, glm::dvec3 hi, int material) {
+    GroundMesh m{.name = "box", .material = material};
+    for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
+    const uint32_t faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+    for (const auto& f : faces) m.indices.insert(m.indices.end(), {f[0], f[1], f[2], f[0], f[2], f[3]});
+    return m;
+}
+
+GroundMesh quadMesh(glm::dvec2 lo, glm::dvec2 hi, int material) {
+    GroundMesh m{.name = "quad", .material = material};
+    m.positions = {{lo.x, lo.y, 0}, {hi.x, lo.y, 0}, {hi.x, hi.y, 0}, {lo.x, hi.y, 0}};
+    m.indices = {0, 1, 2, 0, 2, 3};
+    return m;
+}
+
+Scene buildingScene() {
+    Scene s;
+    s.source = "building";
+    s.materials = {{.color = {0.10f, 0.25f, 0.06f, 1}}, {.color = {0.45f, 0.45f, 0.42f, 1}}, {.color = {0.6f, 0.2f, 0.1f, 1}}};
+    s.ground.push_back(quadMesh({-40, -40}, {40, 40}, 0));  // grass
+    s.ground.push_back(quadMesh({-20, -10}, {20, 10}, 1));  // concrete pad, painted over the grass
+    s.ground.push_back(boxMesh({-5, 2, 0}, {5, 12, 6}, 2)); // a building standing on the pad
+    s.markings.push_back({.name = "line", .points = {{-18, 6}, {18, 6}}, .width = 1.0, .cap = Cap::Butt, .color = kYellow});
+    s.markings.push_back({.name = "edge", .points = {{-18, -6}, {18, -6}}, .width = 0.5, .color = kWhite});
+    return s;
+}
+
 std::string sceneFile(const std::string& name, const Scene& scene) {
     std::string path = outputDir("scene-" + name) + "/" + name + ".gltf";
     writeGltf(path, scene);

@@ -1,0 +1,72 @@
+// Ground scenes: pavement lying on z = 0 never hides (or fights with) the markings, and
+// raised geometry hides exactly the markings behind it.
+#include <gtest/gtest.h>
+
+#include "camera.h"
+#include "image_io.h"
+#include "test_scenes.h"
+#include "test_support.h"
+
+using namespace tarmac;
+
+namespace {
+
+PngImage coverage(const std::string& name, const Scene& scene, const std::string& dir) {
+    std::string out = dir + "/" + name + ".png";
+    test::RunResult r = test::runTarmac({"render", test::sceneFile(name, scene), "--coverage", "--eye", "0,-30,12",
+                                         "--target", "0,5,0", "--size", "256x160", "--out", out});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    return readPng(out);
+}
+
+double ink(const PngImage& img) {
+    double sum = 0;
+    for (uint16_t v : img.samples) sum += v / 65535.0;
+    return sum;
+}
+
+} // namespace
+
+TEST(Ground, PavementNeverHidesMarkings) {
+    std::string dir = test::outputDir("ground-flat");
+    Scene bare = test::buildingScene();
+    bare.ground.clear();
+    Scene paved = test::buildingScene();
+    paved.ground.pop_back(); // grass and pad, no building
+    // Bit-identical: the pavement's depth plays no part in the markings' visibility.
+    EXPECT_EQ(coverage("bare", bare, dir).samples, coverage("paved", paved, dir).samples);
+}
+
+TEST(Ground, BuildingHidesTheMarkingBehindIt) {
+    std::string dir = test::outputDir("ground-building");
+    Scene paved = test::buildingScene();
+    paved.ground.pop_back();
+    PngImage open = coverage("open", paved, dir), hidden = coverage("hidden", test::buildingScene(), dir);
+    double lost = ink(open) - ink(hidden);
+    // The block (x -5..5) stands across the 36 m yellow line; from this camera it hides
+    // roughly 10 m of it, a quarter of the line and less than half of all ink.
+    EXPECT_GT(lost, 0.12 * ink(open));
+    EXPECT_LT(lost, 0.45 * ink(open));
+    // Only pixels in the block's screen columns (its corners projected, plus a few pixels
+    // for edge filtering) change, and only towards less ink.
+    CameraBasis b = cameraBasis({{0, -30, 12}, {0, 5, 0}, 45});
+    double left = 1e9, right = -1e9;
+    for (double x : {-5.0, 5.0})
+        for (double y : {2.0, 12.0})
+            for (double z : {0.0, 6.0}) {
+                glm::dvec3 d = glm::dvec3(x, y, z) - glm::dvec3(0, -30, 12);
+                double px = 0.5 * open.width + glm::dot(d, b.right) / (glm::dot(d, b.forward) * b.tanHalfFov) * 0.5 * open.height;
+                left = std::min(left, px), right = std::max(right, px);
+            }
+    int changedOutside = 0, gained = 0;
+    for (int y = 0; y < open.height; ++y)
+        for (int x = 0; x < open.width; ++x) {
+            size_t i = size_t(y) * open.width + x;
+            int d = int(open.samples[i]) - int(hidden.samples[i]);
+            if (d < -1) ++gained;
+            if (d > 1 && (x < left - 4 || x > right + 4)) ++changedOutside;
+        }
+    EXPECT_EQ(gained, 0);
+    EXPECT_EQ(changedOutside, 0);
+}
