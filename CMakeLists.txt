@@ -43,9 +43,36 @@ add_custom_target(tarmac_shaders DEPENDS ${SHADER_HEADERS})
 set(TARMAC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wno-missing-field-initializers)
 
-add_library(tarmac_core STATIC
-  app/builtin_scene.cpp
+# Scene model and glTF writing: all the airport generator needs.
+add_library(tarmac_scene STATIC
   app/atomic_file.cpp
+  app/default_airport.cpp
+  app/gltf_writer.cpp
+  app/scene.cpp
+  app/stroke_font.cpp)
+target_include_directories(tarmac_scene PUBLIC app shaders)
+target_link_libraries(tarmac_scene PUBLIC TinyGLTF::TinyGLTF)
+target_compile_options(tarmac_scene PRIVATE ${TARMAC_WARNINGS})
+
+# The default airport is generated in the build from its description; the binary embeds
+# the generated file, and a test checks it against assets/default_airport.gltf.
+add_executable(tarmac_airport_gen app/airport_gen.cpp)
+target_link_libraries(tarmac_airport_gen PRIVATE tarmac_scene)
+set(AIRPORT_GLTF ${CMAKE_BINARY_DIR}/generated/default_airport.gltf)
+set(AIRPORT_CPP ${CMAKE_BINARY_DIR}/generated/default_airport_gltf.cpp)
+add_custom_command(
+  OUTPUT ${AIRPORT_GLTF} ${AIRPORT_CPP}
+  COMMAND tarmac_airport_gen ${AIRPORT_GLTF} ${AIRPORT_CPP}
+  DEPENDS tarmac_airport_gen
+  COMMENT "Generating the default airport")
+add_custom_target(update-default-airport
+  COMMAND ${CMAKE_COMMAND} -E copy ${AIRPORT_GLTF} ${CMAKE_SOURCE_DIR}/assets/default_airport.gltf
+  DEPENDS ${AIRPORT_GLTF}
+  COMMENT "Copying the generated default airport to assets/")
+
+add_library(tarmac_core STATIC
+  ${AIRPORT_CPP}
+  app/builtin_scene.cpp
   app/camera.cpp
   app/cli.cpp
   app/commands.cpp
@@ -53,22 +80,20 @@ add_library(tarmac_core STATIC
   app/device.cpp
   app/frame.cpp
   app/gltf_loader.cpp
-  app/gltf_writer.cpp
-  app/ground.cpp
   app/gpu_scene.cpp
   app/grid.cpp
+  app/ground.cpp
   app/headless.cpp
   app/image_io.cpp
   app/reference.cpp
   app/renderer.cpp
   app/resources.cpp
-  app/scene.cpp
   app/shaders.cpp)
 add_dependencies(tarmac_core tarmac_shaders)
 target_include_directories(tarmac_core PUBLIC app shaders ${SHADER_OUT})
-target_link_libraries(tarmac_core PUBLIC Vulkan::Vulkan TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB)
+target_link_libraries(tarmac_core PUBLIC tarmac_scene Vulkan::Vulkan TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB)
 target_compile_options(tarmac_core PRIVATE ${TARMAC_WARNINGS})
-target_compile_definitions(tarmac_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
+target_compile_definitions(tarmac_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
 
 add_executable(tarmac app/main.cpp)
 target_link_libraries(tarmac PRIVATE tarmac_core)

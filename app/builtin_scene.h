@@ -1,5 +1,5 @@
-// The small scene used when no file is given: a runway end with threshold bars and
-// centreline stripes, and a curved yellow taxiway lead-off, around the origin.
+// The scene used when no file is given: the default airport, as generated into
+// assets/default_airport.gltf and embedded in the binary at build time.
 #pragma once
 #include "scene.h"
 

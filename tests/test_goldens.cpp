@@ -78,10 +78,24 @@ void checkGolden(const std::string& name, std::vector<std::string> args) {
 
 } // namespace
 
-TEST(Golden, BuiltinDefaultView) { checkGolden("builtin-default", {"render", "--size", "320x180"}); }
+// The default airport from the README's two views (touchdown from 3 m; approach from 2 km
+// on a 3 degree slope towards the aiming point) and from above.
+TEST(Golden, AirportTouchdown) {
+    checkGolden("airport-touchdown", {"render", "--eye", "-1300,-4,3", "--target", "-1000,0,0.5", "--size", "480x270"});
+}
 
-TEST(Golden, BuiltinRunwayLevel) {
-    checkGolden("builtin-runway", {"render", "--eye", "20,-5,3", "--target", "60,0,0", "--size", "320x180"});
+TEST(Golden, AirportApproach) {
+    checkGolden("airport-approach",
+                {"render", "--eye", "-3195,0,104.8", "--target", "-1195,0,0", "--fov", "25", "--size", "480x270"});
+}
+
+TEST(Golden, AirportFromAbove) {
+    checkGolden("airport-above", {"render", "--eye", "1000,200,400", "--target", "1000,200.01,0", "--size", "480x270"});
+}
+
+TEST(Golden, BuildingScene) {
+    checkGolden("building", {"render", test::sceneFile("golden-building", test::buildingScene()), "--eye", "0,-30,12",
+                             "--target", "0,5,0", "--size", "320x200"});
 }
 
 TEST(Golden, CurvedOblique) {
