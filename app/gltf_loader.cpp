@@ -29,11 +29,21 @@ struct Loader {
         if (warned.insert(kind).second) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), kind.c_str());
     }
 
-    // Bytes of one accessor element, checked to lie inside its view and buffer.
-    std::vector<glm::dvec3> readVec3(int accessorIndex, const std::string& where) const {
+    // The accessor, checked to exist and to be no larger than a scene may be, before
+    // anything is allocated for it.
+    const tinygltf::Accessor& accessor(int accessorIndex, const std::string& where) const {
         if (accessorIndex < 0 || size_t(accessorIndex) >= model.accessors.size())
             fail(where + ": accessor " + std::to_string(accessorIndex) + " does not exist");
         const tinygltf::Accessor& a = model.accessors[size_t(accessorIndex)];
+        if (a.count > kMaxScenePoints)
+            fail(where + ": accessor " + std::to_string(accessorIndex) + " has " + std::to_string(a.count) +
+                 " elements: the scene is too large (limit " + std::to_string(kMaxScenePoints) + ")");
+        return a;
+    }
+
+    // Bytes of one accessor element, checked to lie inside its view and buffer.
+    std::vector<glm::dvec3> readVec3(int accessorIndex, const std::string& where) const {
+        const tinygltf::Accessor& a = accessor(accessorIndex, where);
         if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
             fail(where + ": accessor " + std::to_string(accessorIndex) + " must be VEC3 of FLOAT");
         std::vector<glm::dvec3> out(a.count);
@@ -51,9 +61,7 @@ struct Loader {
 
     // TEXCOORD_n: float, or normalised unsigned byte / short (glTF 2.0 3.7.2.1).
     std::vector<glm::vec2> readTexcoords(int accessorIndex, const std::string& where) const {
-        if (accessorIndex < 0 || size_t(accessorIndex) >= model.accessors.size())
-            fail(where + ": accessor " + std::to_string(accessorIndex) + " does not exist");
-        const tinygltf::Accessor& a = model.accessors[size_t(accessorIndex)];
+        const tinygltf::Accessor& a = accessor(accessorIndex, where);
         size_t comp = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && a.normalized ? 2
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.normalized ? 1
@@ -76,9 +84,7 @@ struct Loader {
     }
 
     std::vector<uint32_t> readIndices(int accessorIndex, const std::string& where) const {
-        if (accessorIndex < 0 || size_t(accessorIndex) >= model.accessors.size())
-            fail(where + ": index accessor " + std::to_string(accessorIndex) + " does not exist");
-        const tinygltf::Accessor& a = model.accessors[size_t(accessorIndex)];
+        const tinygltf::Accessor& a = accessor(accessorIndex, where + " indices");
         size_t size = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4

@@ -7,6 +7,7 @@ namespace tarmac {
 const char* capName(Cap cap) { return cap == Cap::Round ? "round" : "butt"; }
 
 static bool finite(glm::dvec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+static bool inRange(double v) { return std::abs(v) <= kMaxCoordinate; }
 
 void sceneBounds(const Scene& scene, glm::dvec2& lo, glm::dvec2& hi) {
     if (scene.hasExtent) {
@@ -24,8 +25,12 @@ void sceneBounds(const Scene& scene, glm::dvec2& lo, glm::dvec2& hi) {
 void validateScene(const Scene& scene) {
     for (const GroundMesh& g : scene.ground) {
         for (glm::dvec3 p : g.positions)
+        {
             if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
                 throw InputError(scene.source + ": " + g.name + ": a position is not a finite number");
+            if (!(inRange(p.x) && inRange(p.y) && inRange(p.z)))
+                throw InputError(scene.source + ": " + g.name + ": a position is outside +-10000 km");
+        }
         for (glm::vec2 uv : g.uvs)
             if (!(std::isfinite(uv.x) && std::isfinite(uv.y)))
                 throw InputError(scene.source + ": " + g.name + ": a texture coordinate is not a finite number");
@@ -38,6 +43,8 @@ void validateScene(const Scene& scene) {
         if (m.points.size() < 2) fail("a line needs at least two points");
         for (size_t i = 0; i < m.points.size(); ++i)
             if (!finite(m.points[i])) fail("point " + std::to_string(i) + " is not a finite number");
+            else if (!inRange(m.points[i].x) || !inRange(m.points[i].y))
+                fail("point " + std::to_string(i) + " is outside +-10000 km");
         for (size_t i = 0; i < m.normals.size(); ++i)
             if (!finite(m.normals[i])) fail("normal " + std::to_string(i) + " is not a finite number");
         if (!m.normals.empty() && m.normals.size() != m.points.size())

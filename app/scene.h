@@ -16,6 +16,9 @@ struct InputError : std::runtime_error {
 enum class Cap { Round, Butt };
 
 constexpr int kMaxParallelLines = 8;
+// Coordinates beyond this (metres from the origin) are refused: float on the GPU would
+// lose them, and no airport is that large.
+constexpr double kMaxCoordinate = 1e7;
 
 struct Marking {
     std::string name;                // for messages: "mesh 'x' primitive 0"

@@ -14,7 +14,7 @@ target_compile_definitions(tarmac_test_support PUBLIC
   TARMAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TARMAC_TEST_OUTPUT="${TEST_OUTPUT}")
 
-add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_airport.cpp)
+add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${CMAKE_BINARY_DIR}/generated/default_airport.gltf")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_test_support GTest::gtest_main)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
@@ -30,3 +30,49 @@ add_custom_target(update-goldens
   DEPENDS tarmac tarmac_render_tests
   COMMENT "Rewriting tests/goldens/ (review the images before committing them)"
   VERBATIM)
+
+# The loader and its tests again under AddressSanitizer and UndefinedBehaviorSanitizer:
+# hostile files must not read past a buffer or hit undefined behaviour.
+set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_library(tarmac_loader_sanitized STATIC
+  ../app/gltf_loader.cpp ../app/gltf_writer.cpp ../app/scene.cpp ../app/atomic_file.cpp ../app/curve.cpp)
+target_include_directories(tarmac_loader_sanitized PUBLIC ../app ../shaders)
+target_compile_definitions(tarmac_loader_sanitized PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
+target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
+target_link_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
+target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PkgConfig::STB)
+add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_support.cpp)
+target_link_libraries(tarmac_loader_sanitized_tests PRIVATE tarmac_loader_sanitized GTest::gtest_main)
+target_compile_definitions(tarmac_loader_sanitized_tests PRIVATE
+  TARMAC_EXE="$<TARGET_FILE:tarmac>" TARMAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TARMAC_TEST_OUTPUT="${TEST_OUTPUT}/sanitized")
+file(MAKE_DIRECTORY ${TEST_OUTPUT}/sanitized)
+gtest_discover_tests(tarmac_loader_sanitized_tests TEST_PREFIX "Sanitized." PROPERTIES LABELS sanitized
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+
+# A libFuzzer target for the loader, built with clang beside the main (gcc) build and run
+# for a bounded time in the suite, seeded with the public test files.
+option(TARMAC_FUZZ "Build and run the loader fuzz target (needs clang)" ON)
+if(TARMAC_FUZZ)
+  find_program(CLANGXX NAMES clang++ clang++-14 REQUIRED)
+  set(FUZZ_EXE ${CMAKE_BINARY_DIR}/tests/fuzz_gltf_loader.bin)
+  set(FUZZ_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gltf_loader.cpp ${CMAKE_SOURCE_DIR}/app/gltf_loader.cpp
+    ${CMAKE_SOURCE_DIR}/app/scene.cpp)
+  add_custom_command(
+    OUTPUT ${FUZZ_EXE}
+    COMMAND ${CLANGXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${CMAKE_SOURCE_DIR}/app -I${CMAKE_SOURCE_DIR}/shaders
+            -I/usr/include/stb ${FUZZ_SOURCES} -ltinygltf -lstb -o ${FUZZ_EXE}
+    DEPENDS ${FUZZ_SOURCES}
+    COMMENT "clang++ -fsanitize=fuzzer fuzz_gltf_loader")
+  add_custom_target(tarmac_fuzz_target ALL DEPENDS ${FUZZ_EXE})
+  set(FUZZ_CORPUS ${TEST_OUTPUT}/fuzz-corpus)
+  file(MAKE_DIRECTORY ${FUZZ_CORPUS})
+  add_test(NAME Fuzz.GltfLoader
+    COMMAND ${FUZZ_EXE} -max_total_time=30 -rss_limit_mb=2048 -timeout=10 -max_len=131072
+            -artifact_prefix=${TEST_OUTPUT}/fuzz- ${FUZZ_CORPUS}
+            ${CMAKE_SOURCE_DIR}/../shared/data/gltf/glTF-Validator_buffer
+            ${CMAKE_SOURCE_DIR}/../shared/data/gltf/glTF-Validator_mesh
+            ${CMAKE_SOURCE_DIR}/../shared/data/gltf/tinygltf/BoundsChecking
+            ${CMAKE_SOURCE_DIR}/assets)
+  set_tests_properties(Fuzz.GltfLoader PROPERTIES LABELS fuzz TIMEOUT 120)
+endif()

@@ -1,0 +1,119 @@
+// Hostile and malformed glTF: every file is refused with one line naming it, and nothing
+// reads past a buffer. These tests also run under AddressSanitizer and UBSan
+// (tarmac_loader_sanitized_tests).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "gltf_loader.h"
+#include "test_support.h"
+
+using namespace tarmac;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kShared = std::string(TARMAC_SOURCE_DIR) + "/../shared/data/gltf";
+
+// A glTF with one primitive whose accessor, view and buffer numbers are given directly.
+std::string rawGltf(int mode, size_t count, size_t viewLength, size_t bufferBytes, const std::string& extra = "",
+                    size_t viewOffset = 0, size_t stride = 0, const std::string& indices = "") {
+    std::vector<unsigned char> bytes(bufferBytes, 0);
+    std::string strideJson = stride ? ", \"byteStride\": " + std::to_string(stride) : "";
+    return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": )" + std::to_string(mode) + indices +
+           extra + R"(}]}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": )" + std::to_string(count) +
+           R"(}, {"bufferView": 0, "componentType": 5125, "type": "SCALAR", "count": 3}],
+      "bufferViews": [{"buffer": 0, "byteOffset": )" + std::to_string(viewOffset) + R"(, "byteLength": )" +
+           std::to_string(viewLength) + strideJson + R"(}],
+      "buffers": [{"byteLength": )" + std::to_string(bufferBytes) +
+           R"(, "uri": "data:application/octet-stream;base64,)" + test::base64(bytes) + R"("}]})";
+}
+
+std::string write(const std::string& dir, const std::string& name, const std::string& text) {
+    std::string path = dir + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+void expectRefused(const std::string& path, const std::string& mention) {
+    try {
+        loadGltf(path);
+        ADD_FAILURE() << path << " was accepted";
+    } catch (const InputError& e) {
+        std::string what = e.what();
+        EXPECT_EQ(what.rfind(path, 0), 0u) << what;
+        EXPECT_NE(what.find(mention), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos);
+    }
+}
+
+} // namespace
+
+TEST(Hostile, RangesAndCounts) {
+    std::string d = test::outputDir("hostile-ranges");
+    expectRefused(write(d, "overrun.gltf", rawGltf(3, 100, 36, 36)), "runs past the end of its buffer view");
+    expectRefused(write(d, "view_past_buffer.gltf", rawGltf(3, 3, 36, 36, "", 24)), "runs past the end of its buffer");
+    expectRefused(write(d, "stride.gltf", rawGltf(3, 3, 36, 36, "", 0, 8)), "byteStride");
+    expectRefused(write(d, "tri_count.gltf", rawGltf(4, 4, 48, 48)), "multiple of 3");
+    expectRefused(write(d, "strip_short.gltf", rawGltf(5, 2, 24, 24)), "at least 3");
+    expectRefused(write(d, "bad_index.gltf", rawGltf(4, 3, 36, 36, "", 0, 0, ", \"indices\": 7")), "out of bounds");
+    // A count that no buffer could hold is refused before anything is allocated for it.
+    expectRefused(write(d, "huge_count.gltf", rawGltf(3, size_t(1) << 40, 36, 36)), "too large");
+    expectRefused(write(d, "mode.gltf", rawGltf(9, 3, 36, 36)), "mode");
+}
+
+TEST(Hostile, StylesThatCannotBeDrawn) {
+    std::string d = test::outputDir("hostile-styles");
+    std::vector<float> two = {0, 0, 0, 5, 0, 5};
+    struct Case { const char* name; const char* extras; const char* mention; } cases[] = {
+        {"zero_width.gltf", R"({"width": 0})", "width"},
+        {"negative_width.gltf", R"({"width": -1})", "width"},
+        {"zero_period.gltf", R"({"dash": [0, 0]})", "zero period"},
+        {"no_paint.gltf", R"({"dash": [0, 3]})", "on > 0"},
+        {"dash_shape.gltf", R"({"dash": [1]})", "[on, off]"},
+        {"lines_zero.gltf", R"({"lines": 0})", "lines"},
+        {"lines_frac.gltf", R"({"lines": 1.5})", "lines"},
+        {"spacing.gltf", R"({"lines": 2, "spacing": 0.05})", "spacing"},
+        {"smooth_type.gltf", R"({"smooth": "yes"})", "smooth"},
+    };
+    for (const Case& c : cases) expectRefused(write(d, c.name, test::lineGltf(two, 3, c.extras)), c.mention);
+}
+
+TEST(Hostile, NonFiniteNumbers) {
+    std::string d = test::outputDir("hostile-finite");
+    float inf = std::numeric_limits<float>::infinity();
+    expectRefused(write(d, "inf_line.gltf", test::lineGltf({0, 0, 0, inf, 0, 0}, 3)), "not a finite number");
+    expectRefused(write(d, "inf_ground.gltf", test::lineGltf({0, 0, 0, 1, 0, 0, 0, 0, inf}, 4)), "not a finite number");
+    expectRefused(write(d, "huge_scale.gltf", test::lineGltf({0, 0, 0, 1, 0, 0}, 3, "", "", R"(, "scale": [1e300, 1e300, 1e300])")),
+                  "outside");
+}
+
+TEST(Hostile, PublicBoundsCheckingFilesAreRefused) {
+    for (const char* f : {"integer-out-of-bounds.gltf", "invalid-buffer-index.gltf", "invalid-buffer-view-index.gltf",
+                          "invalid-primitive-indices.gltf"})
+        EXPECT_THROW(loadGltf(kShared + "/tinygltf/BoundsChecking/" + f), InputError) << f;
+}
+
+TEST(Hostile, SizeLimits) {
+    std::string d = test::outputDir("hostile-limits");
+    // A sparse file just over the file limit: refused before anything is read.
+    std::string big = d + "/big.glb";
+    { std::ofstream(big).put('g'); }
+    fs::resize_file(big, kMaxFileBytes + 1);
+    expectRefused(big, "limit");
+    // A LINES primitive with more points than the scene limit, from an external buffer.
+    size_t points = kMaxScenePoints + 2;
+    std::string bin = d + "/points.bin";
+    { std::ofstream(bin).put('\0'); }
+    fs::resize_file(bin, points * 12);
+    std::string json = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 1}]}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": )" + std::to_string(points) + R"(}],
+      "bufferViews": [{"buffer": 0, "byteLength": )" + std::to_string(points * 12) + R"(}],
+      "buffers": [{"byteLength": )" + std::to_string(points * 12) + R"(, "uri": "points.bin"}]})";
+    expectRefused(write(d, "many_points.gltf", json), "too large");
+}
