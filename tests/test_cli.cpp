@@ -134,3 +134,33 @@ TEST(Cli, ExtremeCamerasRenderCleanly) {
         if (c.expectEmpty) EXPECT_EQ(ink, 0u);
     }
 }
+
+TEST(Cli, EverySharedGltfRendersOrIsRefused) {
+    std::string dir = test::outputDir("cli-shared");
+    int rendered = 0, refused = 0;
+    for (const fs::directory_entry& e :
+         fs::recursive_directory_iterator(std::string(TARMAC_SOURCE_DIR) + "/../shared/data/gltf")) {
+        std::string ext = e.path().extension().string();
+        if (ext != ".gltf" && ext != ".glb") continue;
+        SCOPED_TRACE(e.path().string());
+        std::string out = dir + "/out.png";
+        fs::remove(out);
+        test::RunResult r = test::runTarmac({"render", e.path().string(), "--size", "64x48", "--out", out});
+        if (r.exitCode == 0) {
+            ++rendered;
+            EXPECT_TRUE(fs::exists(out));
+            test::expectValidated(r);
+        } else {
+            ++refused;
+            EXPECT_EQ(r.exitCode, 2) << r.err;
+            std::vector<std::string> errLines;
+            for (const std::string& l : test::lines(r.err))
+                if (l.rfind("tarmac: ", 0) == 0) errLines.push_back(l);
+            EXPECT_EQ(errLines.size(), 1u) << r.err;
+            EXPECT_NE(r.err.find(e.path().string()), std::string::npos) << r.err;
+            EXPECT_FALSE(fs::exists(out));
+        }
+    }
+    EXPECT_GT(rendered, 5);
+    EXPECT_GT(refused, 5);
+}

@@ -2,6 +2,9 @@
 // raised geometry hides exactly the markings behind it.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <fstream>
+
 #include "camera.h"
 #include "image_io.h"
 #include "test_scenes.h"
@@ -69,4 +72,42 @@ TEST(Ground, BuildingHidesTheMarkingBehindIt) {
         }
     EXPECT_EQ(gained, 0);
     EXPECT_EQ(changedOutside, 0);
+}
+
+TEST(Ground, BaseColorTextureWithItsSampler) {
+    // A 2 x 1 texture (red | blue), NEAREST and CLAMP, on a 20 m quad seen from above: the
+    // west half of the quad must come out red and the east half blue.
+    std::string dir = test::outputDir("ground-texture");
+    PngImage tex{2, 1, 4, 8, {255, 0, 0, 255, 0, 0, 255, 255}};
+    writePng(dir + "/tex.png", tex);
+    std::vector<float> quad = {-10, 0, 10, 10, 0, 10, 10, 0, -10, -10, 0, -10}; // glTF Y-up
+    std::vector<float> uv = {0, 0, 1, 0, 1, 1, 0, 1};
+    std::vector<uint16_t> idx = {0, 1, 2, 0, 2, 3};
+    std::vector<unsigned char> bytes(quad.size() * 4 + uv.size() * 4 + idx.size() * 2);
+    std::memcpy(bytes.data(), quad.data(), quad.size() * 4);
+    std::memcpy(bytes.data() + 48, uv.data(), uv.size() * 4);
+    std::memcpy(bytes.data() + 80, idx.data(), idx.size() * 2);
+    std::string json = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
+      "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+      "textures": [{"source": 0, "sampler": 0}], "images": [{"uri": "tex.png"}],
+      "samplers": [{"magFilter": 9728, "minFilter": 9728, "wrapS": 33071, "wrapT": 33071}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 4,
+                     "min": [-10, 0, -10], "max": [10, 0, 10]},
+                    {"bufferView": 1, "componentType": 5126, "type": "VEC2", "count": 4},
+                    {"bufferView": 2, "componentType": 5123, "type": "SCALAR", "count": 6}],
+      "bufferViews": [{"buffer": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+                      {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
+      "buffers": [{"byteLength": 92, "uri": "data:application/octet-stream;base64,)" + test::base64(bytes) + R"("}]})";
+    std::ofstream(dir + "/textured.gltf") << json;
+    test::RunResult r = test::runTarmac({"render", dir + "/textured.gltf", "--eye", "0,0,30", "--target", "0,0,0",
+                                         "--size", "64x64", "--out", dir + "/out.png"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    PngImage img = readPng(dir + "/out.png");
+    auto px = [&](int x, int y, int c) { return int(img.samples[(size_t(y) * 64 + x) * 4 + c]); };
+    EXPECT_GT(px(22, 32, 0), 200); // west: red
+    EXPECT_LT(px(22, 32, 2), 30);
+    EXPECT_GT(px(42, 32, 2), 200); // east: blue
+    EXPECT_LT(px(42, 32, 0), 30);
 }
