@@ -74,6 +74,7 @@ add_library(tarmac_core STATIC
   ${AIRPORT_CPP}
   app/builtin_scene.cpp
   app/camera.cpp
+  app/camera_path.cpp
   app/cli.cpp
   app/commands.cpp
   app/curve.cpp

@@ -14,7 +14,7 @@ target_compile_definitions(tarmac_test_support PUBLIC
   TARMAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TARMAC_TEST_OUTPUT="${TEST_OUTPUT}")
 
-add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp)
+add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp test_camera_path.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${CMAKE_BINARY_DIR}/generated/default_airport.gltf")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_test_support GTest::gtest_main)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
