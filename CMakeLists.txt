@@ -14,6 +14,7 @@ option(TARMAC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 find_package(Vulkan REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(PNG REQUIRED)
+find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
@@ -23,7 +24,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/generated/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})
 set(SHADER_HEADERS)
-foreach(src fullscreen.vert markings.frag background.frag ground.vert ground.frag)
+foreach(src fullscreen.vert markings.frag background.frag ground.vert ground.frag overlay.vert overlay.frag)
   string(REPLACE "." "_" var ${src})
   set(out ${SHADER_OUT}/${src}.spv.h)
   add_custom_command(
@@ -76,7 +77,10 @@ add_library(tarmac_core STATIC
   app/camera.cpp
   app/camera_path.cpp
   app/cli.cpp
-  app/commands.cpp
+  app/cmd_info.cpp
+  app/cmd_render.cpp
+  app/cmd_view.cpp
+  app/command_common.cpp
   app/curve.cpp
   app/device.cpp
   app/frame.cpp
@@ -88,11 +92,14 @@ add_library(tarmac_core STATIC
   app/image_io.cpp
   app/reference.cpp
   app/renderer.cpp
+  app/overlay.cpp
   app/resources.cpp
-  app/shaders.cpp)
+  app/shaders.cpp
+  app/swapchain.cpp
+  app/viewer.cpp)
 add_dependencies(tarmac_core tarmac_shaders)
 target_include_directories(tarmac_core PUBLIC app shaders ${SHADER_OUT})
-target_link_libraries(tarmac_core PUBLIC tarmac_scene Vulkan::Vulkan TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB)
+target_link_libraries(tarmac_core PUBLIC tarmac_scene Vulkan::Vulkan TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB glfw)
 target_compile_options(tarmac_core PRIVATE ${TARMAC_WARNINGS})
 target_compile_definitions(tarmac_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
 

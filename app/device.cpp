@@ -113,6 +113,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
         VK_CHECK(create(dev.instance, &messengerInfo, nullptr, &dev.messenger));
     }
 
+    if (options.makeSurface) dev.surface = options.makeSurface(dev.instance);
     uint32_t n = 0;
     vkEnumeratePhysicalDevices(dev.instance, &n, nullptr);
     std::vector<VkPhysicalDevice> gpus(n);
@@ -133,12 +134,17 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     std::vector<VkQueueFamilyProperties> families(n);
     vkGetPhysicalDeviceQueueFamilyProperties(dev.physical, &n, families.data());
     dev.queueFamily = UINT32_MAX;
-    for (uint32_t i = 0; i < n; ++i)
-        if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && families[i].timestampValidBits > 0) {
+    for (uint32_t i = 0; i < n; ++i) {
+        VkBool32 present = VK_TRUE;
+        if (dev.surface) vkGetPhysicalDeviceSurfaceSupportKHR(dev.physical, i, dev.surface, &present);
+        if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && families[i].timestampValidBits > 0 && present) {
             dev.queueFamily = i;
             break;
         }
-    if (dev.queueFamily == UINT32_MAX) throw std::runtime_error("no graphics queue with timestamps");
+    }
+    if (dev.queueFamily == UINT32_MAX)
+        throw std::runtime_error(dev.surface ? "no graphics queue with timestamps that presents to the window"
+                                             : "no graphics queue with timestamps");
 
     float priority = 1;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -151,7 +157,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
     f12.hostQueryReset = VK_TRUE;
     std::vector<const char*> devExts;
-    if (options.swapchain) devExts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    if (dev.surface) devExts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f12};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
@@ -171,6 +177,8 @@ void destroyDevice(Device& dev) {
         vkDestroyCommandPool(dev.device, dev.commandPool, nullptr);
         vkDestroyDevice(dev.device, nullptr);
     }
+    if (dev.surface) vkDestroySurfaceKHR(dev.instance, dev.surface, nullptr);
+    dev.surface = VK_NULL_HANDLE;
     if (dev.messenger) {
         auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(dev.instance, "vkDestroyDebugUtilsMessengerEXT"));

@@ -3,6 +3,7 @@
 #include <vulkan/vulkan.h>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,11 +17,13 @@ struct ValidationStats {
 
 struct DeviceOptions {
     std::vector<const char*> instanceExtensions; // e.g. surface extensions for a window
-    bool swapchain = false;
+    // For a window: makes the surface once the instance exists; the queue must present to it.
+    std::function<VkSurfaceKHR(VkInstance)> makeSurface;
 };
 
 struct Device {
     VkInstance instance = VK_NULL_HANDLE;
+    VkSurfaceKHR surface = VK_NULL_HANDLE; // only with a window
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     VkPhysicalDevice physical = VK_NULL_HANDLE;
     VkDevice device = VK_NULL_HANDLE;

@@ -1,4 +1,5 @@
-// Headless frames: the recorded frame copied into a host buffer.
+// Headless frames: the recorded frame copied into a host buffer. A Headless holds the
+// target and the readback buffer so a sequence of frames reuses them.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -15,8 +16,23 @@ struct HeadlessFrame {
     std::vector<double> groundMs;  // GPU time of the ground pass, one per repeat
 };
 
+struct Headless {
+    VkExtent2D extent{};
+    bool coverage = false;
+    FrameTarget target;
+    Buffer readback;
+};
+
+void createHeadless(const Device& dev, Renderer& r, VkExtent2D extent, bool coverage, Headless& h);
+void destroyHeadless(const Device& dev, Headless& h);
+
 // Renders `repeats` times (the last frame is returned; repeats > 1 are for timing).
-HeadlessFrame renderHeadless(const Device& dev, Renderer& r, const gpu::FrameUniforms& uniforms,
+HeadlessFrame renderHeadless(const Device& dev, const Renderer& r, const Headless& h, const gpu::FrameUniforms& uniforms,
                              int repeats = 1);
+
+// Copies the target's output (TRANSFER_SRC_OPTIMAL, as recordFrame leaves it) into
+// `readback`, made visible to the host.
+void recordReadback(VkCommandBuffer cmd, const FrameTarget& target, const Buffer& readback);
+HeadlessFrame readbackFrame(const Buffer& readback, VkExtent2D extent, bool coverage);
 
 } // namespace tarmac

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
     try {
         if (command == "render") return tarmac::runRender(args);
         if (command == "info") return tarmac::runInfo(args);
+        if (command == "view") return tarmac::runView(args);
+        if (command == "demo") return tarmac::runDemo(args);
         std::fprintf(stderr, "tarmac: unknown command '%s' (see tarmac --help)\n", command.c_str());
         return 2;
     } catch (const tarmac::InputError& e) {

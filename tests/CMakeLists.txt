@@ -19,7 +19,7 @@ target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="$
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_test_support GTest::gtest_main)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
 
-add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_scenes.cpp)
+add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp test_scenes.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_test_support GTest::gtest_main)
 add_dependencies(tarmac_render_tests tarmac)
 gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)
@@ -36,12 +36,13 @@ add_custom_target(update-goldens
 set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(tarmac_loader_sanitized STATIC
   ../app/gltf_loader.cpp ../app/gltf_writer.cpp ../app/scene.cpp ../app/atomic_file.cpp ../app/curve.cpp)
+target_link_libraries(tarmac_loader_sanitized PUBLIC PNG::PNG)
 target_include_directories(tarmac_loader_sanitized PUBLIC ../app ../shaders)
 target_compile_definitions(tarmac_loader_sanitized PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
 target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PkgConfig::STB)
-add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_support.cpp)
+add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_support.cpp ../app/image_io.cpp)
 target_link_libraries(tarmac_loader_sanitized_tests PRIVATE tarmac_loader_sanitized GTest::gtest_main)
 target_compile_definitions(tarmac_loader_sanitized_tests PRIVATE
   TARMAC_EXE="$<TARGET_FILE:tarmac>" TARMAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TARMAC_TEST_OUTPUT="${TEST_OUTPUT}/sanitized")
@@ -76,3 +77,9 @@ if(TARMAC_FUZZ)
             ${CMAKE_SOURCE_DIR}/assets)
   set_tests_properties(Fuzz.GltfLoader PROPERTIES LABELS fuzz TIMEOUT 120)
 endif()
+
+# The window driven by keystrokes (xdotool) under Xvfb.
+add_test(NAME View.Interactive
+  COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" ${CMAKE_CURRENT_SOURCE_DIR}/interactive_view.sh
+          $<TARGET_FILE:tarmac> ${TEST_OUTPUT}/view-interactive)
+set_tests_properties(View.Interactive PROPERTIES LABELS render TIMEOUT 120)

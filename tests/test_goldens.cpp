@@ -19,9 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kChannelTolerance = 2;
-constexpr double kAllowedFraction = 0.002;
-
 std::string deviceLine(const std::string& err) {
     for (const std::string& l : test::lines(err))
         if (l.rfind("device: ", 0) == 0) return l.substr(8);
@@ -51,27 +48,19 @@ void checkGolden(const std::string& name, std::vector<std::string> args) {
     ASSERT_EQ(golden.width, actual.width);
     ASSERT_EQ(golden.height, actual.height);
     ASSERT_EQ(golden.channels, actual.channels);
-    size_t pixels = size_t(golden.width) * golden.height, differing = 0;
-    int worst = 0;
-    PngImage diff{golden.width, golden.height, 4, 8, {}};
-    for (size_t i = 0; i < pixels; ++i) {
-        int d = 0;
-        for (int c = 0; c < 3; ++c)
-            d = std::max(d, std::abs(int(golden.samples[i * 4 + c]) - int(actual.samples[i * 4 + c])));
-        worst = std::max(worst, d);
-        differing += d > kChannelTolerance;
-        uint16_t v = uint16_t(std::min(255, d * 16));
-        diff.samples.insert(diff.samples.end(), {v, uint16_t(d > kChannelTolerance ? 255 : 0), v, 255});
-    }
-    double fraction = double(differing) / double(pixels);
-    if (fraction > kAllowedFraction) {
+    PngImage diff;
+    test::ImageDiff d = test::compareImages(golden, actual, &diff);
+    size_t differing = d.differing;
+    int worst = d.worst;
+    double fraction = d.fraction;
+    if (fraction > test::kAllowedFraction) {
         writePng(dir + "/" + name + ".diff.png", diff);
         std::ofstream(dir + "/" + name + ".metrics.txt")
             << "differing_pixels " << differing << "\nfraction " << fraction << "\nworst_channel_delta " << worst
             << "\ngolden_driver " << recorded << "\nactual_driver " << deviceLine(r.err) << "\n";
     }
-    EXPECT_LE(fraction, kAllowedFraction)
-        << name << ": " << differing << " pixels differ by more than " << kChannelTolerance << " (worst " << worst
+    EXPECT_LE(fraction, test::kAllowedFraction)
+        << name << ": " << differing << " pixels differ by more than " << test::kChannelTolerance << " (worst " << worst
         << "); actual, diff and metrics in " << dir << "; golden made on '" << recorded << "', this run on '"
         << deviceLine(r.err) << "'";
 }

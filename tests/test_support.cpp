@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -34,14 +35,35 @@ std::string outputDir(const std::string& name) {
 
 std::string sourcePath(const std::string& relative) { return std::string(TARMAC_SOURCE_DIR) + "/" + relative; }
 
-RunResult runTarmac(const std::vector<std::string>& args) {
+ImageDiff compareImages(const PngImage& a, const PngImage& b, PngImage* diffImage) {
+    ImageDiff d;
+    if (a.width != b.width || a.height != b.height || a.channels != b.channels || a.channels < 3) return d;
+    size_t pixels = size_t(a.width) * a.height;
+    d.worst = 0;
+    if (diffImage) *diffImage = PngImage{a.width, a.height, 4, 8, {}};
+    for (size_t i = 0; i < pixels; ++i) {
+        int delta = 0;
+        for (int c = 0; c < 3; ++c)
+            delta = std::max(delta, std::abs(int(a.samples[i * a.channels + c]) - int(b.samples[i * b.channels + c])));
+        d.worst = std::max(d.worst, delta);
+        d.differing += delta > kChannelTolerance;
+        if (diffImage) {
+            uint16_t v = uint16_t(std::min(255, delta * 16));
+            diffImage->samples.insert(diffImage->samples.end(), {v, uint16_t(delta > kChannelTolerance ? 255 : 0), v, 255});
+        }
+    }
+    d.fraction = double(d.differing) / double(pixels);
+    return d;
+}
+
+RunResult runTarmac(const std::vector<std::string>& args, const std::string& prefix) {
     static int counter = 0;
     std::string base = std::string(TARMAC_TEST_OUTPUT) + "/run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
     // Every run is pinned to lavapipe under the validation layer, however the test binary
     // itself was started (DEVELOPERS.md: render tests).
     std::string cmd = "env VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
                       " VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation NODEVICE_SELECT=1 LVP_POISON_MEMORY=true " +
-                      quote(TARMAC_EXE);
+                      prefix + " " + quote(TARMAC_EXE);
     for (const std::string& a : args) cmd += " " + quote(a);
     cmd += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
     int status = std::system(cmd.c_str());

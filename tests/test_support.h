@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "image_io.h"
 #include "scene.h"
 
 namespace tarmac::test {
@@ -13,7 +14,19 @@ struct RunResult {
 };
 
 // Runs build/tarmac with the arguments (shell-quoted) and captures both streams.
-RunResult runTarmac(const std::vector<std::string>& args);
+// `prefix` goes before the program (a shell fragment: an environment change, xvfb-run).
+RunResult runTarmac(const std::vector<std::string>& args, const std::string& prefix = "");
+
+// The golden gate: a pixel differs when any colour channel is off by more than
+// kChannelTolerance; images match when at most kAllowedFraction of pixels differ.
+constexpr int kChannelTolerance = 2;
+constexpr double kAllowedFraction = 0.002;
+struct ImageDiff {
+    size_t differing = 0;
+    double fraction = 1;
+    int worst = 255;
+};
+ImageDiff compareImages(const PngImage& a, const PngImage& b, PngImage* diffImage = nullptr);
 
 // A fresh directory under the build tree's test-output/ for one test.
 std::string outputDir(const std::string& name);

@@ -1,0 +1,193 @@
+#include "overlay.h"
+
+#include <cstring>
+#include <vector>
+
+#include "vk_check.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#include <stb_easy_font.h>
+#pragma GCC diagnostic pop
+
+namespace tarmac {
+
+namespace {
+#include "overlay.frag.spv.h"
+#include "overlay.vert.spv.h"
+
+constexpr size_t kMaxVertices = 60000;
+constexpr float kScale = 2.0f;
+
+struct Push {
+    float viewport[2];
+    float offset[2];
+    float color[4];
+};
+
+VkShaderModule module(const Device& dev, const uint32_t* words, size_t bytes) {
+    VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    ci.codeSize = bytes;
+    ci.pCode = words;
+    VkShaderModule m;
+    VK_CHECK(vkCreateShaderModule(dev.device, &ci, nullptr, &m));
+    return m;
+}
+} // namespace
+
+void createOverlay(const Device& dev, Overlay& o) {
+    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(Push)};
+    VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    li.pushConstantRangeCount = 1;
+    li.pPushConstantRanges = &range;
+    VK_CHECK(vkCreatePipelineLayout(dev.device, &li, nullptr, &o.layout));
+    VkShaderModule vert = module(dev, spv_overlay_vert, sizeof spv_overlay_vert);
+    VkShaderModule frag = module(dev, spv_overlay_frag, sizeof spv_overlay_frag);
+    VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                                 {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = vert;
+    stages[0].pName = "main";
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = frag;
+    stages[1].pName = "main";
+    VkVertexInputBindingDescription binding{0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription attr{0, 0, VK_FORMAT_R32G32_SFLOAT, 0};
+    VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    input.vertexBindingDescriptionCount = 1;
+    input.pVertexBindingDescriptions = &binding;
+    input.vertexAttributeDescriptionCount = 1;
+    input.pVertexAttributeDescriptions = &attr;
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.lineWidth = 1;
+    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineColorBlendAttachmentState blendAttachment{};
+    blendAttachment.blendEnable = VK_TRUE;
+    blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blendAttachment.colorBlendOp = VK_BLEND_OP_ADD;
+    blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
+    blendAttachment.colorWriteMask = 0xF;
+    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = 1;
+    blend.pAttachments = &blendAttachment;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dyn;
+    VkFormat format = kColorFormat;
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &format;
+    VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+    pci.stageCount = 2;
+    pci.pStages = stages;
+    pci.pVertexInputState = &input;
+    pci.pInputAssemblyState = &assembly;
+    pci.pViewportState = &viewport;
+    pci.pRasterizationState = &raster;
+    pci.pMultisampleState = &ms;
+    pci.pDepthStencilState = &depth;
+    pci.pColorBlendState = &blend;
+    pci.pDynamicState = &dynamic;
+    pci.layout = o.layout;
+    VK_CHECK(vkCreateGraphicsPipelines(dev.device, VK_NULL_HANDLE, 1, &pci, nullptr, &o.pipeline));
+    vkDestroyShaderModule(dev.device, frag, nullptr);
+    vkDestroyShaderModule(dev.device, vert, nullptr);
+    for (Buffer& b : o.vertices) b = createHostBuffer(dev, kMaxVertices * 2 * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+}
+
+void destroyOverlay(const Device& dev, Overlay& o) {
+    for (Buffer& b : o.vertices) destroyBuffer(dev, b);
+    vkDestroyPipeline(dev.device, o.pipeline, nullptr);
+    vkDestroyPipelineLayout(dev.device, o.layout, nullptr);
+}
+
+void setOverlayText(Overlay& o, uint32_t slot, const std::string& text) {
+    // stb_easy_font writes quads of 4 vertices (x, y, z, rgba: 16 bytes each); they
+    // become two triangles each, in pixels scaled up for legibility.
+    std::vector<char> buffer(kMaxVertices / 6 * 4 * 16);
+    std::vector<char> copy(text.begin(), text.end());
+    copy.push_back('\0');
+    unsigned char white[4] = {255, 255, 255, 255};
+    int quads = stb_easy_font_print(0, 0, copy.data(), white, buffer.data(), int(buffer.size()));
+    auto* out = static_cast<float*>(o.vertices[slot].mapped);
+    uint32_t n = 0;
+    for (int q = 0; q < quads; ++q) {
+        const char* v = buffer.data() + size_t(q) * 64;
+        float xy[4][2];
+        for (int k = 0; k < 4; ++k) std::memcpy(xy[k], v + k * 16, 8);
+        for (int k : {0, 1, 2, 0, 2, 3}) {
+            out[2 * n] = 10 + kScale * xy[k][0];
+            out[2 * n + 1] = 10 + kScale * xy[k][1];
+            ++n;
+        }
+    }
+    o.vertexCount[slot] = n;
+}
+
+void recordOverlay(VkCommandBuffer cmd, const Overlay& o, uint32_t slot, const FrameTarget& target) {
+    if (o.vertexCount[slot] == 0) return;
+    auto barrier = [&](VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkImageLayout from,
+                       VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout to) {
+        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        b.srcStageMask = srcStage;
+        b.srcAccessMask = srcAccess;
+        b.dstStageMask = dstStage;
+        b.dstAccessMask = dstAccess;
+        b.oldLayout = from;
+        b.newLayout = to;
+        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = target.output.image;
+        b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.imageMemoryBarrierCount = 1;
+        dep.pImageMemoryBarriers = &b;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    };
+    const VkPipelineStageFlags2 attach = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    const VkAccessFlags2 rw = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    // The marking pass's writes must land before the blended text reads them.
+    barrier(attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, attach, rw,
+            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = target.output.view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, target.extent};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &color;
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, target.extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, o.pipeline);
+    VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &o.vertices[slot].buffer, &offset);
+    // A dark shadow under white text keeps it legible on sky and on markings.
+    Push shadow{{float(target.extent.width), float(target.extent.height)}, {2, 2}, {0, 0, 0, 0.8f}};
+    Push text{{float(target.extent.width), float(target.extent.height)}, {0, 0}, {1, 1, 1, 1}};
+    for (const Push* p : {&shadow, &text}) {
+        vkCmdPushConstants(cmd, o.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(Push), p);
+        vkCmdDraw(cmd, o.vertexCount[slot], 1, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+    barrier(attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+}
+
+} // namespace tarmac

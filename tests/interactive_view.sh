@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Drives `tarmac view` as a person would, under Xvfb with xdotool: the help overlay, a few
+# steps forward, an F12 screenshot, Esc. Fails unless the window opened, the camera moved,
+# the screenshot was written, validation stayed clean and the exit code was 0.
+# usage: interactive_view.sh TARMAC WORKDIR   (run inside xvfb-run)
+set -u
+tarmac=$1 work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+export VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
+"$tarmac" view --size 640x360 >out.txt 2>err.txt &
+pid=$!
+fail() { echo "FAIL: $*"; cat err.txt; kill $pid 2>/dev/null; exit 1; }
+wid=""
+for _ in $(seq 50); do wid=$(xdotool search --name '^tarmac' 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.2; done
+[ -n "$wid" ] || fail "no window appeared"
+sleep 1
+before=$(xdotool getwindowname "$wid")
+xdotool key --window "$wid" h
+for _ in 1 2 3 4 5; do xdotool keydown --window "$wid" w; sleep 0.2; xdotool keyup --window "$wid" w; done
+xdotool key --window "$wid" F12
+sleep 1.5
+after=$(xdotool getwindowname "$wid")
+xdotool key --window "$wid" Escape
+wait $pid; rc=$?
+echo "before: $before"; echo "after:  $after"
+[ $rc -eq 0 ] || fail "exit code $rc"
+[[ "$after" == *"above ground"* ]] || fail "the title shows no altitude"
+[ "$before" != "$after" ] || fail "the camera did not move"
+grep -q "screenshot: tarmac-screenshot-1.png" out.txt || fail "no screenshot line"
+[ -s tarmac-screenshot-1.png ] || fail "no screenshot file"
+grep -q "validation errors: 0" err.txt || fail "validation not clean"
+echo "1 passed, 0 failed"

@@ -1,0 +1,105 @@
+// The window (under Xvfb) and camera-path sequences, as a user runs them.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "builtin_scene.h"
+#include "camera_path.h"
+#include "image_io.h"
+#include "test_support.h"
+
+using namespace tarmac;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kXvfb = "xvfb-run -a -s '-screen 0 1600x1200x24'";
+
+std::string vec(glm::dvec3 v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g", v.x, v.y, v.z);
+    return buf;
+}
+} // namespace
+
+TEST(View, ScriptedPathWithResizeMatchesHeadless) {
+    std::string dir = test::outputDir("view-scripted");
+    test::RunResult r = test::runTarmac({"view", "--path", "approach", "--frames", "12", "--size", "640x360",
+                                         "--resize-to", "480x270", "--screenshot", dir + "/window.png"},
+                                        kXvfb);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    EXPECT_NE(r.out.find("screenshot: " + dir + "/window.png"), std::string::npos) << r.out;
+    PngImage window = readPng(dir + "/window.png");
+    EXPECT_EQ(window.width, 480); // the resize took effect: the swapchain was re-created
+    EXPECT_EQ(window.height, 270);
+    // The last frame sits on the path's last keyframe: render that camera headless.
+    Camera end = approachPath(builtinScene()).keys.back().camera;
+    test::RunResult h = test::runTarmac({"render", "--eye", vec(end.eye), "--target", vec(end.target), "--fov",
+                                         std::to_string(end.fovDeg), "--size", "480x270", "--out", dir + "/headless.png"});
+    ASSERT_EQ(h.exitCode, 0) << h.err;
+    test::ImageDiff d = test::compareImages(window, readPng(dir + "/headless.png"));
+    EXPECT_LE(d.fraction, test::kAllowedFraction) << d.differing << " pixels differ (worst " << d.worst << ")";
+}
+
+TEST(View, FixedCameraAndMinimalScript) {
+    std::string dir = test::outputDir("view-fixed");
+    test::RunResult r = test::runTarmac({"view", "--eye", "-1300,-4,3", "--target", "-1000,0,0.5", "--frames", "3",
+                                         "--size", "320x180", "--screenshot", dir + "/shot.png"},
+                                        kXvfb);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    test::RunResult h = test::runTarmac(
+        {"render", "--eye", "-1300,-4,3", "--target", "-1000,0,0.5", "--size", "320x180", "--out", dir + "/headless.png"});
+    ASSERT_EQ(h.exitCode, 0);
+    EXPECT_LE(test::compareImages(readPng(dir + "/shot.png"), readPng(dir + "/headless.png")).fraction, test::kAllowedFraction);
+}
+
+TEST(View, WithoutADisplayItSaysSoAndSuggestsRender) {
+    test::RunResult r = test::runTarmac({"view"}, "env -u DISPLAY -u WAYLAND_DISPLAY");
+    EXPECT_EQ(r.exitCode, 2);
+    std::vector<std::string> lines = test::lines(r.err);
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_NE(lines[0].find("no display"), std::string::npos);
+    EXPECT_NE(lines[0].find("tarmac render"), std::string::npos);
+}
+
+TEST(View, ScriptOptionsNeedFrames) {
+    test::RunResult r = test::runTarmac({"view", "--path", "approach"}, kXvfb);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
+}
+
+TEST(Sequence, PathsRenderHeadlessToNumberedFiles) {
+    std::string dir = test::outputDir("sequence");
+    test::RunResult r = test::runTarmac({"render", "--path", "taxi", "--frames", "4", "--size", "160x90", "--out-dir", dir + "/taxi"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    EXPECT_NE(r.err.find("4/4 frames"), std::string::npos) << r.err; // the progress report
+    for (const char* f : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"})
+        EXPECT_TRUE(fs::exists(dir + "/taxi/" + f)) << f;
+    EXPECT_FALSE(fs::exists(dir + "/taxi/frame_0004.png"));
+    // --coverage along a path file.
+    std::ofstream(dir + "/two.path") << "# a short pan\n0 0,-60,20 0,0,0 45\n2 40,-60,20 40,0,0 40\n";
+    test::RunResult c = test::runTarmac({"render", "--path", dir + "/two.path", "--frames", "2", "--size", "96x64",
+                                         "--coverage", "--out-dir", dir + "/cov"});
+    ASSERT_EQ(c.exitCode, 0) << c.err;
+    PngImage first = readPng(dir + "/cov/frame_0000.png");
+    EXPECT_EQ(first.bitDepth, 16);
+    EXPECT_NE(first.samples, readPng(dir + "/cov/frame_0001.png").samples); // the camera moved
+    // Bad path input is refused with one line.
+    test::RunResult bad = test::runTarmac({"render", "--path", "loop", "--frames", "2", "--out-dir", dir + "/x"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("unknown path 'loop'"), std::string::npos);
+    test::RunResult noFrames = test::runTarmac({"render", "--path", "taxi", "--out-dir", dir + "/x"});
+    EXPECT_EQ(noFrames.exitCode, 2);
+}
+
+TEST(Sequence, DemoWithoutADisplayRendersTheApproach) {
+    std::string dir = test::outputDir("demo");
+    test::RunResult r = test::runTarmac({"demo", "--frames", "3", "--out-dir", dir + "/approach"}, "env -u DISPLAY -u WAYLAND_DISPLAY");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("written to " + dir + "/approach"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(dir + "/approach/frame_0002.png"));
+}
