@@ -73,6 +73,7 @@ add_custom_target(update-default-airport
 
 add_library(tarmac_core STATIC
   ${AIRPORT_CPP}
+  app/barriers.cpp
   app/builtin_scene.cpp
   app/camera.cpp
   app/camera_path.cpp

@@ -2,51 +2,12 @@
 
 #include <cstring>
 
+#include "barriers.h"
 #include "vk_check.h"
 
 namespace tarmac {
 
 namespace {
-
-struct Transition {
-    VkImage image;
-    VkImageAspectFlags aspect;
-    VkPipelineStageFlags2 srcStage;
-    VkAccessFlags2 srcAccess;
-    VkImageLayout from;
-    VkPipelineStageFlags2 dstStage;
-    VkAccessFlags2 dstAccess;
-    VkImageLayout to;
-};
-
-void transition(VkCommandBuffer cmd, std::initializer_list<Transition> list) {
-    VkImageMemoryBarrier2 barriers[4];
-    uint32_t n = 0;
-    for (const Transition& t : list) {
-        VkImageMemoryBarrier2& b = barriers[n++];
-        b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        b.srcStageMask = t.srcStage;
-        b.srcAccessMask = t.srcAccess;
-        b.dstStageMask = t.dstStage;
-        b.dstAccessMask = t.dstAccess;
-        b.oldLayout = t.from;
-        b.newLayout = t.to;
-        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.image = t.image;
-        b.subresourceRange = {t.aspect, 0, 1, 0, 1};
-    }
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = n;
-    dep.pImageMemoryBarriers = barriers;
-    vkCmdPipelineBarrier2(cmd, &dep);
-}
-
-void setViewport(VkCommandBuffer cmd, VkExtent2D e) {
-    VkViewport viewport{0, 0, float(e.width), float(e.height), 0, 1};
-    VkRect2D scissor{{0, 0}, e};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-}
 
 void drawGround(VkCommandBuffer cmd, const Renderer& r, const std::vector<GroundDraw>& draws, bool raised) {
     for (const GroundDraw& d : draws) {
@@ -74,15 +35,15 @@ void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gp
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     // Last frame's marking pass sampled the ground image and its copy or blit read the
     // output; this frame overwrites all of them, so only execution order matters.
-    transition(cmd, {{target.groundMsaa.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+    transition(cmd, {{target.groundMsaa.image, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                       VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
-                     {target.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, depthStages, VK_ACCESS_2_NONE,
+                     {target.depth.image, depthStages, VK_ACCESS_2_NONE,
                       VK_IMAGE_LAYOUT_UNDEFINED, depthStages,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL}});
+                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_ASPECT_DEPTH_BIT}});
     if (resolve)
-        transition(cmd, {{ground, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+        transition(cmd, {{ground, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
                           VK_IMAGE_LAYOUT_UNDEFINED, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}});
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, r.timestamps, q);
@@ -128,10 +89,10 @@ void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gp
     vkCmdWriteTimestamp2(cmd, attach, r.timestamps, q + 1);
 
     // Marking pass: reads the resolved ground image, writes the output.
-    transition(cmd, {{ground, VK_IMAGE_ASPECT_COLOR_BIT, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+    transition(cmd, {{ground, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-                     {target.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                     {target.output.image, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                       VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}});
     VkRenderingAttachmentInfo out{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -151,7 +112,7 @@ void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gp
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
     vkCmdWriteTimestamp2(cmd, attach, r.timestamps, q + 2);
-    transition(cmd, {{target.output.image, VK_IMAGE_ASPECT_COLOR_BIT, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+    transition(cmd, {{target.output.image, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                       VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}});
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "barriers.h"
 #include "vk_check.h"
 
 namespace tarmac {
@@ -34,20 +35,8 @@ GpuTexture uploadTexture(const Device& dev, const Texture& t, bool mipmapped) {
     submitNow(dev, [&](VkCommandBuffer cmd) {
         auto barrier = [&](uint32_t level, uint32_t count, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                            VkImageLayout from, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout to) {
-            VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-            b.srcStageMask = srcStage;
-            b.srcAccessMask = srcAccess;
-            b.dstStageMask = dstStage;
-            b.dstAccessMask = dstAccess;
-            b.oldLayout = from;
-            b.newLayout = to;
-            b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-            b.image = out.image.image;
-            b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, count, 0, 1};
-            VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-            dep.imageMemoryBarrierCount = 1;
-            dep.pImageMemoryBarriers = &b;
-            vkCmdPipelineBarrier2(cmd, &dep);
+            transition(cmd, {{out.image.image, srcStage, srcAccess, from, dstStage, dstAccess, to, VK_IMAGE_ASPECT_COLOR_BIT,
+                              level, count}});
         };
         barrier(0, levels, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED,
                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);

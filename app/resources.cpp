@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "barriers.h"
 #include "vk_check.h"
 
 namespace tarmac {
@@ -49,19 +50,16 @@ Buffer createDeviceBuffer(const Device& dev, const void* data, size_t size, VkBu
     submitNow(dev, [&](VkCommandBuffer cmd) {
         VkBufferCopy region{0, 0, b.size};
         vkCmdCopyBuffer(cmd, staging.buffer, b.buffer, 1, &region);
-        // The copy must land before any shader stage reads the buffer.
-        VkBufferMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        barrier.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-        barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
-        barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        barrier.buffer = b.buffer;
-        barrier.size = VK_WHOLE_SIZE;
-        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dep.bufferMemoryBarrierCount = 1;
-        dep.pBufferMemoryBarriers = &barrier;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        // The copy must land before the stages that read the buffer as its usage says.
+        VkPipelineStageFlags2 stages = 0;
+        VkAccessFlags2 access = 0;
+        if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)
+            stages |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, access |= VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+        if (usage & VK_BUFFER_USAGE_VERTEX_BUFFER_BIT)
+            stages |= VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, access |= VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
+        if (usage & VK_BUFFER_USAGE_INDEX_BUFFER_BIT)
+            stages |= VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, access |= VK_ACCESS_2_INDEX_READ_BIT;
+        bufferBarrier(cmd, b.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, stages, access);
     });
     destroyBuffer(dev, staging);
     return b;

@@ -13,6 +13,8 @@ namespace {
 #include "ground.frag.spv.h"
 #include "ground.vert.spv.h"
 #include "markings.frag.spv.h"
+#include "overlay.frag.spv.h"
+#include "overlay.vert.spv.h"
 
 VkShaderModule createModule(const Device& dev, const uint32_t* words, size_t bytes) {
     VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -30,6 +32,7 @@ struct PipelineDesc {
     size_t fragBytes;
     const VkPipelineVertexInputStateCreateInfo* vertexInput;
     bool depthTest;
+    bool alphaBlend = false; // straight alpha over the attachment (the text overlay)
 };
 
 VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc& d, VkFormat format,
@@ -58,6 +61,13 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
     multisample.rasterizationSamples = samples;
     VkPipelineColorBlendAttachmentState blendAttachment{};
     blendAttachment.colorWriteMask = 0xF;
+    if (d.alphaBlend) {
+        blendAttachment.blendEnable = VK_TRUE;
+        blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = 1;
     blend.pAttachments = &blendAttachment;
@@ -117,6 +127,18 @@ VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, Grou
     PipelineDesc d{spv_ground_vert, sizeof spv_ground_vert, spv_ground_frag, sizeof spv_ground_frag, &input,
                    kind == GroundKind::Raised};
     return build(dev, layout, d, format, samples, depthFormat);
+}
+
+VkPipeline createOverlayPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format) {
+    VkVertexInputBindingDescription binding{0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription attr{0, 0, VK_FORMAT_R32G32_SFLOAT, 0};
+    VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    input.vertexBindingDescriptionCount = 1;
+    input.pVertexBindingDescriptions = &binding;
+    input.vertexAttributeDescriptionCount = 1;
+    input.pVertexAttributeDescriptions = &attr;
+    PipelineDesc d{spv_overlay_vert, sizeof spv_overlay_vert, spv_overlay_frag, sizeof spv_overlay_frag, &input, false, true};
+    return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
 }
 
 } // namespace tarmac

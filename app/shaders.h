@@ -17,4 +17,7 @@ VkPipeline createFullscreenPipeline(const Device& dev, VkPipelineLayout layout, 
 VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,
                                 VkSampleCountFlagBits samples, VkFormat depthFormat);
 
+// Text quads in pixels, alpha-blended over a colour attachment.
+VkPipeline createOverlayPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format);
+
 } // namespace tarmac
