@@ -95,18 +95,7 @@ void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gp
                      {target.output.image, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                       VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}});
-    VkRenderingAttachmentInfo out{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    out.imageView = target.output.view;
-    out.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    out.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the pass writes every pixel
-    out.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo mi{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    mi.renderArea = {{0, 0}, target.extent};
-    mi.layerCount = 1;
-    mi.colorAttachmentCount = 1;
-    mi.pColorAttachments = &out;
-    vkCmdBeginRendering(cmd, &mi);
-    setViewport(cmd, target.extent);
+    beginColorPass(cmd, target.output.view, target.extent, VK_ATTACHMENT_LOAD_OP_DONT_CARE); // writes every pixel
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       uniforms.outputKind == gpu::kOutputCoverage ? r.coveragePipeline : r.colorPipeline);
     vkCmdDraw(cmd, 3, 1, 0, 0);

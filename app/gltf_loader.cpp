@@ -470,9 +470,18 @@ Scene loadGltfFromMemory(const std::vector<unsigned char>& data, const std::stri
     gltf.SetImageLoader(decodeImage, nullptr);
     tinygltf::Model model;
     std::string err, warn;
-    bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data.data(), unsigned(data.size()), baseDir)
-                     : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data.data()),
-                                                unsigned(data.size()), baseDir);
+    bool ok = false;
+    try {
+        ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data.data(), unsigned(data.size()), baseDir)
+                    : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data.data()),
+                                               unsigned(data.size()), baseDir);
+    } catch (const std::bad_alloc&) {
+        throw InputError(path + ": not a valid glTF file: it asks for more memory than there is");
+    } catch (const std::exception& e) {
+        // tinygltf 2.7 lets some malformed files escape as exceptions (found by fuzzing:
+        // a GLB buffer without data throws std::out_of_range).
+        throw InputError(path + ": not a valid glTF file: " + e.what());
+    }
     if (!ok) {
         std::string first = err.substr(0, err.find('\n'));
         while (!first.empty() && (first.back() == '\r' || first.back() == ' ')) first.pop_back();

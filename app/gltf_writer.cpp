@@ -25,53 +25,49 @@ struct ModelBuilder {
         model.defaultScene = 0;
     }
 
-    // Appends float VEC3 data (world Z-up converted to glTF Y-up) and returns its accessor.
-    int addVec3(const std::vector<glm::dvec3>& values, bool withBounds) {
+    // Appends the bytes as a buffer view with one accessor over them; returns the accessor.
+    int addAccessor(const void* bytes, size_t size, int target, int componentType, int type, size_t count,
+                    std::vector<double> min = {}, std::vector<double> max = {}) {
         std::vector<unsigned char>& data = model.buffers[0].data;
         tinygltf::BufferView view;
         view.buffer = 0;
         view.byteOffset = data.size();
-        view.byteLength = values.size() * 12;
-        view.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+        view.byteLength = size;
+        view.target = target;
+        const auto* b = static_cast<const unsigned char*>(bytes);
+        data.insert(data.end(), b, b + size);
         tinygltf::Accessor acc;
         acc.bufferView = int(model.bufferViews.size());
-        acc.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-        acc.type = TINYGLTF_TYPE_VEC3;
-        acc.count = values.size();
-        acc.minValues.assign(3, 1e300);
-        acc.maxValues.assign(3, -1e300);
-        for (const glm::dvec3& v : values) {
-            float f[3] = {float(v.x), float(v.z), float(-v.y)};
-            const auto* bytes = reinterpret_cast<const unsigned char*>(f);
-            data.insert(data.end(), bytes, bytes + 12);
-            for (int k = 0; k < 3; ++k) {
-                acc.minValues[size_t(k)] = std::min(acc.minValues[size_t(k)], double(f[k]));
-                acc.maxValues[size_t(k)] = std::max(acc.maxValues[size_t(k)], double(f[k]));
-            }
-        }
-        if (!withBounds) acc.minValues.clear(), acc.maxValues.clear();
+        acc.componentType = componentType;
+        acc.type = type;
+        acc.count = count;
+        acc.minValues = std::move(min);
+        acc.maxValues = std::move(max);
         model.bufferViews.push_back(view);
         model.accessors.push_back(acc);
         return int(model.accessors.size() - 1);
     }
 
+    // Float VEC3 data, world Z-up converted to glTF Y-up (with the bounds POSITION needs).
+    int addVec3(const std::vector<glm::dvec3>& values, bool withBounds) {
+        std::vector<float> f;
+        std::vector<double> lo(3, 1e300), hi(3, -1e300);
+        for (const glm::dvec3& v : values) {
+            float xyz[3] = {float(v.x), float(v.z), float(-v.y)};
+            for (int k = 0; k < 3; ++k) {
+                f.push_back(xyz[k]);
+                lo[size_t(k)] = std::min(lo[size_t(k)], double(xyz[k]));
+                hi[size_t(k)] = std::max(hi[size_t(k)], double(xyz[k]));
+            }
+        }
+        if (!withBounds) lo.clear(), hi.clear();
+        return addAccessor(f.data(), f.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                           TINYGLTF_TYPE_VEC3, values.size(), lo, hi);
+    }
+
     int addIndices(const std::vector<uint32_t>& idx) {
-        std::vector<unsigned char>& data = model.buffers[0].data;
-        tinygltf::BufferView view;
-        view.buffer = 0;
-        view.byteOffset = data.size();
-        view.byteLength = idx.size() * 4;
-        view.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
-        const auto* bytes = reinterpret_cast<const unsigned char*>(idx.data());
-        data.insert(data.end(), bytes, bytes + view.byteLength);
-        tinygltf::Accessor acc;
-        acc.bufferView = int(model.bufferViews.size());
-        acc.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-        acc.type = TINYGLTF_TYPE_SCALAR;
-        acc.count = idx.size();
-        model.bufferViews.push_back(view);
-        model.accessors.push_back(acc);
-        return int(model.accessors.size() - 1);
+        return addAccessor(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+                           TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, idx.size());
     }
 
     void addNode(tinygltf::Mesh mesh, const std::string& name) {

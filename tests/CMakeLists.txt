@@ -69,7 +69,7 @@ if(TARMAC_FUZZ)
   set(FUZZ_CORPUS ${TEST_OUTPUT}/fuzz-corpus)
   file(MAKE_DIRECTORY ${FUZZ_CORPUS})
   add_test(NAME Fuzz.GltfLoader
-    COMMAND ${FUZZ_EXE} -max_total_time=30 -rss_limit_mb=2048 -timeout=10 -max_len=131072
+    COMMAND ${FUZZ_EXE} -seed=1 -max_total_time=30 -rss_limit_mb=2048 -timeout=10 -max_len=131072
             -artifact_prefix=${TEST_OUTPUT}/fuzz- ${FUZZ_CORPUS}
             ${CMAKE_SOURCE_DIR}/../shared/data/gltf/glTF-Validator_buffer
             ${CMAKE_SOURCE_DIR}/../shared/data/gltf/glTF-Validator_mesh

@@ -92,6 +92,29 @@ TEST(Hostile, NonFiniteNumbers) {
                   "outside");
 }
 
+TEST(Hostile, FuzzFindingsStayFixed) {
+    // Found by the fuzz target: tinygltf threw std::out_of_range out of its loader for a
+    // GLB whose buffer has no data.
+    const char* cases[] = {
+        "Z2xURgIAAACAAAAAYAAAAEpTT057ImFzc2V0Ijp7InZlcnNpb24iOiIyLjAifSwiYnVmZmVycyI6W3siYnl0ZUxlbmd0aCI6MCwidX5pIjoiZGF0YTph"
+        "cHBsaWNhdGlvbi9nbHRmLWJ1ZmZlciwwIn1dfSAEAAAAQklOAP////8=",
+    };
+    auto decode = [](const std::string& b64) {
+        std::string table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        std::vector<unsigned char> out;
+        uint32_t acc = 0;
+        int bits = 0;
+        for (char c : b64) {
+            if (c == '=') break;
+            acc = (acc << 6) | uint32_t(table.find(c));
+            bits += 6;
+            if (bits >= 8) out.push_back(uint8_t(acc >> (bits -= 8)));
+        }
+        return out;
+    };
+    for (const char* c : cases) EXPECT_THROW(loadGltfFromMemory(decode(c), "fuzz-finding", "/nonexistent"), InputError);
+}
+
 TEST(Hostile, PublicBoundsCheckingFilesAreRefused) {
     for (const char* f : {"integer-out-of-bounds.gltf", "invalid-buffer-index.gltf", "invalid-buffer-view-index.gltf",
                           "invalid-primitive-indices.gltf"})
