@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "curve.h"
@@ -135,6 +136,7 @@ TEST(Curve, EllipseFiguresOfMethodMd) {
     struct Row { int n; double smooth, poly; } rows[] = {{6, 0.86, 2.03}, {16, 0.055, 0.36}, {32, 0.0056, 0.095}};
     for (const Row& r : rows) {
         double e = ellipseError(r.n, true), p = ellipseError(r.n, false);
+        std::printf("[ellipse] N=%d: smoothed %.4f m (method.md %.4f), polyline %.4f m (%.3f)\n", r.n, e, r.smooth, p, r.poly);
         EXPECT_NEAR(e, r.smooth, 0.03 * r.smooth) << "N=" << r.n;
         EXPECT_NEAR(p, r.poly, 0.03 * r.poly) << "N=" << r.n;
     }
@@ -162,8 +164,9 @@ TEST(Curve, EuclideanWidthOnArcsUpTo60Degrees) {
                 worst64 = std::max(worst64, std::abs(eval64::tm_nearest(d, local).signedDistance - truth));
                 worst32 = std::max(worst32, std::abs(eval32::tm_nearest(f, glm::vec2(local)).signedDistance - truth));
             }
-        EXPECT_LT(worst64, 1e-4) << deg << " deg";
-        EXPECT_LT(worst32, 5e-4) << deg << " deg";
+        std::printf("[width] %2.0f deg arc, R 30 m: distance error double %.2e m, float %.2e m\n", deg, worst64, worst32);
+        EXPECT_LT(worst64, 1e-8) << deg << " deg";
+        EXPECT_LT(worst32, 1e-5) << deg << " deg";
     }
 }
 
