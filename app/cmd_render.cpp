@@ -82,6 +82,8 @@ int runRender(const std::vector<std::string>& args) {
         throw InputError("render: --path needs --frames N and --out-dir DIR (see --help)");
     if (!sequence && !out) throw InputError("render: --out FILE.png is required (see --help)");
     if (sequence && out) throw InputError("render: --out is for one image; a --path writes to --out-dir");
+    if (sequence && (p.has("--eye") || p.has("--target") || p.has("--fov")))
+        throw InputError("render: --eye, --target and --fov do not combine with --path (the path sets the camera)");
     glm::uvec2 size = p.value("--size") ? parseSize("--size", *p.value("--size")) : glm::uvec2(1280, 720);
     int repeats = p.value("--repeat") ? parseCount("--repeat", *p.value("--repeat"), 1, 1000) : (p.has("--time") ? 5 : 1);
     int frames = p.value("--frames") ? parseCount("--frames", *p.value("--frames"), 1, 1000000) : 1;

@@ -51,8 +51,8 @@ struct Renderer {
 void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r);
 void destroyRenderer(const Device& dev, Renderer& r);
 
-// A target of `extent` whose output has `outputFormat` (kColorFormat or kCoverageFormat);
-// `outputUsage` adds to the output's usage (the transfer source for copy and blit is set).
+// A target of `extent` whose output has `outputFormat` (kColorFormat or kCoverageFormat),
+// usable as a copy or blit source.
 FrameTarget createFrameTarget(const Device& dev, const Renderer& r, VkExtent2D extent, VkFormat outputFormat);
 void destroyFrameTarget(const Device& dev, FrameTarget& t);
 // Points the slot's descriptor set at the target's ground image; the slot must be idle.

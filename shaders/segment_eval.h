@@ -28,6 +28,7 @@ struct TM_Nearest {
     tm_real signedDistance; // > 0 on the left of the curve
     tm_real2 gradient;      // unit direction in which the distance grows fastest
     tm_real x;              // chord-frame parameter of the nearest curve point found
+    tm_real slope;          // the curve's dy/dx there
 };
 
 // method.md's stable closed form: the blend of the two support circles' minor arcs. The
@@ -69,6 +70,7 @@ TM_FN TM_Nearest tm_nearest(TM_Shape sh, tm_real2 p) {
     r.signedDistance = side * dist;
     r.gradient = dist > tm_real(1e-6) * sh.halfLength ? side * delta / dist : normal;
     r.x = x;
+    r.slope = c.dy;
     return r;
 }
 
@@ -193,8 +195,7 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
     }
     tm_real cover = clamp(band, tm_real(0), tm_real(1)) * inside + caps;
     if (st.dashOn > tm_real(0)) {
-        TM_CurveSample cn = tm_curveAt(sh, n.x);
-        tm_real2 tangent = normalize(tm_real2(tm_real(1), cn.dy));
+        tm_real2 tangent = normalize(tm_real2(tm_real(1), n.slope));
         tm_real s = st.arcStart + n.x + sh.halfLength;
         bool openStart = (flags & (kSegButtStart | kSegRoundStart)) != 0u;
         bool openEnd = (flags & (kSegButtEnd | kSegRoundEnd)) != 0u;
