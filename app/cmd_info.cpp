@@ -14,22 +14,6 @@ defaults to the built-in default airport.
 )";
 }
 
-void printUsage() {
-    std::printf(R"(tarmac: per-pixel ray-cast runway and taxiway markings (Vulkan)
-
-usage: tarmac <command> [options]
-
-commands:
-  demo     the main job: fly the default airport in a window, or without a display
-           render its approach path headless
-  view     fly through a scene in a window
-  render   render a scene (or a camera path) headless to PNG, colour or coverage
-  info     print the scene's segments, grid and GPU buffer sizes
-
-Run `tarmac <command> --help` for a command's options.
-)");
-}
-
 int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kInfoHelp), 0;
     ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin"}, {}});
@@ -48,8 +32,9 @@ int runInfo(const std::vector<std::string>& args) {
     std::printf("scene: %s\n", s.scene.source.c_str());
     std::printf("markings: %zu\nsegments: %zu\n", s.scene.markings.size(), s.segments.size());
     std::printf("extent: (%.1f, %.1f) to (%.1f, %.1f), %.0f x %.0f m\n", lo.x, lo.y, hi.x, hi.y, hi.x - lo.x, hi.y - lo.y);
-    std::printf("ground: %zu meshes, %zu triangles (%zu flat, %zu raised draws), %zu textures\n", s.scene.ground.size(),
-                s.groundTriangles, s.flatDraws.size(), s.raisedDraws.size(), s.scene.textures.size());
+    std::printf("ground: %zu meshes, %zu triangles (%zu flat, %zu raised draws, %zu below the ground dropped), %zu textures\n",
+                s.scene.ground.size(), s.groundTriangles, s.flatDraws.size(), s.raisedDraws.size(), s.droppedTriangles,
+                s.scene.textures.size());
     for (const Runway& r : s.scene.runways)
         std::printf("runway %s: (%.1f, %.1f) to (%.1f, %.1f), %.0f m wide\n", r.name.c_str(), r.threshold1.x, r.threshold1.y,
                     r.threshold2.x, r.threshold2.y, r.width);

@@ -9,6 +9,5 @@ int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runView(const std::vector<std::string>& args);
 int runDemo(const std::vector<std::string>& args);
-void printUsage();
 
 } // namespace tarmac

@@ -7,10 +7,29 @@
 #include "commands.h"
 #include "scene.h"
 
+namespace {
+void printUsage(FILE* to) {
+    std::fprintf(to, R"(tarmac: per-pixel ray-cast runway and taxiway markings (Vulkan)
+
+usage: tarmac <command> [options]
+
+commands:
+  demo     the main job: fly the default airport in a window, or without a display
+           render its approach path headless
+  view     fly through a scene in a window
+  render   render a scene (or a camera path) headless to PNG, colour or coverage
+  info     print the scene's segments, grid and GPU buffer sizes
+
+Run `tarmac <command> --help` for a command's options.
+)");
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-        tarmac::printUsage();
+        printUsage(args.empty() ? stderr : stdout); // no command is a usage error
         return args.empty() ? 2 : 0;
     }
     std::string command = args[0];
