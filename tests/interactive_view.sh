@@ -20,13 +20,23 @@ for _ in 1 2 3 4 5; do xdotool keydown --window "$wid" w; sleep 0.2; xdotool key
 xdotool key --window "$wid" F12
 sleep 1.5
 after=$(xdotool getwindowname "$wid")
+altitude() { sed -E 's/.*\|  ([0-9.]+) m above ground.*/\1/' <<<"$1"; }
+xdotool key --window "$wid" 3; sleep 1
+top=$(xdotool getwindowname "$wid")
+xdotool key --window "$wid" p; sleep 1
+playing=$(xdotool getwindowname "$wid")
+xdotool key --window "$wid" r; sleep 1
+reset=$(xdotool getwindowname "$wid")
 xdotool key --window "$wid" Escape
 wait $pid; rc=$?
-echo "before: $before"; echo "after:  $after"
+echo "before: $before"; echo "after:  $after"; echo "top:    $top"; echo "play:   $playing"; echo "reset:  $reset"
 [ $rc -eq 0 ] || fail "exit code $rc"
 [[ "$after" == *"above ground"* ]] || fail "the title shows no altitude"
 [ "$before" != "$after" ] || fail "the camera did not move"
 grep -q "screenshot: tarmac-screenshot-1.png" out.txt || fail "no screenshot line"
+awk -v a="$(altitude "$top")" 'BEGIN { exit !(a > 500) }' || fail "3 did not go to the top view"
+[[ "$playing" == *"approach"* ]] || fail "P did not play the approach"
+awk -v a="$(altitude "$reset")" 'BEGIN { exit !(a > 2.9 && a < 3.1) }' || fail "R did not reset to the touchdown view"
 [ -s tarmac-screenshot-1.png ] || fail "no screenshot file"
 grep -q "validation errors: 0" err.txt || fail "validation not clean"
 echo "1 passed, 0 failed"
