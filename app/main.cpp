@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
-#include "scene.h"
+#include "cli/commands.h"
+#include "scene/scene.h"
 
 namespace {
 void printUsage(FILE* to) {

@@ -1,10 +1,13 @@
 // Buffer layouts, binding numbers and constants shared by the C++ host and the GLSL
-// shaders. Every struct is std430; vec3 is never used, so C++ and GLSL agree without
-// padding rules of their own, and the static_asserts below catch any drift.
+// shaders. Storage buffers and push constants are std430, FrameUniforms (a uniform
+// buffer) is std140; vec3 is never used and every struct is built from 16-byte vec4s
+// and 4-byte scalars in an order that needs no padding, so both rules give the C++
+// layout. The static_asserts below check sizes and offsets.
 #ifndef TARMAC_LAYOUT_H
 #define TARMAC_LAYOUT_H
 
 #ifdef __cplusplus
+#include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
 namespace tarmac::gpu {
@@ -123,6 +126,13 @@ struct GroundPush {
     uint pad0, pad1;
 };
 
+// Overlay (help text) push constants, shared by its vertex and fragment shaders.
+struct OverlayPush {
+    vec4 color;    // linear RGBA
+    vec2 viewport; // pixels
+    vec2 offset;   // pixels: the shadow is the text drawn again, shifted
+};
+
 #ifdef __cplusplus
 // Vertex buffer layout of ground geometry (a vertex input, not a GLSL block).
 struct GroundVertex {
@@ -135,6 +145,16 @@ static_assert(sizeof(Segment) == 56, "Segment must match std430");
 static_assert(sizeof(Marking) == 32, "Marking must match std430");
 static_assert(sizeof(FrameUniforms) == 224, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
+static_assert(sizeof(OverlayPush) == 32, "OverlayPush must match std430");
+// Offsets where a vec2 or a scalar follows a vec4 or a vec2: the places std140/std430
+// would pad if the order were wrong.
+static_assert(offsetof(Segment, halfLength) == 16 && offsetof(Segment, reach) == 52, "Segment offsets");
+static_assert(offsetof(Marking, dashOn) == 16 && offsetof(Marking, lines) == 28, "Marking offsets");
+static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, gridOrigin) == 160 &&
+                  offsetof(FrameUniforms, imageSize) == 176 && offsetof(FrameUniforms, variant) == 200,
+              "FrameUniforms offsets");
+static_assert(offsetof(GroundPush, raised) == 16, "GroundPush offsets");
+static_assert(offsetof(OverlayPush, viewport) == 16 && offsetof(OverlayPush, offset) == 24, "OverlayPush offsets");
 } // namespace tarmac::gpu
 #endif
 

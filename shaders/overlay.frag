@@ -1,5 +1,8 @@
 #version 460
-layout(push_constant) uniform Push { vec2 viewport; vec2 offset; vec4 color; } push;
+#extension GL_GOOGLE_include_directive : require
+#include "layout.h"
+
+layout(push_constant) uniform PushBlock { OverlayPush push; };
 layout(location = 0) out vec4 outColor;
 
 void main() { outColor = push.color; }

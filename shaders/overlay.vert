@@ -1,6 +1,9 @@
 #version 460
 // Help and status text: quads in pixels from stb_easy_font, to clip space.
-layout(push_constant) uniform Push { vec2 viewport; vec2 offset; vec4 color; } push;
+#extension GL_GOOGLE_include_directive : require
+#include "layout.h"
+
+layout(push_constant) uniform PushBlock { OverlayPush push; };
 layout(location = 0) in vec2 position;
 
 void main() {

@@ -3,24 +3,34 @@ include(GoogleTest)
 
 set(TEST_OUTPUT ${CMAKE_BINARY_DIR}/test-output)
 file(MAKE_DIRECTORY ${TEST_OUTPUT})
+set(TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# Render tests pin lavapipe and the validation layer in test_support.cpp's runTarmac,
-# so they hold however the test binary is started.
+# The CPU reference: the truth for coverage, independent of the shader, and not shipped.
+add_library(tarmac_reference STATIC reference/reference.cpp)
+target_include_directories(tarmac_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tarmac_reference PUBLIC tarmac_marking tarmac_camera)
+target_compile_options(tarmac_reference PRIVATE ${TARMAC_WARNINGS})
 
-add_library(tarmac_test_support STATIC test_support.cpp)
-target_link_libraries(tarmac_test_support PUBLIC tarmac_core GTest::gtest)
+# Helpers for tests that run build/tarmac as a user would. Render tests pin lavapipe and
+# the validation layer in runTarmac, so they hold however the test binary is started.
+add_library(tarmac_test_support STATIC test_support.cpp scene_fixtures.cpp)
+target_include_directories(tarmac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tarmac_test_support PUBLIC tarmac_scene GTest::gtest)
 target_compile_definitions(tarmac_test_support PUBLIC
   TARMAC_EXE="$<TARGET_FILE:tarmac>"
-  TARMAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TARMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TARMAC_TEST_OUTPUT="${TEST_OUTPUT}")
 
-add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp test_camera_path.cpp)
-target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${CMAKE_BINARY_DIR}/generated/default_airport.gltf")
-target_link_libraries(tarmac_unit_tests PRIVATE tarmac_test_support GTest::gtest_main)
+# Unit tests link the layers below the GPU only: math, grid, loaders, paths, airport.
+add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
+  test_camera_path.cpp)
+target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
+target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
+add_dependencies(tarmac_unit_tests tarmac)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
 
-add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp test_scenes.cpp)
-target_link_libraries(tarmac_render_tests PRIVATE tarmac_test_support GTest::gtest_main)
+add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp)
+target_link_libraries(tarmac_render_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
 add_dependencies(tarmac_render_tests tarmac)
 gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)
 
@@ -31,39 +41,53 @@ add_custom_target(update-goldens
   COMMENT "Rewriting tests/goldens/ (review the images before committing them)"
   VERBATIM)
 
-# The loader and its tests again under AddressSanitizer and UndefinedBehaviorSanitizer:
-# hostile files must not read past a buffer or hit undefined behaviour.
+# The scene layer (the loaders) and the marking layer again under AddressSanitizer and
+# UndefinedBehaviorSanitizer, from the layers' own source lists: hostile files must not
+# read past a buffer or hit undefined behaviour.
+get_property(scene_sources GLOBAL PROPERTY TARMAC_LAYER_scene_SOURCES)
+get_property(marking_sources GLOBAL PROPERTY TARMAC_LAYER_marking_SOURCES)
 set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-add_library(tarmac_loader_sanitized STATIC
-  ../app/gltf_loader.cpp ../app/gltf_writer.cpp ../app/scene.cpp ../app/atomic_file.cpp ../app/curve.cpp)
-target_link_libraries(tarmac_loader_sanitized PUBLIC PNG::PNG)
-target_include_directories(tarmac_loader_sanitized PUBLIC ../app ../shaders)
+add_library(tarmac_loader_sanitized STATIC ${scene_sources} ${marking_sources})
+target_include_directories(tarmac_loader_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_compile_definitions(tarmac_loader_sanitized PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
 target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
-target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PkgConfig::STB)
-add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_support.cpp ../app/image_io.cpp)
+target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB tarmac_shader_interface)
+add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_support.cpp)
+target_include_directories(tarmac_loader_sanitized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tarmac_loader_sanitized_tests PRIVATE tarmac_loader_sanitized GTest::gtest_main)
 target_compile_definitions(tarmac_loader_sanitized_tests PRIVATE
-  TARMAC_EXE="$<TARGET_FILE:tarmac>" TARMAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TARMAC_TEST_OUTPUT="${TEST_OUTPUT}/sanitized")
+  TARMAC_EXE="$<TARGET_FILE:tarmac>" TARMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TARMAC_TEST_OUTPUT="${TEST_OUTPUT}/sanitized")
 file(MAKE_DIRECTORY ${TEST_OUTPUT}/sanitized)
 gtest_discover_tests(tarmac_loader_sanitized_tests TEST_PREFIX "Sanitized." PROPERTIES LABELS sanitized
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
 
-# A libFuzzer target for the loader, built with clang beside the main (gcc) build and run
-# for a bounded time in the suite, seeded with the public test files.
+# A libFuzzer target for the loader, built with clang beside the main (gcc) build from the
+# scene layer's source list, and run for a bounded time in the suite, seeded with the
+# public test files.
 option(TARMAC_FUZZ "Build and run the loader fuzz target (needs clang)" ON)
 if(TARMAC_FUZZ)
   find_program(CLANGXX NAMES clang++ clang++-14 REQUIRED)
   set(FUZZ_EXE ${CMAKE_BINARY_DIR}/tests/fuzz_gltf_loader.bin)
-  set(FUZZ_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gltf_loader.cpp ${CMAKE_SOURCE_DIR}/app/gltf_loader.cpp
-    ${CMAKE_SOURCE_DIR}/app/scene.cpp)
+  set(FUZZ_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gltf_loader.cpp ${scene_sources})
+  # The same include directories and libraries the scene layer links, read from its targets.
+  set(fuzz_flags)
+  foreach(dep TinyGLTF::TinyGLTF PkgConfig::STB PNG::PNG)
+    get_target_property(dirs ${dep} INTERFACE_INCLUDE_DIRECTORIES)
+    if(dirs)
+      list(TRANSFORM dirs PREPEND -I)
+      list(APPEND fuzz_flags ${dirs})
+    endif()
+  endforeach()
   add_custom_command(
     OUTPUT ${FUZZ_EXE}
     COMMAND ${CLANGXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${CMAKE_SOURCE_DIR}/app -I${CMAKE_SOURCE_DIR}/shaders
-            -I/usr/include/stb ${FUZZ_SOURCES} -ltinygltf -lstb -o ${FUZZ_EXE}
+            -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${PROJECT_SOURCE_DIR}/app
+            ${fuzz_flags} ${FUZZ_SOURCES}
+            "$<TARGET_LINKER_FILE:TinyGLTF::TinyGLTF>" "$<TARGET_PROPERTY:PkgConfig::STB,INTERFACE_LINK_LIBRARIES>"
+            "$<TARGET_FILE:PNG::PNG>" "$<TARGET_FILE:ZLIB::ZLIB>" -o ${FUZZ_EXE}
     DEPENDS ${FUZZ_SOURCES}
+    COMMAND_EXPAND_LISTS
     COMMENT "clang++ -fsanitize=fuzzer fuzz_gltf_loader")
   add_custom_target(tarmac_fuzz_target ALL DEPENDS ${FUZZ_EXE})
   set(FUZZ_CORPUS ${TEST_OUTPUT}/fuzz-corpus)
@@ -71,10 +95,8 @@ if(TARMAC_FUZZ)
   add_test(NAME Fuzz.GltfLoader
     COMMAND ${FUZZ_EXE} -seed=1 -max_total_time=30 -rss_limit_mb=2048 -timeout=10 -max_len=131072
             -artifact_prefix=${TEST_OUTPUT}/fuzz- ${FUZZ_CORPUS}
-            ${CMAKE_SOURCE_DIR}/../shared/data/gltf/glTF-Validator_buffer
-            ${CMAKE_SOURCE_DIR}/../shared/data/gltf/glTF-Validator_mesh
-            ${CMAKE_SOURCE_DIR}/../shared/data/gltf/tinygltf/BoundsChecking
-            ${CMAKE_SOURCE_DIR}/assets)
+            ${TEST_DATA}/gltf/glTF-Validator_buffer ${TEST_DATA}/gltf/glTF-Validator_mesh
+            ${TEST_DATA}/gltf/tinygltf/BoundsChecking ${PROJECT_SOURCE_DIR}/assets)
   set_tests_properties(Fuzz.GltfLoader PROPERTIES LABELS fuzz TIMEOUT 120)
 endif()
 
@@ -83,3 +105,15 @@ add_test(NAME View.Interactive
   COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" ${CMAKE_CURRENT_SOURCE_DIR}/interactive_view.sh
           $<TARGET_FILE:tarmac> ${TEST_OUTPUT}/view-interactive)
 set_tests_properties(View.Interactive PROPERTIES LABELS render TIMEOUT 120)
+
+# The layering is enforced at configure time: a copy of the tree whose marking layer
+# includes a window header must fail to configure, naming the file.
+add_test(NAME Layers.UpwardIncludeIsRefused
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${TEST_OUTPUT}/layers
+          -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
+set_tests_properties(Layers.UpwardIncludeIsRefused PROPERTIES LABELS unit TIMEOUT 120)
+
+# The suite in a copy of the repository alone (no ../shared beside it), as a user clones it.
+add_test(NAME Standalone.CopyOfTheRepositoryPassesTheSuite
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/standalone_check.sh ${PROJECT_SOURCE_DIR} /tmp/tarmac-standalone-check)
+set_tests_properties(Standalone.CopyOfTheRepositoryPassesTheSuite PROPERTIES LABELS standalone TIMEOUT 1800)

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gltf_loader.h"
+#include "scene/gltf_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::vector<unsigned char> bytes(data, data + size);

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "builtin_scene.h"
-#include "default_airport.h"
-#include "gltf_loader.h"
+#include "airport/builtin_scene.h"
+#include "airport/default_airport.h"
+#include "scene/gltf_loader.h"
 #include "test_support.h"
 
 using namespace tarmac;

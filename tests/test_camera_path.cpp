@@ -5,8 +5,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "builtin_scene.h"
-#include "camera_path.h"
+#include "airport/builtin_scene.h"
+#include "camera/camera_path.h"
 #include "test_support.h"
 
 using namespace tarmac;

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <limits>
 
-#include "image_io.h"
+#include "scene/image_io.h"
 #include "test_support.h"
 
 using namespace tarmac;
@@ -139,7 +139,7 @@ TEST(Cli, EverySharedGltfRendersOrIsRefused) {
     std::string dir = test::outputDir("cli-shared");
     int rendered = 0, refused = 0;
     for (const fs::directory_entry& e :
-         fs::recursive_directory_iterator(std::string(TARMAC_SOURCE_DIR) + "/../shared/data/gltf")) {
+         fs::recursive_directory_iterator(test::sourcePath("tests/data/gltf"))) {
         std::string ext = e.path().extension().string();
         if (ext != ".gltf" && ext != ".glb") continue;
         SCOPED_TRACE(e.path().string());

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "curve.h"
-#include "segment_math.h"
+#include "marking/curve.h"
+#include "marking/segment_math.h"
 
 using namespace tarmac;
 

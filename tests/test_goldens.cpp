@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "image_io.h"
-#include "test_scenes.h"
+#include "scene/image_io.h"
+#include "scene_fixtures.h"
 #include "test_support.h"
 
 using namespace tarmac;

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <random>
 
-#include "grid.h"
-#include "reference.h"
+#include "marking/grid.h"
+#include "reference/reference.h"
 
 using namespace tarmac;
 

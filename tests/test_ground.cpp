@@ -5,9 +5,9 @@
 #include <cstring>
 #include <fstream>
 
-#include "camera.h"
-#include "image_io.h"
-#include "test_scenes.h"
+#include "camera/camera.h"
+#include "scene/image_io.h"
+#include "scene_fixtures.h"
 #include "test_support.h"
 
 using namespace tarmac;

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <limits>
 
-#include "gltf_loader.h"
+#include "scene/gltf_loader.h"
 #include "test_support.h"
 
 using namespace tarmac;
@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kShared = std::string(TARMAC_SOURCE_DIR) + "/../shared/data/gltf";
+const std::string kTestData = test::sourcePath("tests/data/gltf");
 
 // A glTF with one primitive whose accessor, view and buffer numbers are given directly.
 std::string rawGltf(int mode, size_t count, size_t viewLength, size_t bufferBytes, const std::string& extra = "",
@@ -118,7 +118,7 @@ TEST(Hostile, FuzzFindingsStayFixed) {
 TEST(Hostile, PublicBoundsCheckingFilesAreRefused) {
     for (const char* f : {"integer-out-of-bounds.gltf", "invalid-buffer-index.gltf", "invalid-buffer-view-index.gltf",
                           "invalid-primitive-indices.gltf"})
-        EXPECT_THROW(loadGltf(kShared + "/tinygltf/BoundsChecking/" + f), InputError) << f;
+        EXPECT_THROW(loadGltf(kTestData + "/tinygltf/BoundsChecking/" + f), InputError) << f;
 }
 
 TEST(Hostile, SizeLimits) {

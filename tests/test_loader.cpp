@@ -8,9 +8,9 @@
 #include <fstream>
 #include <limits>
 
-#include "curve.h"
-#include "gltf_loader.h"
-#include "gltf_writer.h"
+#include "marking/curve.h"
+#include "scene/gltf_loader.h"
+#include "scene/gltf_writer.h"
 #include "test_support.h"
 
 using namespace tarmac;
@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kShared = std::string(TARMAC_SOURCE_DIR) + "/../shared/data/gltf";
+const std::string kTestData = test::sourcePath("tests/data/gltf");
 
 std::string writeTemp(const std::string& name, const std::string& text) {
     std::string dir = test::outputDir("loader-" + name);
@@ -64,7 +64,7 @@ TEST(Loader, ModesAndNodeTransforms) {
 }
 
 TEST(Loader, MeshPrimitiveModesSample) {
-    Scene s = loadGltf(kShared + "/MeshPrimitiveModes_embedded.gltf");
+    Scene s = loadGltf(kTestData + "/MeshPrimitiveModes_embedded.gltf");
     // LINES (7 points: refused? no - it has indices) LINE_LOOP and LINE_STRIP meshes load;
     // points and triangles are skipped with a warning.
     EXPECT_GE(s.markings.size(), 3u);
@@ -127,7 +127,7 @@ TEST(Loader, RefusesBadInputWithAClearMessage) {
 TEST(Loader, EverySharedFileLoadsOrIsRefusedCleanly) {
     // Public valid and broken files: each must load or throw InputError, never crash.
     int loaded = 0, refused = 0;
-    for (const fs::directory_entry& e : fs::recursive_directory_iterator(kShared)) {
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(kTestData)) {
         std::string ext = e.path().extension().string();
         if (ext != ".gltf" && ext != ".glb") continue;
         try {

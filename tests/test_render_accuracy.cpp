@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <fstream>
 
-#include "curve.h"
-#include "gltf_loader.h"
-#include "image_io.h"
-#include "reference.h"
-#include "test_scenes.h"
+#include "marking/curve.h"
+#include "scene/gltf_loader.h"
+#include "scene/image_io.h"
+#include "reference/reference.h"
+#include "scene_fixtures.h"
 #include "test_support.h"
 
 using namespace tarmac;

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "image_io.h"
-#include "scene.h"
+#include "scene/image_io.h"
+#include "scene/scene.h"
 
 namespace tarmac::test {
 

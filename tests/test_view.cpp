@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "builtin_scene.h"
-#include "camera_path.h"
-#include "image_io.h"
+#include "airport/builtin_scene.h"
+#include "camera/camera_path.h"
+#include "scene/image_io.h"
 #include "test_support.h"
 
 using namespace tarmac;

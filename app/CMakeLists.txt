@@ -1,0 +1,54 @@
+# Each folder under app/ is one layer and one static library, tarmac_<folder>. A layer
+# names the layers it uses, which must already exist (so the order below is the
+# architecture, bottom up), and configuring fails when a file includes a header of a layer
+# it does not depend on: dependencies only point down.
+#
+#   cli       argument parsing, the subcommands
+#   window    the GLFW viewer: swapchain, overlay, flight model      -> render
+#   render    renderer, ground pass, the frame, headless submission  -> gpu marking camera
+#   gpu       device, resources, barriers, pipelines                 -> (shaders only)
+#   camera    camera, camera paths                                    -> scene
+#   marking   curves, the grid, GPU-ready scene data (no Vulkan)      -> scene
+#   airport   default airport generator, stroke font, built-in scene  -> scene
+#   scene     scene model, glTF loader and writer, image and file I/O
+set(TARMAC_LAYERS scene airport marking camera gpu render window cli)
+
+function(tarmac_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;LAYERS;LINK" ${ARGN})
+  add_library(tarmac_${name} STATIC ${L_SOURCES})
+  target_include_directories(tarmac_${name} PUBLIC ${PROJECT_SOURCE_DIR}/app)
+  target_compile_options(tarmac_${name} PRIVATE ${TARMAC_WARNINGS})
+  target_compile_definitions(tarmac_${name} PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
+  set(allowed ${name})
+  foreach(dep ${L_LAYERS})
+    if(NOT TARGET tarmac_${dep})
+      message(FATAL_ERROR "layer ${name} uses ${dep}, which is not below it")
+    endif()
+    target_link_libraries(tarmac_${name} PUBLIC tarmac_${dep})
+    get_property(below GLOBAL PROPERTY TARMAC_LAYER_${dep}_REACHES)
+    list(APPEND allowed ${dep} ${below})
+  endforeach()
+  list(REMOVE_DUPLICATES allowed)
+  set_property(GLOBAL PROPERTY TARMAC_LAYER_${name}_REACHES ${allowed})
+  target_link_libraries(tarmac_${name} PUBLIC ${L_LINK})
+  list(TRANSFORM L_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ REGEX "^[^/]")
+  set_property(GLOBAL PROPERTY TARMAC_LAYER_${name}_SOURCES ${L_SOURCES})
+  file(GLOB files ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  foreach(f ${files})
+    file(STRINGS ${f} lines REGEX "^#include \"[a-z_]+/")
+    foreach(line ${lines})
+      string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" layer "${line}")
+      if(layer IN_LIST TARMAC_LAYERS AND NOT layer IN_LIST allowed)
+        message(FATAL_ERROR "${f}: includes ${layer}/, which layer ${name} does not depend on (it may use: ${allowed})")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
+foreach(layer ${TARMAC_LAYERS})
+  add_subdirectory(${layer})
+endforeach()
+
+add_executable(tarmac main.cpp)
+target_link_libraries(tarmac PRIVATE tarmac_cli)
+target_compile_options(tarmac PRIVATE ${TARMAC_WARNINGS})

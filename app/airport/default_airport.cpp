@@ -1,0 +1,264 @@
+#include "airport/default_airport.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "airport/stroke_font.h"
+
+namespace tarmac {
+
+namespace {
+
+constexpr double kFt = 0.3048;
+const glm::vec4 kWhite{0.80f, 0.80f, 0.78f, 1}, kYellow{0.78f, 0.52f, 0.04f, 1};
+
+glm::dvec2 leftOf(glm::dvec2 d) { return {-d.y, d.x}; }
+glm::dvec2 heading(double deg) { return {std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; }
+
+// A centre line traced by a turtle: straights and arcs, with points every few metres on
+// arcs so that the renderer's circle rules reproduce them exactly.
+struct Path {
+    std::vector<glm::dvec2> points;
+    glm::dvec2 at;
+    double deg; // heading, degrees anticlockwise from +x
+
+    Path(glm::dvec2 start, double headingDeg) : points{start}, at(start), deg(headingDeg) {}
+    Path& straight(double metres) {
+        at += metres * heading(deg);
+        points.push_back(at);
+        return *this;
+    }
+    // Turn by `turnDeg` (positive: left) on a circle of `radius`.
+    Path& arc(double radius, double turnDeg) {
+        double side = turnDeg > 0 ? 1 : -1;
+        glm::dvec2 centre = at + side * radius * leftOf(heading(deg));
+        int n = std::max(2, int(std::ceil(std::abs(turnDeg) / 15)));
+        double start = deg - side * 90;
+        for (int i = 1; i <= n; ++i) points.push_back(centre + radius * heading(start + turnDeg * i / n));
+        deg += turnDeg;
+        at = points.back();
+        return *this;
+    }
+};
+
+struct Builder {
+    Scene scene;
+    int grass, asphalt, concrete;
+
+    Builder() {
+        scene.source = "<default airport>";
+        scene.materials = {{.color = {0.10f, 0.19f, 0.05f, 1}},  // grass
+                           {.color = {0.055f, 0.055f, 0.06f, 1}}, // asphalt
+                           {.color = {0.30f, 0.29f, 0.27f, 1}}};  // concrete
+        grass = 0, asphalt = 1, concrete = 2;
+        scene.groundColor = {0.10f, 0.19f, 0.05f};
+    }
+
+    void quad(const std::string& name, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d, int material) {
+        GroundMesh m{.name = name, .material = material};
+        m.positions = {{a, 0}, {b, 0}, {c, 0}, {d, 0}};
+        m.indices = {0, 1, 2, 0, 2, 3};
+        scene.ground.push_back(m);
+    }
+    void rect(const std::string& name, glm::dvec2 lo, glm::dvec2 hi, int material) {
+        quad(name, lo, {hi.x, lo.y}, hi, {lo.x, hi.y}, material);
+    }
+    // Pavement of `width` along a centre line (a triangle strip, mitred at the points).
+    void ribbon(const std::string& name, const std::vector<glm::dvec2>& path, double width, int material) {
+        GroundMesh m{.name = name, .material = material};
+        for (size_t i = 0; i < path.size(); ++i) {
+            glm::dvec2 d = glm::normalize(path[std::min(i + 1, path.size() - 1)] - path[i > 0 ? i - 1 : 0]);
+            m.positions.push_back({path[i] + 0.5 * width * leftOf(d), 0});
+            m.positions.push_back({path[i] - 0.5 * width * leftOf(d), 0});
+            if (i > 0) {
+                uint32_t k = uint32_t(2 * i);
+                m.indices.insert(m.indices.end(), {k - 2, k - 1, k, k - 1, k + 1, k});
+            }
+        }
+        scene.ground.push_back(m);
+    }
+    void line(const std::string& name, std::vector<glm::dvec2> pts, double width, glm::vec4 color, Cap cap,
+              bool smooth = true) {
+        scene.markings.push_back({.name = name, .points = std::move(pts), .smooth = smooth, .width = width, .cap = cap,
+                                  .color = color});
+    }
+    // A filled bar: a 2-point strip with butt caps is exactly a rectangle.
+    void bar(const std::string& name, glm::dvec2 centre, glm::dvec2 along, double length, double width) {
+        line(name, {centre - 0.5 * length * along, centre + 0.5 * length * along}, width, kWhite, Cap::Butt, false);
+    }
+};
+
+// Markings of one runway end: threshold at `t`, landing direction `h` (unit).
+void runwayEnd(Builder& b, const AirportSpec& s, glm::dvec2 t, glm::dvec2 h, const std::string& designator) {
+    glm::dvec2 right = -leftOf(h);
+    const std::string end = "runway " + designator + " ";
+    // Threshold: 150 ft stripes, 5.75 ft wide and apart, from 20 ft inside the threshold.
+    int perSide = s.runwayWidth >= 45 ? 6 : 4;
+    for (int side : {-1, 1})
+        for (int k = 0; k < perSide; ++k) {
+            double y = side * (5.75 + 5.75 / 2 + 11.5 * k) * kFt;
+            b.bar(end + "threshold stripe", t + h * ((20 + 75) * kFt) + right * y, h, 150 * kFt, 5.75 * kFt);
+        }
+    // Designator: 60 ft numerals with a 5 ft stroke, 40 ft past the threshold stripes,
+    // read by the landing pilot (glyph up = landing direction).
+    double gap = 10 * kFt, width = kGlyphWidthFt * kFt;
+    double total = double(designator.size()) * width + double(designator.size() - 1) * gap;
+    glm::dvec2 origin = t + h * ((20 + 150 + 40) * kFt) - right * (0.5 * total);
+    for (size_t i = 0; i < designator.size(); ++i)
+        for (const GlyphStroke& g : glyph(designator[i])) {
+            std::vector<glm::dvec2> pts;
+            for (glm::dvec2 p : g.points)
+                pts.push_back(origin + right * (double(i) * (width + gap) + p.x * kFt) + h * (p.y * kFt));
+            b.scene.markings.push_back({.name = end + "designator " + designator[i], .points = pts, .closed = g.closed,
+                                        .smooth = g.smooth, .width = kGlyphStrokeFt * kFt, .color = kWhite});
+        }
+    // Aiming point: 150 x 30 ft bars from 1020 ft, inner edges 72 ft apart.
+    for (int side : {-1, 1})
+        b.bar(end + "aiming point", t + h * ((1020 + 75) * kFt) + right * (side * (36 + 15) * kFt), h, 150 * kFt, 30 * kFt);
+    // Touchdown zone: 75 x 6 ft bars in groups every 500 ft (3, -, 2, 2, 1, 1), inner edge
+    // 36 ft from the centre line, 5 ft apart.
+    const int groups[] = {3, 0, 2, 2, 1, 1};
+    for (int g = 0; g < 6; ++g)
+        for (int side : {-1, 1})
+            for (int k = 0; k < groups[g]; ++k) {
+                double y = side * (36 + 3 + 11 * k) * kFt;
+                b.bar(end + "touchdown zone", t + h * ((500 + 500 * g) + 37.5) * kFt + right * y, h, 75 * kFt, 6 * kFt);
+            }
+}
+
+// Hold-short marking across a taxiway at `p`, with `towardRunway` the unit direction to
+// the runway: four 6 in lines 12 in apart, the dashed pair (3 ft on, 3 ft off) on the
+// runway side, the solid pair on the holding side.
+void holdShort(Builder& b, glm::dvec2 p, glm::dvec2 towardRunway, double width) {
+    glm::dvec2 across = leftOf(towardRunway);
+    std::vector<glm::dvec2> dashed = {p + towardRunway * 0.3 - across * 0.5 * width, p + towardRunway * 0.3 + across * 0.5 * width};
+    std::vector<glm::dvec2> solid = {p - towardRunway * 0.3 - across * 0.5 * width, p - towardRunway * 0.3 + across * 0.5 * width};
+    b.scene.markings.push_back({.name = "hold-short dashed", .points = dashed, .smooth = false, .width = 0.15,
+                                .cap = Cap::Butt, .color = kYellow, .dashOn = 3 * kFt, .dashOff = 3 * kFt, .lines = 2,
+                                .spacing = 0.3});
+    b.scene.markings.push_back({.name = "hold-short solid", .points = solid, .smooth = false, .width = 0.15, .cap = Cap::Butt,
+                                .color = kYellow, .lines = 2, .spacing = 0.3});
+}
+
+// The point at arc length `d` along a polyline and its direction there.
+glm::dvec2 alongPath(const std::vector<glm::dvec2>& pts, double d, glm::dvec2& dir) {
+    for (size_t i = 0; i + 1 < pts.size(); ++i) {
+        double len = glm::length(pts[i + 1] - pts[i]);
+        dir = (pts[i + 1] - pts[i]) / len;
+        if (d <= len) return pts[i] + dir * d;
+        d -= len;
+    }
+    return pts.back();
+}
+
+} // namespace
+
+Scene defaultAirport(const AirportSpec& s) {
+    Builder b;
+    const double half = 0.5 * s.runwayLength, hw = 0.5 * s.runwayWidth, ty = s.taxiwayOffset, tw = s.taxiwayWidth;
+    // Entries turn onto the runway past its ends, so their lead-on lines meet the centre
+    // line before the threshold stripes.
+    const double r = s.turnRadius, entryX = half + 55;
+    const double taxiEnd = entryX - r;                  // the parallel taxiway ends where they turn off
+    const double apronLo = ty + 0.5 * tw + 15, apronHi = apronLo + 110;
+    const double apronHalf = 0.5 * (s.stands + 1) * s.standSpacing, apronX = 1000;
+
+    // Connectors, each traced from the parallel taxiway to the runway centre line... or the
+    // other way round: an entry at each threshold (two 90 degree turns), and a high-speed
+    // exit for each landing direction that leaves the runway at 30 degrees.
+    std::vector<std::vector<glm::dvec2>> connectors;
+    for (int side : {-1, 1}) {
+        Path entry({side * taxiEnd, ty}, side < 0 ? 180 : 0);
+        double turn = side < 0 ? 90 : -90;
+        entry.arc(r, turn).straight(ty - 2 * r).arc(r, turn);
+        connectors.push_back(entry.points);
+    }
+    for (int side : {-1, 1}) {
+        // side -1: landing on 09 (heading east) exits to the left; +1: on 27, to the right.
+        Path exit({side * (half - s.exitDistance), 0}, side < 0 ? 0 : 180);
+        double turn = side < 0 ? 30 : -30, r2 = 3 * r;
+        exit.arc(500, turn);
+        exit.straight((ty - exit.at.y - r2 * (1 - std::cos(M_PI / 6))) / std::sin(M_PI / 6));
+        exit.arc(r2, -turn);
+        connectors.push_back(exit.points);
+    }
+
+    // Ground, in painting order: grass, runway and taxiways, apron.
+    b.rect("grass", {-half - 600, -500}, {half + 600, apronHi + 300}, b.grass);
+    b.rect("runway", {-half - 70, -hw - 1.5}, {half + 70, hw + 1.5}, b.asphalt);
+    b.rect("parallel taxiway", {-taxiEnd, ty - 0.5 * tw}, {taxiEnd, ty + 0.5 * tw}, b.asphalt);
+    for (size_t i = 0; i < connectors.size(); ++i) b.ribbon("connector " + std::to_string(i), connectors[i], tw, b.asphalt);
+    b.rect("apron", {apronX - apronHalf, apronLo - 15}, {apronX + apronHalf, apronHi}, b.concrete);
+
+    // Runway: side stripes (3 ft, outer edge on the pavement edge), centre line stripes
+    // (120 ft on, 80 ft off, 36 in wide) between the designators, then each end.
+    for (int side : {-1, 1})
+        b.line("runway side stripe", {{-half, side * (hw - 1.5 * kFt)}, {half, side * (hw - 1.5 * kFt)}}, 3 * kFt, kWhite,
+               Cap::Butt, false);
+    double clStart = -half + (20 + 150 + 40 + 60 + 20) * kFt, clEnd = -clStart;
+    b.scene.markings.push_back({.name = "runway centre line", .points = {{clStart, 0}, {clEnd, 0}}, .smooth = false,
+                                .width = 36 * 0.0254, .cap = Cap::Butt, .color = kWhite, .dashOn = 120 * kFt,
+                                .dashOff = 80 * kFt});
+    runwayEnd(b, s, {-half, 0}, {1, 0}, s.designators[0]);
+    runwayEnd(b, s, {half, 0}, {-1, 0}, s.designators[1]);
+
+    // Taxiway centre lines (yellow, 6 in) and hold-short markings on every connector.
+    b.line("parallel taxiway centre line", {{-taxiEnd, ty}, {taxiEnd, ty}}, 0.15, kYellow, Cap::Butt, false);
+    std::vector<std::pair<double, double>> southGaps;
+    for (size_t i = 0; i < connectors.size(); ++i) {
+        std::vector<glm::dvec2> cl = connectors[i];
+        if (cl.front().y > cl.back().y) std::reverse(cl.begin(), cl.end()); // from the runway outwards
+        b.line("connector centre line " + std::to_string(i), cl, 0.15, kYellow, Cap::Butt);
+        glm::dvec2 dir{1, 0}, p = cl.front();
+        for (double d = 0; d < 2000 && p.y < s.holdDistance; d += 0.25) p = alongPath(cl, d, dir);
+        holdShort(b, p, -dir, tw);
+        // Where the connector's pavement crosses the taxiway's south edge, the edge line
+        // breaks for the whole crossing (wider when it crosses at a slant).
+        for (double d = 0; d < 2000; d += 0.25) {
+            p = alongPath(cl, d, dir);
+            if (p.y >= ty - 0.5 * tw) break;
+        }
+        double halfGap = 0.5 * tw / std::max(0.2, std::abs(dir.y)) + 3;
+        if (std::abs(p.x) < taxiEnd) southGaps.push_back({p.x - halfGap, p.x + halfGap});
+    }
+    // Taxiway edges: double 6 in yellow lines 6 in apart on the pavement edge, broken where
+    // the connectors and the apron meet the taxiway.
+    auto edge = [&](double y, std::vector<std::pair<double, double>> gaps) {
+        double from = -taxiEnd;
+        gaps.push_back({taxiEnd, 1e9});
+        std::sort(gaps.begin(), gaps.end());
+        for (auto [lo, hi] : gaps) {
+            if (lo > from + 1)
+                b.scene.markings.push_back({.name = "taxiway edge", .points = {{from, y}, {lo, y}}, .smooth = false,
+                                            .width = 0.15, .cap = Cap::Butt, .color = kYellow, .lines = 2, .spacing = 0.3});
+            from = std::max(from, hi);
+        }
+    };
+    edge(ty - 0.5 * tw + 0.45, southGaps);
+    edge(ty + 0.5 * tw - 0.45, {{apronX - apronHalf, apronX + apronHalf}});
+
+    // Stands: lead-in lines leaving the taxiway centre line with a 90 degree turn, a stop
+    // bar at each stand.
+    std::vector<glm::dvec2> routeToStand;
+    for (int k = 0; k < s.stands; ++k) {
+        double x = apronX + (k - 0.5 * (s.stands - 1)) * s.standSpacing;
+        Path lead({x - 40, ty}, 0);
+        lead.arc(40, 90).straight(apronHi - 30 - (ty + 40));
+        b.line("stand " + std::to_string(k + 1) + " lead-in", lead.points, 0.15, kYellow, Cap::Butt);
+        b.bar("stand " + std::to_string(k + 1) + " stop bar", lead.at, {1, 0}, 4, 0.3);
+        b.scene.markings.back().color = kYellow;
+        if (k == s.stands / 2) routeToStand = lead.points;
+    }
+
+    // Where paths go: the runway, and a taxi route from the 09 landing's exit along the
+    // taxiway to the middle stand.
+    b.scene.runways.push_back({s.designators[0] + "/" + s.designators[1], {-half, 0}, {half, 0}, s.runwayWidth});
+    b.scene.taxiRoute = connectors[2];
+    b.scene.taxiRoute.insert(b.scene.taxiRoute.end(), routeToStand.begin(), routeToStand.end());
+    b.scene.hasExtent = true;
+    b.scene.extentMin = {-half - 600, -500};
+    b.scene.extentMax = {half + 600, apronHi + 300};
+    return b.scene;
+}
+
+} // namespace tarmac

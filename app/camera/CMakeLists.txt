@@ -1,0 +1,1 @@
+tarmac_layer(camera SOURCES camera.cpp camera_path.cpp LAYERS scene)

@@ -1,0 +1,55 @@
+#include <cstdio>
+
+#include "cli/command_setup.h"
+#include "cli/commands.h"
+
+namespace tarmac {
+
+namespace {
+const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--cell-size M] [--filter-margin M]
+
+Prints the scene's segment count, extent, ground geometry, domain grid (cell size, cells,
+segments per cell), the bytes of every GPU buffer and the preprocessing time. SCENE
+defaults to the built-in default airport.
+)";
+}
+
+int runInfo(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) return std::printf("%s", kInfoHelp), 0;
+    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin"}, {}});
+    PreparedScene s = prepareScene(loadScene(p), gridOptions(p));
+    const Grid& g = s.grid;
+    size_t segBytes = s.gpuSegments.size() * sizeof(gpu::Segment);
+    size_t markBytes = s.gpuMarkings.size() * sizeof(gpu::Marking);
+    size_t tableBytes = g.table.size() * sizeof(glm::uvec2);
+    size_t listBytes = g.lists.size() * sizeof(uint32_t);
+    size_t vertexBytes = s.groundVertices.size() * sizeof(gpu::GroundVertex);
+    size_t indexBytes = s.groundIndices.size() * sizeof(uint32_t);
+    size_t textureBytes = 0;
+    for (const Texture& t : s.scene.textures) textureBytes += t.rgba.size() * 4 / 3; // with mips
+    glm::dvec2 lo, hi;
+    sceneBounds(s.scene, lo, hi);
+    std::printf("scene: %s\n", s.scene.source.c_str());
+    std::printf("markings: %zu\nsegments: %zu\n", s.scene.markings.size(), s.segments.size());
+    std::printf("extent: (%.1f, %.1f) to (%.1f, %.1f), %.0f x %.0f m\n", lo.x, lo.y, hi.x, hi.y, hi.x - lo.x, hi.y - lo.y);
+    std::printf("ground: %zu meshes, %zu triangles (%zu flat, %zu raised draws, %zu below the ground dropped), %zu textures\n",
+                s.scene.ground.size(), s.groundTriangles, s.flatDraws.size(), s.raisedDraws.size(), s.droppedTriangles,
+                s.scene.textures.size());
+    for (const Runway& r : s.scene.runways)
+        std::printf("runway %s: (%.1f, %.1f) to (%.1f, %.1f), %.0f m wide\n", r.name.c_str(), r.threshold1.x, r.threshold1.y,
+                    r.threshold2.x, r.threshold2.y, r.width);
+    std::printf("grid: %u x %u cells of %g m, origin (%.3f, %.3f); filter margin %g m\n", g.columns, g.rows, g.cellSize,
+                g.origin.x, g.origin.y, g.filterMargin);
+    std::printf("occupied cells: %u; cell table: %zu slots, longest probe %u\n", g.occupiedCells, g.table.size(), g.maxProbe);
+    std::printf("segments per occupied cell: mean %.2f, max %u\n", g.meanSegmentsPerCell, g.maxSegmentsPerCell);
+    std::printf("GPU buffers: segments %zu B, markings %zu B, cell table (list1) %zu B, cell lists (list2) %zu B, "
+                "frame uniforms %zu B, ground vertices %zu B, ground indices %zu B, textures %zu B; total %zu B\n",
+                segBytes, markBytes, tableBytes, listBytes, sizeof(gpu::FrameUniforms), vertexBytes, indexBytes,
+                textureBytes,
+                segBytes + markBytes + tableBytes + listBytes + sizeof(gpu::FrameUniforms) + vertexBytes + indexBytes +
+                    textureBytes);
+    std::printf("preprocessing: %.2f ms\n", s.prepareMs);
+    return 0;
+}
+
+} // namespace tarmac

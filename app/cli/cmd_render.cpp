@@ -1,0 +1,151 @@
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "camera/camera_path.h"
+#include "cli/command_setup.h"
+#include "gpu/session.h"
+#include "cli/commands.h"
+#include "render/headless.h"
+#include "scene/image_io.h"
+
+namespace tarmac {
+
+namespace {
+
+const char* kRenderHelp = R"(usage: tarmac render [SCENE] [options] --out FILE.png
+       tarmac render [SCENE] --path NAME|FILE --frames N --out-dir DIR [options]
+
+Renders SCENE (glTF .gltf/.glb; the built-in default airport when omitted) headless.
+
+  --eye X,Y,Z       camera position, world metres (Z up); default: the scene's runway
+                    touchdown view, else an oblique view of its markings
+  --target X,Y,Z    point looked at
+  --fov DEG         vertical field of view in degrees (default 45)
+  --size WxH        image size in pixels (default 1280x720)
+  --out FILE.png    output file (written whole or not at all)
+  --coverage        write 16-bit greyscale linear coverage of the union of all visible
+                    markings instead of colour (0 = none, 65535 = full)
+  --path NAME|FILE  render a camera path: approach, taxi, or a path file (lines of
+                    TIME EX,EY,EZ TX,TY,TZ [FOV]); with --frames and --out-dir
+  --frames N        frames to render along the path, evenly spaced in time
+  --out-dir DIR     where the numbered PNGs go (created if missing)
+  --time            print the passes' GPU times (timestamp queries)
+  --repeat N        render N times and report the median GPU time (default 5 with --time)
+  --brute-force     evaluate every segment for every pixel instead of the grid's lists
+  --cell-size M     grid cell size in metres (default: chosen from the scene)
+  --filter-margin M largest footprint half-extent the grid serves, metres (default 2)
+
+Limits: files up to 256 MiB, and 4194304 line points and triangle indices.
+Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
+)";
+
+std::string formatSeconds(double s) {
+    int t = int(s + 0.5);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
+    return buf;
+}
+
+// A progress bar on a terminal; a line every tenth of the way otherwise.
+void progress(int done, int total, double elapsed) {
+    double fps = elapsed > 0 ? done / elapsed : 0;
+    double left = fps > 0 ? (total - done) / fps : 0;
+    if (isatty(STDERR_FILENO)) {
+        int width = 30, filled = total ? done * width / total : width;
+        std::fprintf(stderr, "\r[%s%s] %d/%d frames  %.1f fps  %s left ", std::string(size_t(filled), '#').c_str(),
+                     std::string(size_t(width - filled), '-').c_str(), done, total, fps, formatSeconds(left).c_str());
+        if (done == total) std::fprintf(stderr, "\n");
+    } else if (done == total || (total >= 10 && done % (total / 10) == 0)) {
+        std::fprintf(stderr, "%d/%d frames  %.1f fps  %s left\n", done, total, fps, formatSeconds(left).c_str());
+    }
+}
+
+PngImage toPng(HeadlessFrame&& f, bool coverage) {
+    return PngImage{int(f.width), int(f.height), int(f.channels), coverage ? 16 : 8, std::move(f.samples)};
+}
+
+} // namespace
+
+int runRender(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
+    OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
+                     "--path", "--frames", "--out-dir"},
+                    {"--coverage", "--time", "--brute-force"}};
+    ParsedArgs p = parseArgs(args, spec);
+    bool sequence = p.has("--path");
+    auto out = p.value("--out");
+    auto outDir = p.value("--out-dir");
+    if (sequence && (!outDir || !p.has("--frames")))
+        throw InputError("render: --path needs --frames N and --out-dir DIR (see --help)");
+    if (!sequence && !out) throw InputError("render: --out FILE.png is required (see --help)");
+    if (sequence && out) throw InputError("render: --out is for one image; a --path writes to --out-dir");
+    if (sequence && (p.has("--eye") || p.has("--target") || p.has("--fov")))
+        throw InputError("render: --eye, --target and --fov do not combine with --path (the path sets the camera)");
+    glm::uvec2 size = p.value("--size") ? parseSize("--size", *p.value("--size")) : glm::uvec2(1280, 720);
+    int repeats = p.value("--repeat") ? parseCount("--repeat", *p.value("--repeat"), 1, 1000) : (p.has("--time") ? 5 : 1);
+    int frames = p.value("--frames") ? parseCount("--frames", *p.value("--frames"), 1, 1000000) : 1;
+    if (out) {
+        std::filesystem::path dir = std::filesystem::path(*out).parent_path();
+        if (!dir.empty() && !std::filesystem::is_directory(dir)) throw InputError(*out + ": directory does not exist");
+    }
+
+    PreparedScene scene = prepareScene(loadScene(p), gridOptions(p));
+    CameraPath path;
+    Camera cam = defaultCamera(scene.scene);
+    if (sequence) path = pathByName(*p.value("--path"), scene.scene);
+    else cam = cameraOptions(p, cam);
+    if (sequence) {
+        std::error_code ec;
+        std::filesystem::create_directories(*outDir, ec);
+        if (!std::filesystem::is_directory(*outDir)) throw InputError(*outDir + ": cannot create the output directory");
+    }
+
+    Session session;
+    Renderer renderer;
+    createRenderer(session.dev, scene, renderer);
+    bool coverage = p.has("--coverage");
+    uint32_t kind = coverage ? gpu::kOutputCoverage : gpu::kOutputColor;
+    uint32_t variant = p.has("--brute-force") ? gpu::kVariantBruteForce : gpu::kVariantGrid;
+    VkExtent2D extent{size.x, size.y};
+    Headless headless;
+    createHeadless(session.dev, renderer, extent, coverage, headless);
+    int code = 0;
+    if (!sequence) {
+        HeadlessFrame frame = renderHeadless(session.dev, renderer, headless, frameUniforms(renderer, cam, extent, kind, variant), repeats);
+        if (p.has("--time")) {
+            std::vector<double> ms = frame.passMs, ground = frame.groundMs;
+            std::sort(ms.begin(), ms.end());
+            std::sort(ground.begin(), ground.end());
+            std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames at %ux%u (%s, %zu segments)\n",
+                        ms[ms.size() / 2], ms.front(), ms.size(), size.x, size.y,
+                        variant == gpu::kVariantGrid ? "grid" : "brute force", scene.segments.size());
+            std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], scene.groundTriangles);
+        }
+        code = session.finish(0);
+        if (code == 0) writePng(*out, toPng(std::move(frame), coverage)); // nothing from a faulted run
+    } else {
+        auto start = std::chrono::steady_clock::now();
+        int digits = std::min(9, std::max(4, int(std::to_string(frames - 1).size())));
+        for (int i = 0; i < frames && code == 0; ++i) {
+            double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;
+            Camera c = evaluatePath(path, path.keys.front().time + t);
+            HeadlessFrame frame = renderHeadless(session.dev, renderer, headless, frameUniforms(renderer, c, extent, kind, variant));
+            if (session.dev.validation->errors.load() > 0) break;
+            char name[64];
+            std::snprintf(name, sizeof name, "frame_%0*d.png", digits, i);
+            writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(frame), coverage));
+            progress(i + 1, frames, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+        code = session.finish(0);
+        if (code == 0) std::printf("%d frames of the %s path written to %s\n", frames, path.name.c_str(), outDir->c_str());
+    }
+    destroyHeadless(session.dev, headless);
+    destroyRenderer(session.dev, renderer);
+    return code;
+}
+
+} // namespace tarmac

@@ -1,0 +1,79 @@
+#include <cstdio>
+
+#include "cli/command_setup.h"
+#include "cli/commands.h"
+#include "window/viewer.h"
+
+namespace tarmac {
+
+namespace {
+
+const char* kViewHelp = R"(usage: tarmac view [SCENE] [options]
+
+Flies through SCENE (the built-in default airport when omitted) in a window that shows the
+same offscreen frame as headless rendering.
+
+  --size WxH         window size (default 1280x720)
+  --fullscreen       fill the primary monitor
+  --no-vsync         present without waiting for vertical blank where possible
+  --eye X,Y,Z --target X,Y,Z --fov DEG   start (or, scripted, stay) at this camera
+
+Controls: W/S forward/back, A/D strafe, Q/E down/up, drag the mouse to look, scroll or
++/- for speed, Shift fast; 1 touchdown view, 2 approach view, 3 top view; P plays the
+approach path; R resets; F12 writes a screenshot PNG; H toggles help; Esc quits. The
+title shows frame time, height above ground and the camera position.
+
+Scripted (tests, demos):
+  --path NAME|FILE   approach, taxi or a path file (see `tarmac render --help`)
+  --frames N         run N frames along the path (or at --eye/--target), then exit 0
+  --screenshot FILE  write the last frame
+  --resize-to WxH    resize the window half way through the script
+
+Without a display, view says so and exits 2: use `tarmac render` instead.
+)";
+
+const char* kDemoHelp = R"(usage: tarmac demo [--frames N] [--out-dir DIR]
+
+The main job: opens the window on the default airport when a display is there; otherwise
+renders the default airport's approach path headless (N frames, default 96) into DIR
+(default tarmac-approach) and says where it went.
+)";
+
+} // namespace
+
+int runView(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) return std::printf("%s", kViewHelp), 0;
+    OptionSpec spec{{"--size", "--eye", "--target", "--fov", "--path", "--frames", "--screenshot", "--resize-to",
+                     "--cell-size", "--filter-margin"},
+                    {"--fullscreen", "--no-vsync"}};
+    ParsedArgs p = parseArgs(args, spec);
+    std::string why;
+    if (!displayAvailable(why)) throw InputError("view: " + why + "; render headless with `tarmac render` instead");
+    ViewOptions o;
+    if (auto v = p.value("--size")) o.size = parseSize("--size", *v);
+    o.fullscreen = p.has("--fullscreen");
+    o.vsync = !p.has("--no-vsync");
+    if (auto v = p.value("--frames")) o.frames = parseCount("--frames", *v, 1, 1000000);
+    if (auto v = p.value("--screenshot")) o.screenshot = *v;
+    if (auto v = p.value("--resize-to")) o.resizeTo = parseSize("--resize-to", *v);
+    if ((p.has("--path") || p.has("--screenshot") || p.has("--resize-to")) && o.frames == 0)
+        throw InputError("view: --path, --screenshot and --resize-to are for scripted runs: add --frames N");
+    PreparedScene scene = prepareScene(loadScene(p), gridOptions(p));
+    if (auto v = p.value("--path")) o.path = pathByName(*v, scene.scene);
+    if (p.has("--eye") || p.has("--target") || p.has("--fov") || (o.frames > 0 && !o.path))
+        o.fixed = cameraOptions(p, defaultCamera(scene.scene));
+    return runViewer(scene, o);
+}
+
+int runDemo(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) return std::printf("%s", kDemoHelp), 0;
+    ParsedArgs p = parseArgs(args, {{"--frames", "--out-dir"}, {}});
+    if (!p.positional.empty()) throw InputError("demo: takes no SCENE (it shows the default airport)");
+    std::string why;
+    if (displayAvailable(why)) return runView({});
+    std::string frames = p.value("--frames").value_or("96"), dir = p.value("--out-dir").value_or("tarmac-approach");
+    std::fprintf(stderr, "tarmac demo: %s, so the approach path is rendered headless instead\n", why.c_str());
+    return runRender({"--path", "approach", "--frames", frames, "--out-dir", dir});
+}
+
+} // namespace tarmac

@@ -1,0 +1,21 @@
+// What the subcommands share: the scene, grid and camera options.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "camera/camera.h"
+#include "cli/args.h"
+#include "marking/prepared_scene.h"
+
+namespace tarmac {
+
+bool wantsHelp(const std::vector<std::string>& args);
+
+// SCENE (at most one positional argument), or the built-in default airport.
+Scene loadScene(const ParsedArgs& p);
+GridOptions gridOptions(const ParsedArgs& p);
+
+// --eye, --target, --fov over `base`; throws InputError when unusable.
+Camera cameraOptions(const ParsedArgs& p, Camera base);
+
+} // namespace tarmac

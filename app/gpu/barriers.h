@@ -1,0 +1,27 @@
+// synchronization2 barriers, written once for every pass.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <initializer_list>
+
+namespace tarmac {
+
+struct ImageTransition {
+    VkImage image;
+    VkPipelineStageFlags2 srcStage;
+    VkAccessFlags2 srcAccess;
+    VkImageLayout from;
+    VkPipelineStageFlags2 dstStage;
+    VkAccessFlags2 dstAccess;
+    VkImageLayout to;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    uint32_t baseMip = 0, mipCount = 1;
+};
+
+// One vkCmdPipelineBarrier2 for up to four image transitions.
+void transition(VkCommandBuffer cmd, std::initializer_list<ImageTransition> images);
+
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+} // namespace tarmac

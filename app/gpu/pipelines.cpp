@@ -1,0 +1,138 @@
+#include "gpu/pipelines.h"
+
+#include <cstdint>
+
+#include "layout.h"
+#include "gpu/vk_check.h"
+
+namespace tarmac {
+
+namespace {
+#include "spirv.h"
+
+VkShaderModule createModule(const Device& dev, const uint32_t* words, size_t bytes) {
+    VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    ci.codeSize = bytes;
+    ci.pCode = words;
+    VkShaderModule m;
+    VK_CHECK(vkCreateShaderModule(dev.device, &ci, nullptr, &m));
+    return m;
+}
+
+struct PipelineDesc {
+    const uint32_t* vert;
+    size_t vertBytes;
+    const uint32_t* frag;
+    size_t fragBytes;
+    const VkPipelineVertexInputStateCreateInfo* vertexInput;
+    bool depthTest;
+    bool alphaBlend = false; // straight alpha over the attachment (the text overlay)
+};
+
+VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc& d, VkFormat format,
+                 VkSampleCountFlagBits samples, VkFormat depthFormat) {
+    VkShaderModule vert = createModule(dev, d.vert, d.vertBytes);
+    VkShaderModule frag = createModule(dev, d.frag, d.fragBytes);
+    VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                                 {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = vert;
+    stages[0].pName = "main";
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = frag;
+    stages[1].pName = "main";
+    VkPipelineVertexInputStateCreateInfo noInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_NONE;
+    raster.lineWidth = 1;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = samples;
+    VkPipelineColorBlendAttachmentState blendAttachment{};
+    blendAttachment.colorWriteMask = 0xF;
+    if (d.alphaBlend) {
+        blendAttachment.blendEnable = VK_TRUE;
+        blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    }
+    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = 1;
+    blend.pAttachments = &blendAttachment;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = d.depthTest;
+    depth.depthWriteEnable = d.depthTest;
+    depth.depthCompareOp = VK_COMPARE_OP_GREATER; // reversed Z: 1 at the near plane, 0 at infinity
+    VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamicStates;
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &format;
+    rendering.depthAttachmentFormat = depthFormat;
+
+    VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+    pci.stageCount = 2;
+    pci.pStages = stages;
+    pci.pVertexInputState = d.vertexInput ? d.vertexInput : &noInput;
+    pci.pInputAssemblyState = &assembly;
+    pci.pViewportState = &viewport;
+    pci.pRasterizationState = &raster;
+    pci.pMultisampleState = &multisample;
+    pci.pDepthStencilState = &depth;
+    pci.pColorBlendState = &blend;
+    pci.pDynamicState = &dynamic;
+    pci.layout = layout;
+    VkPipeline pipeline;
+    VK_CHECK(vkCreateGraphicsPipelines(dev.device, VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline));
+    vkDestroyShaderModule(dev.device, frag, nullptr);
+    vkDestroyShaderModule(dev.device, vert, nullptr);
+    return pipeline;
+}
+} // namespace
+
+VkPipeline createFullscreenPipeline(const Device& dev, VkPipelineLayout layout, FullscreenPass pass, VkFormat format,
+                                    VkSampleCountFlagBits samples, VkFormat depthFormat) {
+    bool background = pass == FullscreenPass::Background;
+    PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert,
+                   background ? spv_background_frag : spv_markings_frag,
+                   background ? sizeof spv_background_frag : sizeof spv_markings_frag, nullptr, false};
+    return build(dev, layout, d, format, samples, depthFormat);
+}
+
+VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,
+                                VkSampleCountFlagBits samples, VkFormat depthFormat) {
+    VkVertexInputBindingDescription binding{0, sizeof(gpu::GroundVertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription attributes[2] = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gpu::GroundVertex, position))},
+        {1, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(gpu::GroundVertex, uv))}};
+    VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    input.vertexBindingDescriptionCount = 1;
+    input.pVertexBindingDescriptions = &binding;
+    input.vertexAttributeDescriptionCount = 2;
+    input.pVertexAttributeDescriptions = attributes;
+    PipelineDesc d{spv_ground_vert, sizeof spv_ground_vert, spv_ground_frag, sizeof spv_ground_frag, &input,
+                   kind == GroundKind::Raised};
+    return build(dev, layout, d, format, samples, depthFormat);
+}
+
+VkPipeline createOverlayPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format) {
+    VkVertexInputBindingDescription binding{0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription attr{0, 0, VK_FORMAT_R32G32_SFLOAT, 0};
+    VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    input.vertexBindingDescriptionCount = 1;
+    input.pVertexBindingDescriptions = &binding;
+    input.vertexAttributeDescriptionCount = 1;
+    input.pVertexAttributeDescriptions = &attr;
+    PipelineDesc d{spv_overlay_vert, sizeof spv_overlay_vert, spv_overlay_frag, sizeof spv_overlay_frag, &input, false, true};
+    return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
+}
+
+} // namespace tarmac

@@ -1,0 +1,23 @@
+// SPIR-V compiled at build time (embedded in the binary) and the pipelines built from it.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include "gpu/device.h"
+
+namespace tarmac {
+
+enum class FullscreenPass { Background, Markings };
+enum class GroundKind { Flat, Raised };
+
+// A full-screen triangle into one colour attachment.
+VkPipeline createFullscreenPipeline(const Device& dev, VkPipelineLayout layout, FullscreenPass pass, VkFormat format,
+                                    VkSampleCountFlagBits samples, VkFormat depthFormat);
+// Ground triangles: flat ones paint in order without depth; raised ones test and write
+// reversed-Z depth.
+VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,
+                                VkSampleCountFlagBits samples, VkFormat depthFormat);
+
+// Text quads in pixels, alpha-blended over a colour attachment.
+VkPipeline createOverlayPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format);
+
+} // namespace tarmac

@@ -1,0 +1,37 @@
+// Buffers and images with their memory, created and destroyed explicitly.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <cstddef>
+
+#include "gpu/device.h"
+
+namespace tarmac {
+
+struct Buffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr; // host-visible buffers stay mapped
+};
+
+struct Image {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+};
+
+Buffer createHostBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage);
+// Device-local buffer filled through a staging copy (empty data still gets 16 bytes:
+// Vulkan has no zero-sized buffers).
+Buffer createDeviceBuffer(const Device& dev, const void* data, size_t size, VkBufferUsageFlags usage);
+void destroyBuffer(const Device& dev, Buffer& b);
+
+Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                       uint32_t mipLevels = 1, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples);
+void destroyImage(const Device& dev, Image& img);
+
+} // namespace tarmac

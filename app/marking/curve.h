@@ -1,0 +1,54 @@
+// From polylines to curve segments: tangents by method.md's normal rules, then each
+// segment in its chord frame with the stable closed-form parameters.
+#pragma once
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace tarmac {
+
+struct CurveSegment {
+    glm::dvec2 p1, p2;  // world end points
+    glm::dvec2 mid;     // chord midpoint
+    glm::dvec2 dir;     // unit chord direction e; the left normal is (-dir.y, dir.x)
+    double halfLength;
+    double c1, s1, c2, s2; // support circles: c = t.e, s1 = -(t1.n), s2 = t2.n
+    double halfWidth;
+    double reach;       // half width plus the offset of the outermost parallel copy
+    double arcStart;    // running chord length of the polyline at p1 (dash phase)
+    uint32_t marking;   // index into Scene::markings
+    uint32_t flags;     // gpu::kSegButt*, gpu::kSegRound*
+};
+
+// A tangent-to-chord angle above this splits the segment on its support circle: the
+// closed form's slope grows without bound at 90 degrees and the minor-arc assumption
+// fails beyond it (method.md).
+constexpr double kMaxEndAngleDeg = 80.0;
+// Beyond this the tangent turns back on the chord (a hairpin in the polyline): the
+// support circle's major arc would loop far away, so the tangent is clamped to
+// kMaxEndAngleDeg instead of split.
+constexpr double kMaxSplitAngleDeg = 120.0;
+
+// Unit tangents at the points, oriented along the polyline. Interior points: the tangent
+// of the circle through the point and its neighbours; open ends: the circle through the
+// end and its neighbour that matches the neighbour's tangent; normals from the file win.
+std::vector<glm::dvec2> polylineTangents(const std::vector<glm::dvec2>& points,
+                                         const std::vector<glm::dvec2>& normals, bool closed);
+
+// Consecutive duplicate points removed (and a closing point equal to the first).
+std::vector<glm::dvec2> distinctPoints(const std::vector<glm::dvec2>& points, bool closed);
+
+// The segment from p1 to p2 with the given unit tangents at its ends.
+CurveSegment makeSegment(glm::dvec2 p1, glm::dvec2 t1, glm::dvec2 p2, glm::dvec2 t2);
+
+// Every marking's segments, in marking order.
+std::vector<CurveSegment> buildSegments(const Scene& scene);
+
+// Chord-frame curve offset y(x) and world point of a segment, in double.
+double curveOffset(const CurveSegment& s, double x);
+glm::dvec2 curvePoint(const CurveSegment& s, double x);
+glm::dvec2 toChordFrame(const CurveSegment& s, glm::dvec2 world);
+
+} // namespace tarmac

@@ -1,0 +1,51 @@
+// The domain grid (method.md's list1 / list2): square cells over the ground, each listing
+// the segments whose stroke, widened by the filter margin, reaches it. Only occupied
+// cells are stored, in an open-addressing hash table keyed by the cell's corner, so
+// memory grows with the markings and not with the airport's area.
+#pragma once
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <span>
+#include <vector>
+
+#include "marking/curve.h"
+
+namespace tarmac {
+
+struct GridOptions {
+    double filterMargin = 2.0; // metres: the largest pixel footprint half-extent served
+    double cellSize = 0;       // 0: choose from the scene
+    // Cell size choice: the smallest power of two whose lists hold at most this many
+    // entries per segment (each segment in a few cells, few segments per cell), or
+    // minEntries, whichever is more: a small scene can afford fine cells.
+    double entriesPerSegment = 4.0;
+    size_t minEntries = 16384;
+};
+
+struct Grid {
+    double cellSize = 1;
+    double filterMargin = 0;
+    glm::dvec2 origin{0};          // world corner of cell (0, 0)
+    uint32_t columns = 0, rows = 0;
+    std::vector<glm::uvec2> table; // list1: {key, offset into lists} or {kEmptyCellKey, 0}
+    std::vector<uint32_t> lists;   // list2: per cell: count, then segment indices ascending
+    uint32_t maxProbe = 0;
+    uint32_t occupiedCells = 0;
+    uint32_t maxSegmentsPerCell = 0;
+    double meanSegmentsPerCell = 0;
+};
+
+Grid buildGrid(const std::vector<CurveSegment>& segments, const GridOptions& options);
+
+// The segments listed for the cell holding a world point (empty outside every cell).
+std::span<const uint32_t> cellSegments(const Grid& grid, glm::dvec2 world);
+
+// Lower bound of the distance from a segment's curve to a point; used to list the cells a
+// stroke reaches, and by tests. Exact to within the sub-chord deviation bound.
+struct CurveHull {
+    std::vector<glm::dvec2> vertices; // the curve as sub-chords
+    double slack;                     // bound on the curve's distance from those chords
+};
+CurveHull curveHull(const CurveSegment& s);
+
+} // namespace tarmac

@@ -1,0 +1,84 @@
+#include "marking/prepared_scene.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace tarmac {
+
+namespace {
+
+// Splits each mesh's triangles into flat and raised runs. Flat runs keep file order (they
+// are painted over one another); raised ones are depth-tested.
+void prepareGround(PreparedScene& p) {
+    if (p.segments.empty() && !p.scene.ground.empty()) {
+        glm::dvec2 lo, hi;
+        sceneBounds(p.scene, lo, hi);
+        p.localOrigin = glm::floor(0.5 * (lo + hi));
+    }
+    std::vector<uint32_t> raised;
+    std::vector<std::pair<size_t, int>> raisedRuns; // (count, material) in raised order
+    for (const GroundMesh& mesh : p.scene.ground) {
+        uint32_t base = uint32_t(p.groundVertices.size());
+        for (size_t i = 0; i < mesh.positions.size(); ++i) {
+            glm::dvec3 local = mesh.positions[i] - glm::dvec3(p.localOrigin, 0);
+            p.groundVertices.push_back({glm::vec3(local), mesh.uvs.empty() ? glm::vec2(0) : mesh.uvs[i]});
+        }
+        uint32_t flatStart = uint32_t(p.groundIndices.size());
+        size_t raisedStart = raised.size();
+        for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+            double zmin = 1e300, zmax = -1e300;
+            for (int k = 0; k < 3; ++k) {
+                double z = mesh.positions[mesh.indices[t + size_t(k)]].z;
+                zmin = std::min(zmin, z), zmax = std::max(zmax, z);
+            }
+            ++p.groundTriangles;
+            if (zmax < -gpu::kFlatHeight) {
+                ++p.droppedTriangles;
+                continue;
+            }
+            std::vector<uint32_t>& dst = (zmin >= -gpu::kFlatHeight && zmax <= gpu::kFlatHeight) ? p.groundIndices : raised;
+            for (int k = 0; k < 3; ++k) dst.push_back(base + mesh.indices[t + size_t(k)]);
+        }
+        if (p.groundIndices.size() > flatStart)
+            p.flatDraws.push_back({flatStart, uint32_t(p.groundIndices.size() - flatStart), mesh.material});
+        if (raised.size() > raisedStart) raisedRuns.push_back({raised.size() - raisedStart, mesh.material});
+    }
+    uint32_t at = uint32_t(p.groundIndices.size());
+    p.groundIndices.insert(p.groundIndices.end(), raised.begin(), raised.end());
+    for (auto [count, material] : raisedRuns) {
+        p.raisedDraws.push_back({at, uint32_t(count), material});
+        at += uint32_t(count);
+    }
+}
+
+} // namespace
+
+PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
+    auto start = std::chrono::steady_clock::now();
+    PreparedScene p;
+    p.scene = std::move(scene);
+    p.segments = buildSegments(p.scene);
+    p.grid = buildGrid(p.segments, gridOptions);
+    if (!p.segments.empty())
+        p.localOrigin = glm::floor(p.grid.origin + 0.5 * p.grid.cellSize * glm::dvec2(p.grid.columns, p.grid.rows));
+    for (const CurveSegment& s : p.segments) {
+        gpu::Segment g{};
+        g.mid = glm::vec2(s.mid - p.localOrigin);
+        g.dir = glm::vec2(s.dir);
+        g.halfLength = float(s.halfLength);
+        g.halfWidth = float(s.halfWidth);
+        g.c1 = float(s.c1), g.s1 = float(s.s1), g.c2 = float(s.c2), g.s2 = float(s.s2);
+        g.marking = s.marking;
+        g.flags = s.flags;
+        g.arcStart = float(s.arcStart);
+        g.reach = float(s.reach);
+        p.gpuSegments.push_back(g);
+    }
+    for (const Marking& m : p.scene.markings)
+        p.gpuMarkings.push_back({m.color, float(m.dashOn), float(m.dashOff), float(m.spacing), uint32_t(m.lines)});
+    prepareGround(p);
+    p.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return p;
+}
+
+} // namespace tarmac

@@ -1,0 +1,38 @@
+// The scene prepared for the GPU: segments, the domain grid, and their buffer images in
+// the shared layout, with the figures `tarmac info` reports.
+#pragma once
+#include <vector>
+
+#include "marking/curve.h"
+#include "marking/grid.h"
+#include "layout.h"
+#include "scene/scene.h"
+
+namespace tarmac {
+
+// A run of ground triangles with one material, drawn in file order.
+struct GroundDraw {
+    uint32_t firstIndex, indexCount;
+    int material; // -1: white, untextured
+};
+
+struct PreparedScene {
+    Scene scene;
+    std::vector<CurveSegment> segments; // double precision, world frame
+    Grid grid;
+    glm::dvec2 localOrigin{0};           // world point that scene-local coordinates start from
+    std::vector<gpu::Segment> gpuSegments;
+    std::vector<gpu::Marking> gpuMarkings;
+    std::vector<gpu::GroundVertex> groundVertices; // scene-local
+    std::vector<uint32_t> groundIndices;
+    std::vector<GroundDraw> flatDraws;   // lying on z = 0: painter's order, no depth
+    std::vector<GroundDraw> raisedDraws; // standing above it: depth-tested, hide markings
+    size_t groundTriangles = 0, droppedTriangles = 0; // dropped: wholly below the ground
+    double prepareMs = 0;
+};
+
+// Builds segments and grid; positions go to the GPU relative to localOrigin (the scene's
+// centre) so float keeps sub-millimetre precision across an airport.
+PreparedScene prepareScene(Scene scene, const GridOptions& grid = {});
+
+} // namespace tarmac

@@ -1,0 +1,1 @@
+tarmac_layer(render SOURCES frame.cpp ground.cpp headless.cpp renderer.cpp LAYERS gpu marking camera)

@@ -1,0 +1,3 @@
+tarmac_layer(scene
+  SOURCES atomic_file.cpp gltf_loader.cpp gltf_writer.cpp image_io.cpp scene.cpp values.cpp
+  LINK TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB)

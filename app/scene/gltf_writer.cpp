@@ -1,0 +1,179 @@
+#include "scene/gltf_writer.h"
+
+#include <tiny_gltf.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <sstream>
+
+#include "scene/atomic_file.h"
+
+namespace tarmac {
+
+namespace {
+
+struct ModelBuilder {
+    tinygltf::Model model;
+    std::map<std::tuple<float, float, float, float>, int> materials;
+
+    ModelBuilder() {
+        model.asset.version = "2.0";
+        model.asset.generator = "tarmac";
+        model.buffers.emplace_back();
+        model.scenes.emplace_back();
+        model.defaultScene = 0;
+    }
+
+    // Appends the bytes as a buffer view with one accessor over them; returns the accessor.
+    int addAccessor(const void* bytes, size_t size, int target, int componentType, int type, size_t count,
+                    std::vector<double> min = {}, std::vector<double> max = {}) {
+        std::vector<unsigned char>& data = model.buffers[0].data;
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = data.size();
+        view.byteLength = size;
+        view.target = target;
+        const auto* b = static_cast<const unsigned char*>(bytes);
+        data.insert(data.end(), b, b + size);
+        tinygltf::Accessor acc;
+        acc.bufferView = int(model.bufferViews.size());
+        acc.componentType = componentType;
+        acc.type = type;
+        acc.count = count;
+        acc.minValues = std::move(min);
+        acc.maxValues = std::move(max);
+        model.bufferViews.push_back(view);
+        model.accessors.push_back(acc);
+        return int(model.accessors.size() - 1);
+    }
+
+    // Float VEC3 data, world Z-up converted to glTF Y-up (with the bounds POSITION needs).
+    int addVec3(const std::vector<glm::dvec3>& values, bool withBounds) {
+        std::vector<float> f;
+        std::vector<double> lo(3, 1e300), hi(3, -1e300);
+        for (const glm::dvec3& v : values) {
+            float xyz[3] = {float(v.x), float(v.z), float(-v.y)};
+            for (int k = 0; k < 3; ++k) {
+                f.push_back(xyz[k]);
+                lo[size_t(k)] = std::min(lo[size_t(k)], double(xyz[k]));
+                hi[size_t(k)] = std::max(hi[size_t(k)], double(xyz[k]));
+            }
+        }
+        if (!withBounds) lo.clear(), hi.clear();
+        return addAccessor(f.data(), f.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                           TINYGLTF_TYPE_VEC3, values.size(), lo, hi);
+    }
+
+    int addIndices(const std::vector<uint32_t>& idx) {
+        return addAccessor(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+                           TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, idx.size());
+    }
+
+    void addNode(tinygltf::Mesh mesh, const std::string& name) {
+        mesh.name = name;
+        model.meshes.push_back(std::move(mesh));
+        tinygltf::Node node;
+        node.mesh = int(model.meshes.size() - 1);
+        node.name = name;
+        model.nodes.push_back(node);
+        model.scenes[0].nodes.push_back(int(model.nodes.size() - 1));
+    }
+
+    void addGround(const GroundMesh& g, const Scene& scene) {
+        tinygltf::Primitive prim;
+        prim.mode = TINYGLTF_MODE_TRIANGLES;
+        prim.attributes["POSITION"] = addVec3(g.positions, true);
+        prim.indices = addIndices(g.indices);
+        prim.material = material(g.material >= 0 ? scene.materials[size_t(g.material)].color : glm::vec4(1));
+        tinygltf::Mesh mesh;
+        mesh.primitives.push_back(prim);
+        addNode(mesh, g.name);
+    }
+
+    int material(glm::vec4 c) {
+        auto key = std::make_tuple(c.x, c.y, c.z, c.w);
+        if (auto it = materials.find(key); it != materials.end()) return it->second;
+        tinygltf::Material m;
+        m.pbrMetallicRoughness.baseColorFactor = {double(c.x), double(c.y), double(c.z), double(c.w)};
+        m.pbrMetallicRoughness.metallicFactor = 0;
+        model.materials.push_back(m);
+        return materials[key] = int(model.materials.size() - 1);
+    }
+
+    void addMarking(const Marking& m) {
+        std::vector<glm::dvec3> pts;
+        for (glm::dvec2 p : m.points) pts.emplace_back(p, 0);
+        tinygltf::Primitive prim;
+        prim.mode = m.closed ? TINYGLTF_MODE_LINE_LOOP : TINYGLTF_MODE_LINE_STRIP;
+        prim.attributes["POSITION"] = addVec3(pts, true);
+        if (!m.normals.empty()) {
+            std::vector<glm::dvec3> n;
+            for (glm::dvec2 v : m.normals) n.emplace_back(v, 0);
+            prim.attributes["NORMAL"] = addVec3(n, false);
+        }
+        prim.material = material(m.color);
+        tinygltf::Value::Object extras;
+        extras["width"] = tinygltf::Value(m.width);
+        extras["cap"] = tinygltf::Value(std::string(capName(m.cap)));
+        extras["smooth"] = tinygltf::Value(m.smooth);
+        if (m.dashOn > 0)
+            extras["dash"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(m.dashOn), tinygltf::Value(m.dashOff)});
+        if (m.lines > 1) {
+            extras["lines"] = tinygltf::Value(m.lines);
+            extras["spacing"] = tinygltf::Value(m.spacing);
+        }
+        prim.extras = tinygltf::Value(extras);
+        tinygltf::Mesh mesh;
+        mesh.primitives.push_back(prim);
+        addNode(mesh, m.name);
+    }
+
+    // Background, extent and the runways and taxi route (world metres, Z up).
+    void addSceneExtras(const Scene& s) {
+        using V = tinygltf::Value;
+        auto color = [](glm::vec3 c) { return V(V::Array{V(double(c.x)), V(double(c.y)), V(double(c.z))}); };
+        V::Object e;
+        e["sky"] = color(s.skyColor);
+        e["ground"] = color(s.groundColor);
+        if (s.hasExtent)
+            e["extent"] = V(V::Array{V(s.extentMin.x), V(s.extentMin.y), V(s.extentMax.x), V(s.extentMax.y)});
+        if (!s.runways.empty()) {
+            V::Array runways;
+            for (const Runway& r : s.runways) {
+                V::Object o;
+                o["name"] = V(r.name);
+                o["ends"] = V(V::Array{V(r.threshold1.x), V(r.threshold1.y), V(r.threshold2.x), V(r.threshold2.y)});
+                o["width"] = V(r.width);
+                runways.push_back(V(o));
+            }
+            e["runways"] = V(runways);
+        }
+        if (!s.taxiRoute.empty()) {
+            V::Array route;
+            for (glm::dvec2 p : s.taxiRoute) route.push_back(V(p.x)), route.push_back(V(p.y));
+            e["taxiRoute"] = V(route);
+        }
+        model.scenes[0].extras = V(e);
+    }
+};
+
+} // namespace
+
+void writeGltf(const std::string& path, const Scene& scene) {
+    ModelBuilder b;
+    for (const GroundMesh& g : scene.ground) b.addGround(g, scene);
+    for (const Marking& m : scene.markings) b.addMarking(m);
+    b.addSceneExtras(scene);
+    tinygltf::TinyGLTF gltf;
+    std::ostringstream json;
+    if (!gltf.WriteGltfSceneToStream(&b.model, json, true, false)) throw InputError(path + ": cannot encode glTF");
+    std::string text = json.str();
+    writeFileAtomically(path, [&](FILE* f, std::string& err) {
+        if (std::fwrite(text.data(), 1, text.size(), f) == text.size()) return true;
+        err = std::strerror(errno);
+        return false;
+    });
+}
+
+} // namespace tarmac
