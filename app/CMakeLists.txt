@@ -50,5 +50,7 @@ foreach(layer ${TARMAC_LAYERS})
 endforeach()
 
 add_executable(tarmac main.cpp)
+# build/tarmac, where the README and users look for it.
+set_target_properties(tarmac PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(tarmac PRIVATE tarmac_cli)
 target_compile_options(tarmac PRIVATE ${TARMAC_WARNINGS})

@@ -30,6 +30,8 @@ TM_CONST kBindingMarkings = 2;  // readonly buffer Marking[]
 TM_CONST kBindingCellTable = 3; // readonly buffer uvec2[] (list1: hash table of cells)
 TM_CONST kBindingCellLists = 4; // readonly buffer uint[] (list2: count, then segment ids)
 TM_CONST kBindingGround = 5;    // sampler2D: the ground pass's resolved image (alpha: raised)
+TM_CONST kBindingLevels = 6;    // readonly buffer GridLevel[] (the grid pyramid, finest first)
+TM_CONST kBindingStats = 7;     // buffer PassStats: segments evaluated, when asked for
 // Set 1, ground pass only: the material's base colour texture.
 TM_CONST kBindingMaterialTexture = 0;
 
@@ -44,6 +46,10 @@ TM_CONST kSegButtStart = 1u; // open end at p1 with a butt cap
 TM_CONST kSegButtEnd = 2u;   // open end at p2 with a butt cap
 TM_CONST kSegRoundStart = 4u; // open end at p1 with a round cap
 TM_CONST kSegRoundEnd = 8u;   // open end at p2 with a round cap
+
+// A pixel's footprint is cut into at most this many slices along its long screen axis,
+// each looked up and filtered on its own (bounded work per pixel).
+TM_CONST kMaxSlices = 8u;
 
 // A cell key no real cell can have (cells are 16-bit per axis).
 TM_CONST kEmptyCellKey = 0xFFFFFFFFu;
@@ -86,6 +92,33 @@ struct Segment {
     uint flags;      // kSegButt*, kSegRound*
     float arcStart;  // running chord length of the polyline at p1 (dash phase)
     float reach;     // half width plus the offset of the outermost parallel copy
+    // At a join, the angle (radians, left positive) from the end's outward tangent to the
+    // cut that splits the stroke with the neighbour segment: half the turn between the
+    // two tangents, 0 at a smooth (C1) join. Unused at open ends.
+    float joinTurn1, joinTurn2;
+};
+
+// One level of the grid pyramid: square cells that list every segment whose stroke,
+// widened by `margin`, reaches them. A footprint slice whose reach is at most `margin`
+// finds everything that can cover it in the cell holding its centre.
+struct GridLevel {
+    vec2 origin;      // scene-local corner of cell (0, 0)
+    float cellSize;   // metres
+    float margin;     // metres
+    uint columns;     // cells per axis: a point outside them is in no cell
+    uint rows;
+    uint tableOffset; // this level's first slot in the cell table
+    uint hashMask;    // its table size - 1 (a power of two)
+    uint maxProbe;    // its longest probe sequence
+    uint pad0, pad1, pad2;
+};
+
+// Filled by the marking pass when FrameUniforms.collectStats is set.
+struct PassStats {
+    uint evaluated;   // segment evaluations, all pixels
+    uint maxPerPixel; // the most in one pixel
+    uint pixels;      // pixels that looked anything up
+    uint slices;      // footprint slices looked up
 };
 
 struct Marking {
@@ -104,17 +137,16 @@ struct FrameUniforms {
     vec4 up;           // unit screen-up (w unused)
     vec4 skyColor;     // linear RGB
     vec4 groundColor;  // linear RGB
-    vec2 gridOrigin;   // scene-local corner of cell (0, 0)
-    float cellSize;    // metres
-    float filterMargin; // largest footprint half-extent the grid was built for, metres
+    vec2 sceneLo;      // scene-local bounds of every stroke, widened by its reach
+    vec2 sceneHi;
     uvec2 imageSize;
-    uint hashMask;     // cell table size - 1 (a power of two)
-    uint maxProbe;     // longest probe sequence in the table
+    uint levelCount;   // grid pyramid levels
+    uint coarsestList; // offset in the cell lists of the coarsest level's whole set
     uint segmentCount;
     uint outputKind;   // kOutput*
     uint variant;      // kVariant*
-    uint gridColumns;  // cells per axis: a point outside them is in no cell
-    uint gridRows;
+    uint collectStats; // 1: count segment evaluations into PassStats
+    uint sceneList;    // offset in the cell lists of every scene segment (brute force)
     uint pad0, pad1, pad2;
 };
 
@@ -141,16 +173,19 @@ struct GroundVertex {
 };
 static_assert(sizeof(GroundVertex) == 20, "GroundVertex is tightly packed");
 static_assert(sizeof(GroundPush) == 32, "GroundPush must match std430");
-static_assert(sizeof(Segment) == 56, "Segment must match std430");
+static_assert(sizeof(Segment) == 64, "Segment must match std430");
+static_assert(sizeof(GridLevel) == 48, "GridLevel must match std430");
+static_assert(sizeof(PassStats) == 16, "PassStats must match std430");
 static_assert(sizeof(Marking) == 32, "Marking must match std430");
 static_assert(sizeof(FrameUniforms) == 224, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
 static_assert(sizeof(OverlayPush) == 32, "OverlayPush must match std430");
 // Offsets where a vec2 or a scalar follows a vec4 or a vec2: the places std140/std430
 // would pad if the order were wrong.
-static_assert(offsetof(Segment, halfLength) == 16 && offsetof(Segment, reach) == 52, "Segment offsets");
+static_assert(offsetof(Segment, halfLength) == 16 && offsetof(Segment, joinTurn1) == 56, "Segment offsets");
+static_assert(offsetof(GridLevel, cellSize) == 8 && offsetof(GridLevel, columns) == 16, "GridLevel offsets");
 static_assert(offsetof(Marking, dashOn) == 16 && offsetof(Marking, lines) == 28, "Marking offsets");
-static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, gridOrigin) == 160 &&
+static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, sceneLo) == 160 &&
                   offsetof(FrameUniforms, imageSize) == 176 && offsetof(FrameUniforms, variant) == 200,
               "FrameUniforms offsets");
 static_assert(offsetof(GroundPush, raised) == 16, "GroundPush offsets");

@@ -1,7 +1,10 @@
 #version 460
-// The marking pass: each pixel's ray meets the ground plane z = 0 at p0; the cell holding
-// p0 lists the segments whose stroke (widened by the filter margin) can reach it; each of
-// those gives a coverage of the pixel's footprint, computed analytically from the ray.
+// The marking pass: each pixel's square is a footprint on the ground z = 0. A long
+// footprint is cut into slices along its long screen axis, each with its own ray, so
+// perspective stays exact and each slice is roughly as wide as it is long. Each slice
+// looks up the finest pyramid level whose margin covers it; the cell holding its centre
+// lists every segment that can reach it, and each of those gives the covered fraction of
+// the slice, computed analytically. The pixel is the mean of its slices.
 #extension GL_GOOGLE_include_directive : require
 #include "layout.h"
 #define tm_real float
@@ -14,6 +17,8 @@ layout(std430, binding = kBindingSegments) readonly buffer SegmentBlock { Segmen
 layout(std430, binding = kBindingMarkings) readonly buffer MarkingBlock { Marking markings[]; };
 layout(std430, binding = kBindingCellTable) readonly buffer CellTableBlock { uvec2 cellTable[]; };
 layout(std430, binding = kBindingCellLists) readonly buffer CellListBlock { uint cellLists[]; };
+layout(std430, binding = kBindingLevels) readonly buffer LevelBlock { GridLevel levels[]; };
+layout(std430, binding = kBindingStats) buffer StatsBlock { PassStats stats; };
 layout(binding = kBindingGround) uniform sampler2D groundImage;
 
 layout(location = 0) out vec4 outColor;
@@ -21,25 +26,44 @@ layout(location = 0) out vec4 outColor;
 // With end angles below 80 degrees the curve stays within 1.35 half lengths of the chord
 // midpoint: a cheap reject before the full evaluation.
 const float kBulgeReach = 1.35;
+// Footprints shorter than this (metres) along their long axis are not sliced: the
+// straight-edge model is exact enough there, and slicing costs a lookup per slice.
+const float kMinSliceLength = 1.0;
+// How markings under one footprint combine. Close up they overlap only where they cross,
+// and crossing strokes are independent layers, painted in file order. Far away a
+// footprint holds many disjoint markings (a row of bars, both sides of a runway), whose
+// coverages add. The two models blend by the slice's reach (metres); both agree when
+// one marking covers the slice, so the blend is continuous.
+const float kNearReach = 0.5;
+const float kFarReach = 4.0;
 
-// Markings accumulate premultiplied over a transparent start, so the result composites
-// over whatever the ground pass left (pavement, texture) in one step.
 struct Accum {
-    vec3 color;          // premultiplied colour of the markings so far
-    float coverage;      // union of all markings so far (their alpha)
+    vec3 overColor;      // independent layers in file order: premultiplied colour
+    float overAlpha;
+    float overCoverage;  // their union
+    vec3 sumColor;       // disjoint markings: sums
+    float sumAlpha;
+    float sumCoverage;
     uint marking;        // marking being accumulated
     float markingCoverage;
     TM_Style style;      // its style
+    uint evaluated;      // segment evaluations, for PassStats
 };
 
-// Markings composite in file order; within one marking its segments overlap at joins, so
-// they combine by max rather than as independent layers.
+// Within one marking the segments partition the stroke (joins are cuts), so their
+// coverages add.
 void flushMarking(inout Accum a) {
     if (a.marking == kEmptyCellKey) return;
     Marking m = markings[a.marking];
-    float c = a.markingCoverage * m.color.a;
-    a.color = m.color.rgb * c + a.color * (1.0 - c);
-    a.coverage = 1.0 - (1.0 - a.coverage) * (1.0 - a.markingCoverage);
+    float c = min(a.markingCoverage, 1.0);
+    float ca = c * m.color.a;
+    a.overColor = m.color.rgb * ca + a.overColor * (1.0 - ca);
+    a.overAlpha = 1.0 - (1.0 - a.overAlpha) * (1.0 - ca);
+    a.overCoverage = 1.0 - (1.0 - a.overCoverage) * (1.0 - c);
+    a.sumColor += m.color.rgb * ca;
+    a.sumAlpha += ca;
+    a.sumCoverage += c;
+    a.marking = kEmptyCellKey;
 }
 
 void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) {
@@ -57,6 +81,7 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     vec2 rel = p0 - s.mid;
     float r = kBulgeReach * s.halfLength + s.reach + reach;
     if (dot(rel, rel) > r * r) return;
+    ++a.evaluated;
     vec2 n = vec2(-s.dir.y, s.dir.x);
     TM_Shape sh;
     sh.halfLength = s.halfLength;
@@ -66,39 +91,54 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     sh.s2 = s.s2;
     a.style.halfWidth = s.halfWidth;
     a.style.arcStart = s.arcStart;
+    a.style.joinTurn1 = s.joinTurn1;
+    a.style.joinTurn2 = s.joinTurn2;
     float c = tm_segmentCoverage(sh, a.style, s.flags, vec2(dot(rel, s.dir), dot(rel, n)),
                                  vec2(dot(jx, s.dir), dot(jx, n)), vec2(dot(jy, s.dir), dot(jy, n)));
-    a.markingCoverage = max(a.markingCoverage, c);
+    a.markingCoverage += c;
 }
 
-// The cell's list in list2, or an empty one.
-uvec2 cellRange(vec2 p0) {
-    vec2 g = (p0 - frame.gridOrigin) / frame.cellSize;
-    if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < float(frame.gridColumns) && g.y < float(frame.gridRows)))
-        return uvec2(0u);
+// The list of the level's cell holding p0: (first id's offset, count), or an empty one.
+uvec2 cellRange(uint level, vec2 p0) {
+    GridLevel l = levels[level];
+    vec2 g = (p0 - l.origin) / l.cellSize;
+    if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < float(l.columns) && g.y < float(l.rows))) return uvec2(0u);
     uint key = tm_cellKey(uint(g.x), uint(g.y));
-    uint slot = tm_cellHash(key) & frame.hashMask;
-    for (uint probe = 0u; probe <= frame.maxProbe; ++probe) {
-        uvec2 e = cellTable[slot];
+    uint slot = tm_cellHash(key) & l.hashMask;
+    for (uint probe = 0u; probe <= l.maxProbe; ++probe) {
+        uvec2 e = cellTable[l.tableOffset + slot];
         if (e.x == key) return uvec2(e.y + 1u, cellLists[e.y]);
         if (e.x == kEmptyCellKey) break;
-        slot = (slot + 1u) & frame.hashMask;
+        slot = (slot + 1u) & l.hashMask;
     }
     return uvec2(0u);
+}
+
+// The finest level whose margin covers `reach`, or levelCount when none does.
+uint levelFor(float reach) {
+    uint level = 0u;
+    while (level < frame.levelCount && levels[level].margin < reach) ++level;
+    return level;
+}
+
+// The segments that can cover a footprint centred at p0 reaching `reach` metres: the
+// finest level whose margin covers it, else (larger than the coarsest margin) all of the
+// coarsest level, when the footprint meets the scene at all.
+uvec2 footprintList(vec2 p0, vec2 jx, vec2 jy, float reach) {
+    if (frame.variant == kVariantBruteForce) return uvec2(frame.sceneList + 1u, cellLists[frame.sceneList]);
+    uint level = levelFor(reach);
+    if (level < frame.levelCount) return cellRange(level, p0);
+    vec2 extent = 0.5 * (abs(jx) + abs(jy));
+    if (any(lessThan(p0 + extent, frame.sceneLo)) || any(greaterThan(p0 - extent, frame.sceneHi))) return uvec2(0u);
+    return uvec2(frame.coarsestList + 1u, cellLists[frame.coarsestList]);
 }
 
 void main() {
     vec4 ground = texelFetch(groundImage, ivec2(gl_FragCoord.xy), 0);
     GroundHit h = groundHit(frame, gl_FragCoord.xy);
-    Accum a;
-    a.color = vec3(0.0);
-    a.coverage = 0.0;
-    a.marking = kEmptyCellKey;
-    a.markingCoverage = 0.0;
-    a.style.lines = 1u;
-    a.style.spacing = 0.0;
-    a.style.dashOn = 0.0;
-    a.style.dashOff = 0.0;
+    vec3 color = vec3(0.0); // premultiplied, mean over the slices
+    float alpha = 0.0, coverage = 0.0;
+    uint evaluated = 0u, sliceCount = 0u;
     // Raised geometry (ground.a = 1) in front of the ground hides the markings entirely.
     if (h.hit && ground.a < 1.0) {
         float k = frame.eye.w;
@@ -107,25 +147,61 @@ void main() {
         // ray itself (d p0 = t0 (dv - v dv.z / v.z)), not from neighbouring fragments.
         vec2 jx = h.t * (right.xy - h.dir.xy * (right.z / h.dir.z));
         vec2 jy = h.t * (-up.xy + h.dir.xy * (up.z / h.dir.z));
-        float reach = 0.5 * (length(jx) + length(jy));
-        if (reach > frame.filterMargin) {
-            // The grid only lists segments within the margin: filter no wider than that.
-            float shrink = frame.filterMargin / reach;
-            jx *= shrink;
-            jy *= shrink;
-            reach = frame.filterMargin;
+        bool alongX = length(jx) >= length(jy);
+        float major = max(length(jx), length(jy)), minor = min(length(jx), length(jy));
+        uint n = uint(clamp(ceil(major / max(minor, kMinSliceLength)), 1.0, float(kMaxSlices)));
+        // One lookup for the whole pixel first: where nothing is near, skip the slices. The
+        // footprint is a trapezoid, longer on its far side than the parallelogram at its
+        // centre, hence the doubled reach.
+        if (n > 1u && footprintList(h.p0, 2.0 * jx, 2.0 * jy, length(jx) + length(jy)).y == 0u) n = 0u;
+        sliceCount = n;
+        for (uint i = 0u; i < n; ++i) {
+            // Slice i of the pixel square, along its long axis: its own ray and Jacobian.
+            float offset = (float(i) + 0.5) / float(n) - 0.5;
+            GroundHit s = n == 1u ? h : groundHit(frame, gl_FragCoord.xy + (alongX ? vec2(offset, 0.0) : vec2(0.0, offset)));
+            if (!s.hit) continue; // this part of the pixel sees the sky
+            vec2 sx = s.t * (right.xy - s.dir.xy * (right.z / s.dir.z));
+            vec2 sy = s.t * (-up.xy + s.dir.xy * (up.z / s.dir.z));
+            if (alongX) sx /= float(n); else sy /= float(n);
+            float reach = 0.5 * (length(sx) + length(sy));
+            Accum a;
+            a.overColor = vec3(0.0);
+            a.overAlpha = 0.0;
+            a.overCoverage = 0.0;
+            a.sumColor = vec3(0.0);
+            a.sumAlpha = 0.0;
+            a.sumCoverage = 0.0;
+            a.marking = kEmptyCellKey;
+            a.markingCoverage = 0.0;
+            a.style.lines = 1u;
+            a.style.spacing = 0.0;
+            a.style.dashOn = 0.0;
+            a.style.dashOff = 0.0;
+            a.evaluated = 0u;
+            uvec2 range = footprintList(s.p0, sx, sy, reach);
+            for (uint j = 0u; j < range.y; ++j) addSegment(a, cellLists[range.x + j], s.p0, sx, sy, reach);
+            flushMarking(a);
+            evaluated += a.evaluated;
+            float far = smoothstep(kNearReach, kFarReach, reach);
+            float sumScale = a.sumAlpha > 1.0 ? 1.0 / a.sumAlpha : 1.0;
+            color += mix(a.overColor, a.sumColor * sumScale, far);
+            alpha += mix(a.overAlpha, min(a.sumAlpha, 1.0), far);
+            coverage += mix(a.overCoverage, min(a.sumCoverage, 1.0), far);
         }
-        if (frame.variant == kVariantBruteForce) {
-            for (uint i = 0u; i < frame.segmentCount; ++i) addSegment(a, i, h.p0, jx, jy, reach);
-        } else {
-            uvec2 range = cellRange(h.p0);
-            for (uint i = 0u; i < range.y; ++i) addSegment(a, cellLists[range.x + i], h.p0, jx, jy, reach);
-        }
-        flushMarking(a);
+        float inv = n > 0u ? 1.0 / float(n) : 0.0;
+        color *= inv;
+        alpha *= inv;
+        coverage *= inv;
+    }
+    if (frame.collectStats != 0u && sliceCount > 0u) {
+        atomicAdd(stats.evaluated, evaluated);
+        atomicMax(stats.maxPerPixel, evaluated);
+        atomicAdd(stats.pixels, 1u);
+        atomicAdd(stats.slices, sliceCount);
     }
     float visible = 1.0 - ground.a;
     if (frame.outputKind == kOutputCoverage)
-        outColor = vec4(a.coverage * visible, 0.0, 0.0, 1.0);
+        outColor = vec4(coverage * visible, 0.0, 0.0, 1.0);
     else
-        outColor = vec4(a.color * visible + ground.rgb * (1.0 - a.coverage * visible), 1.0);
+        outColor = vec4(color * visible + ground.rgb * (1.0 - alpha * visible), 1.0);
 }

@@ -98,7 +98,12 @@ struct TM_Style {
     tm_real dashOn;   // 0: solid
     tm_real dashOff;
     tm_real arcStart; // running chord length at the segment's start
+    tm_real joinTurn1; // at a join: angle from the outward tangent to the shared cut
+    tm_real joinTurn2;
 };
+
+// A join whose cut turns less than this from the end's normal is smooth (C1).
+#define TM_SMOOTH_JOIN tm_real(1e-4)
 
 // Coverage by a round cap's half disc (radius r, centre at -rel from p) of the part of the
 // footprint beyond the cut. The disc's edge is curved on the scale of the footprint, so
@@ -145,9 +150,12 @@ TM_FN tm_real tm_dashCoverage(tm_real s, tm_real on, tm_real off, tm_real a, tm_
 
 // Fraction of the footprint (parallelogram with edges jx, jy around p, in the chord frame)
 // covered by this segment's strokes, treating each edge as straight across the footprint.
-// Joins are the discs of the clamped distance; an open end is a flush cut perpendicular
-// to the curve's end tangent, plus for a round cap the half disc beyond it. Parallel
-// copies share the nearest point (offset curves share normals) and do not overlap.
+// An open end is a flush cut perpendicular to the curve's end tangent, plus for a round
+// cap the half disc beyond it. A join is a cut too, along the bisector of the two
+// tangents, so the segments of one marking partition its stroke and their coverages
+// add: at a smooth join the stroke runs on straight to the cut, at a corner the clamped
+// distance's disc gives the round join, halved by the cut. Parallel copies share the
+// nearest point (offset curves share normals) and do not overlap.
 TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 p, tm_real2 jx, tm_real2 jy) {
     TM_Nearest n = tm_nearest(sh, p);
     tm_real sd = n.signedDistance;
@@ -160,25 +168,23 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
         uint butt = end == 0 ? kSegButtStart : kSegButtEnd;
         uint round = end == 0 ? kSegRoundStart : kSegRoundEnd;
         bool join = (flags & (butt | round)) == 0u;
-        // A single line's join is the disc of the clamped distance. Parallel copies would
-        // make that disc a ring around the vertex; past a join they run on straight
-        // along the end tangent for one footprint reach instead, where the neighbour
-        // segment takes over (no seam, no ring).
-        if (join && st.lines == 1u) continue;
+        tm_real turn = join ? (end == 0 ? st.joinTurn1 : st.joinTurn2) : tm_real(0);
+        bool corner = abs(turn) > TM_SMOOTH_JOIN;
         tm_real xe = end == 0 ? -sh.halfLength : sh.halfLength;
         TM_CurveSample ce = tm_curveAt(sh, xe);
         tm_real2 outward = normalize(tm_real2(tm_real(1), ce.dy)) * (end == 0 ? tm_real(-1) : tm_real(1));
         tm_real2 edgeNormal = tm_real2(-outward.y, outward.x) * (end == 0 ? tm_real(-1) : tm_real(1));
         tm_real2 rel = p - tm_real2(xe, ce.y);
-        tm_real beyond = dot(rel, outward);
-        if (beyond > tm_real(0) && n.x == xe) {
+        if (!corner && dot(rel, outward) > tm_real(0) && n.x == xe) {
             // Past the cut the width is measured from the end tangent line, not from the
-            // end point: the stroke's edges run on straight to the cut.
+            // end point: the stroke's edges run on straight to the cut (and, at a join,
+            // into the neighbour, whose edges continue them).
             sd = dot(rel, edgeNormal);
             g = edgeNormal;
         }
-        tm_real ao = abs(dot(jx, outward)), bo = abs(dot(jy, outward));
-        tm_real cut = tm_footprintCdf((join ? tm_real(0.5) * (ao + bo) : tm_real(0)) - beyond, ao, bo);
+        tm_real2 cutNormal = corner ? cos(turn) * outward + sin(turn) * tm_real2(-outward.y, outward.x) : outward;
+        tm_real ao = abs(dot(jx, cutNormal)), bo = abs(dot(jy, cutNormal));
+        tm_real cut = tm_footprintCdf(-dot(rel, cutNormal), ao, bo);
         inside *= cut;
         if ((flags & round) != 0u)
             for (uint k = 0u; k < st.lines; ++k) {

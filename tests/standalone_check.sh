@@ -14,4 +14,5 @@ git ls-files -co --exclude-standard -z | while IFS= read -r -d '' f; do [ -e "$f
 cd "$work/repo"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build --parallel "$(nproc)" >/dev/null
+build/tarmac --help >/dev/null # where the README's Quick start runs it
 ctest --test-dir build -E '^Standalone\.' --output-on-failure

@@ -18,11 +18,12 @@ int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kInfoHelp), 0;
     ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin"}, {}});
     PreparedScene s = prepareScene(loadScene(p), gridOptions(p));
-    const Grid& g = s.grid;
+    const Grid& g = s.grid.levels[0];
     size_t segBytes = s.gpuSegments.size() * sizeof(gpu::Segment);
     size_t markBytes = s.gpuMarkings.size() * sizeof(gpu::Marking);
-    size_t tableBytes = g.table.size() * sizeof(glm::uvec2);
-    size_t listBytes = g.lists.size() * sizeof(uint32_t);
+    size_t tableBytes = s.grid.table.size() * sizeof(glm::uvec2);
+    size_t listBytes = s.grid.lists.size() * sizeof(uint32_t);
+    size_t levelBytes = s.grid.levels.size() * sizeof(gpu::GridLevel);
     size_t vertexBytes = s.groundVertices.size() * sizeof(gpu::GroundVertex);
     size_t indexBytes = s.groundIndices.size() * sizeof(uint32_t);
     size_t textureBytes = 0;
@@ -42,12 +43,18 @@ int runInfo(const std::vector<std::string>& args) {
                 g.origin.x, g.origin.y, g.filterMargin);
     std::printf("occupied cells: %u; cell table: %zu slots, longest probe %u\n", g.occupiedCells, g.table.size(), g.maxProbe);
     std::printf("segments per occupied cell: mean %.2f, max %u\n", g.meanSegmentsPerCell, g.maxSegmentsPerCell);
+    std::printf("pyramid: %zu levels\n", s.grid.levels.size());
+    for (size_t k = 0; k < s.grid.levels.size(); ++k) {
+        const Grid& l = s.grid.levels[k];
+        std::printf("  level %zu: margin %g m, %g m cells, %u occupied, segments per cell mean %.2f, max %u\n", k,
+                    l.filterMargin, l.cellSize, l.occupiedCells, l.meanSegmentsPerCell, l.maxSegmentsPerCell);
+    }
     std::printf("GPU buffers: segments %zu B, markings %zu B, cell table (list1) %zu B, cell lists (list2) %zu B, "
-                "frame uniforms %zu B, ground vertices %zu B, ground indices %zu B, textures %zu B; total %zu B\n",
-                segBytes, markBytes, tableBytes, listBytes, sizeof(gpu::FrameUniforms), vertexBytes, indexBytes,
-                textureBytes,
-                segBytes + markBytes + tableBytes + listBytes + sizeof(gpu::FrameUniforms) + vertexBytes + indexBytes +
-                    textureBytes);
+                "levels %zu B, frame uniforms %zu B, ground vertices %zu B, ground indices %zu B, textures %zu B; total %zu B\n",
+                segBytes, markBytes, tableBytes, listBytes, levelBytes, sizeof(gpu::FrameUniforms), vertexBytes,
+                indexBytes, textureBytes,
+                segBytes + markBytes + tableBytes + listBytes + levelBytes + sizeof(gpu::FrameUniforms) + vertexBytes +
+                    indexBytes + textureBytes);
     std::printf("preprocessing: %.2f ms\n", s.prepareMs);
     return 0;
 }

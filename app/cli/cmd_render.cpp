@@ -124,6 +124,15 @@ int runRender(const std::vector<std::string>& args) {
                         ms[ms.size() / 2], ms.front(), ms.size(), size.x, size.y,
                         variant == gpu::kVariantGrid ? "grid" : "brute force", scene.segments.size());
             std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], scene.groundTriangles);
+            // Counted in a frame of its own: the counters' atomics would slow the timed ones.
+            gpu::FrameUniforms counted = frameUniforms(renderer, cam, extent, kind, variant);
+            counted.collectStats = 1;
+            renderHeadless(session.dev, renderer, headless, counted);
+            gpu::PassStats st = passStats(renderer, 0);
+            std::printf("segments evaluated per pixel: mean %.2f, max %u (over %u pixels that look up markings; "
+                        "%.2f footprint slices each)\n",
+                        st.pixels ? double(st.evaluated) / st.pixels : 0.0, st.maxPerPixel, st.pixels,
+                        st.pixels ? double(st.slices) / st.pixels : 0.0);
         }
         code = session.finish(0);
         if (code == 0) writePng(*out, toPng(std::move(frame), coverage)); // nothing from a faulted run

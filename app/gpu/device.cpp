@@ -73,7 +73,7 @@ int score(VkPhysicalDevice gpu) {
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 f{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     vkGetPhysicalDeviceFeatures2(gpu, &f);
-    if (!f13.dynamicRendering || !f13.synchronization2) return -1;
+    if (!f13.dynamicRendering || !f13.synchronization2 || !f.features.fragmentStoresAndAtomics) return -1;
     switch (p.deviceType) {
     case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 3;
     case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 2;
@@ -158,7 +158,10 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     f12.hostQueryReset = VK_TRUE;
     std::vector<const char*> devExts;
     if (dev.surface) devExts.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f12};
+    // The marking pass counts its work with atomics when asked (PassStats).
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
+    f2.features.fragmentStoresAndAtomics = VK_TRUE;
+    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
     dci.enabledExtensionCount = uint32_t(devExts.size());

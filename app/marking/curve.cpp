@@ -1,5 +1,6 @@
 #include "marking/curve.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "layout.h"
@@ -117,6 +118,19 @@ static void appendSplit(std::vector<CurveSegment>& out, glm::dvec2 p1, glm::dvec
     appendSplit(out, m, e, p2, t2, depth + 1);
 }
 
+glm::dvec2 endTangent(const CurveSegment& s, int end) {
+    glm::dvec2 n = leftNormal(s.dir);
+    return glm::normalize(end == 0 ? s.c1 * s.dir - s.s1 * n : s.c2 * s.dir + s.s2 * n);
+}
+
+void setJoinCut(CurveSegment& before, CurveSegment& after) {
+    glm::dvec2 ta = endTangent(before, 1), tb = endTangent(after, 0);
+    double turn = std::atan2(ta.x * tb.y - ta.y * tb.x, glm::dot(ta, tb));
+    double half = std::clamp(0.5 * turn, -85.0 * M_PI / 180.0, 85.0 * M_PI / 180.0);
+    before.joinTurn2 = half;  // from ta to the bisector
+    after.joinTurn1 = -half;  // from -tb (outward at the start) to minus the bisector
+}
+
 std::vector<CurveSegment> buildSegments(const Scene& scene) {
     std::vector<CurveSegment> out;
     for (size_t mi = 0; mi < scene.markings.size(); ++mi) {
@@ -145,6 +159,8 @@ std::vector<CurveSegment> buildSegments(const Scene& scene) {
             out[k].flags = 0;
             arc += 2 * out[k].halfLength;
         }
+        for (size_t k = first; k + 1 < out.size(); ++k) setJoinCut(out[k], out[k + 1]);
+        if (closed && out.size() > first + 1) setJoinCut(out.back(), out[first]);
         if (!closed && out.size() > first) {
             bool butt = m.cap == Cap::Butt;
             out[first].flags |= butt ? gpu::kSegButtStart : gpu::kSegRoundStart;

@@ -20,7 +20,13 @@ struct CurveSegment {
     double arcStart;    // running chord length of the polyline at p1 (dash phase)
     uint32_t marking;   // index into Scene::markings
     uint32_t flags;     // gpu::kSegButt*, gpu::kSegRound*
+    // At a join: the angle from the end's outward tangent to the cut shared with the
+    // neighbour (half the turn between their tangents; 0 where the curve is C1).
+    double joinTurn1 = 0, joinTurn2 = 0;
 };
+
+// Unit tangent of the curve at p1 (end 0) or p2 (end 1), along the chord's direction.
+glm::dvec2 endTangent(const CurveSegment& s, int end);
 
 // A tangent-to-chord angle above this splits the segment on its support circle: the
 // closed form's slope grows without bound at 90 degrees and the minor-arc assumption
@@ -42,6 +48,11 @@ std::vector<glm::dvec2> distinctPoints(const std::vector<glm::dvec2>& points, bo
 
 // The segment from p1 to p2 with the given unit tangents at its ends.
 CurveSegment makeSegment(glm::dvec2 p1, glm::dvec2 t1, glm::dvec2 p2, glm::dvec2 t2);
+
+// Joins split the stroke between two consecutive segments along the bisector of their
+// tangents, so the segments of one marking partition it and their coverages add up: at a
+// C1 join that is the common normal, at a corner it halves the round join.
+void setJoinCut(CurveSegment& before, CurveSegment& after);
 
 // Every marking's segments, in marking order.
 std::vector<CurveSegment> buildSegments(const Scene& scene);

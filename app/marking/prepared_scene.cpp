@@ -58,10 +58,16 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     PreparedScene p;
     p.scene = std::move(scene);
     p.segments = buildSegments(p.scene);
-    p.grid = buildGrid(p.segments, gridOptions);
-    if (!p.segments.empty())
-        p.localOrigin = glm::floor(p.grid.origin + 0.5 * p.grid.cellSize * glm::dvec2(p.grid.columns, p.grid.rows));
-    for (const CurveSegment& s : p.segments) {
+    p.grid = buildPyramid(p.scene, p.segments, gridOptions);
+    if (!p.segments.empty()) {
+        const Grid& g = p.grid.levels[0];
+        p.localOrigin = glm::floor(g.origin + 0.5 * g.cellSize * glm::dvec2(g.columns, g.rows));
+    }
+    std::vector<const CurveSegment*> all;
+    for (const CurveSegment& s : p.segments) all.push_back(&s);
+    for (const CurveSegment& s : p.grid.standIns) all.push_back(&s);
+    for (const CurveSegment* sp : all) {
+        const CurveSegment& s = *sp;
         gpu::Segment g{};
         g.mid = glm::vec2(s.mid - p.localOrigin);
         g.dir = glm::vec2(s.dir);
@@ -72,10 +78,42 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
         g.flags = s.flags;
         g.arcStart = float(s.arcStart);
         g.reach = float(s.reach);
+        g.joinTurn1 = float(s.joinTurn1);
+        g.joinTurn2 = float(s.joinTurn2);
         p.gpuSegments.push_back(g);
+    }
+    for (size_t k = 0; k < p.grid.levels.size(); ++k) {
+        const Grid& g = p.grid.levels[k];
+        gpu::GridLevel l{};
+        l.origin = glm::vec2(g.origin - p.localOrigin);
+        l.cellSize = float(g.cellSize);
+        l.margin = float(g.filterMargin);
+        l.columns = g.columns;
+        l.rows = g.rows;
+        l.tableOffset = p.grid.tableOffsets[k];
+        l.hashMask = uint32_t(g.table.size() - 1);
+        l.maxProbe = g.maxProbe;
+        p.gpuLevels.push_back(l);
+    }
+    if (!p.segments.empty()) {
+        p.strokeLo = glm::dvec2(1e300), p.strokeHi = glm::dvec2(-1e300);
+        for (const CurveSegment& s : p.segments) {
+            double r = s.reach + s.halfLength;
+            p.strokeLo = glm::min(p.strokeLo, s.mid - r);
+            p.strokeHi = glm::max(p.strokeHi, s.mid + r);
+        }
     }
     for (const Marking& m : p.scene.markings)
         p.gpuMarkings.push_back({m.color, float(m.dashOn), float(m.dashOff), float(m.spacing), uint32_t(m.lines)});
+    for (size_t k = 0; k < p.grid.paints.size(); ++k) {
+        // A box's coverage scaled by its density: a dash pattern so much finer than any
+        // footprint its level serves (reach above 4 m) that the dash filter takes its mean.
+        const StandInPaint& paint = p.grid.paints[k];
+        const float period = 0.01f;
+        bool solid = paint.density >= 0.999;
+        p.gpuMarkings.push_back({paint.color, solid ? 0.0f : float(paint.density) * period,
+                                 solid ? 0.0f : float(1 - paint.density) * period, 0.0f, 1u});
+    }
     prepareGround(p);
     p.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return p;

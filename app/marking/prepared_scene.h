@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "marking/curve.h"
-#include "marking/grid.h"
+#include "marking/grid_pyramid.h"
 #include "layout.h"
 #include "scene/scene.h"
 
@@ -19,10 +19,12 @@ struct GroundDraw {
 struct PreparedScene {
     Scene scene;
     std::vector<CurveSegment> segments; // double precision, world frame
-    Grid grid;
+    GridPyramid grid; // level 0 is the fine grid
     glm::dvec2 localOrigin{0};           // world point that scene-local coordinates start from
     std::vector<gpu::Segment> gpuSegments;
     std::vector<gpu::Marking> gpuMarkings;
+    std::vector<gpu::GridLevel> gpuLevels; // the pyramid's levels, scene-local
+    glm::dvec2 strokeLo{0}, strokeHi{0};   // world bounds of every stroke with its reach
     std::vector<gpu::GroundVertex> groundVertices; // scene-local
     std::vector<uint32_t> groundIndices;
     std::vector<GroundDraw> flatDraws;   // lying on z = 0: painter's order, no depth

@@ -25,6 +25,8 @@ using glm::min;
 using glm::normalize;
 using std::abs;
 using std::sqrt;
+using std::cos;
+using std::sin;
 #include "segment_eval.h"
 } // namespace tarmac::eval32
 
@@ -45,5 +47,7 @@ using glm::min;
 using glm::normalize;
 using std::abs;
 using std::sqrt;
+using std::cos;
+using std::sin;
 #include "segment_eval.h"
 } // namespace tarmac::eval64

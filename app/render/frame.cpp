@@ -27,6 +27,7 @@ void drawGround(VkCommandBuffer cmd, const Renderer& r, const std::vector<Ground
 void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniforms,
                  const FrameTarget& target) {
     std::memcpy(r.slots[slot].uniforms.mapped, &uniforms, sizeof uniforms);
+    std::memset(r.slots[slot].stats.mapped, 0, sizeof(gpu::PassStats)); // the slot is idle: host order suffices
     uint32_t q = kTimestampsPerSlot * slot;
     vkCmdResetQueryPool(cmd, r.timestamps, q, kTimestampsPerSlot);
     const bool resolve = target.ground.image != VK_NULL_HANDLE;
@@ -102,6 +103,9 @@ void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gp
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
     vkCmdWriteTimestamp2(cmd, attach, r.timestamps, q + 2);
+    if (uniforms.collectStats)
+        bufferBarrier(cmd, r.slots[slot].stats.buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     transition(cmd, {{target.output.image, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                       VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}});

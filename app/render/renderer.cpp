@@ -1,6 +1,8 @@
 #include "render/renderer.h"
 
 #include <cstring>
+#include <iterator>
+#include <utility>
 
 #include "gpu/pipelines.h"
 #include "gpu/vk_check.h"
@@ -9,7 +11,7 @@ namespace tarmac {
 
 namespace {
 
-constexpr uint32_t kSetBindings = 6;
+constexpr uint32_t kSetBindings = 8;
 constexpr double kNearPlane = 0.05; // metres: the eye may come this close to geometry
 
 VkSampleCountFlagBits pickSamples(const Device& dev) {
@@ -46,6 +48,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r) 
     r.markings = createDeviceBuffer(dev, scene.gpuMarkings.data(), scene.gpuMarkings.size() * sizeof(gpu::Marking), ssbo);
     r.cellTable = createDeviceBuffer(dev, scene.grid.table.data(), scene.grid.table.size() * sizeof(glm::uvec2), ssbo);
     r.cellLists = createDeviceBuffer(dev, scene.grid.lists.data(), scene.grid.lists.size() * sizeof(uint32_t), ssbo);
+    r.levels = createDeviceBuffer(dev, scene.gpuLevels.data(), scene.gpuLevels.size() * sizeof(gpu::GridLevel), ssbo);
     r.samples = pickSamples(dev);
 
     VkDescriptorSetLayoutBinding bindings[kSetBindings]{};
@@ -90,7 +93,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r) 
     VK_CHECK(vkCreateSampler(dev.device, &si, nullptr, &r.groundSampler));
 
     VkDescriptorPoolSize sizes[3] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
-                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * kFramesInFlight},
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6 * kFramesInFlight},
                                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFramesInFlight}};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     dpi.maxSets = kFramesInFlight;
@@ -99,24 +102,31 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r) 
     VK_CHECK(vkCreateDescriptorPool(dev.device, &dpi, nullptr, &r.descriptorPool));
     for (FrameSlot& slot : r.slots) {
         slot.uniforms = createHostBuffer(dev, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+        slot.stats = createHostBuffer(dev, sizeof(gpu::PassStats), ssbo | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
         ai.descriptorPool = r.descriptorPool;
         ai.descriptorSetCount = 1;
         ai.pSetLayouts = &r.setLayout;
         VK_CHECK(vkAllocateDescriptorSets(dev.device, &ai, &slot.set));
-        const Buffer* buffers[5] = {&slot.uniforms, &r.segments, &r.markings, &r.cellTable, &r.cellLists};
-        VkDescriptorBufferInfo infos[5];
-        VkWriteDescriptorSet writes[5];
-        for (uint32_t i = 0; i < 5; ++i) {
-            infos[i] = {buffers[i]->buffer, 0, VK_WHOLE_SIZE};
+        // Every binding but the ground image, which bindFrameTarget points at its target.
+        const std::pair<uint32_t, const Buffer*> buffers[] = {
+            {gpu::kBindingFrame, &slot.uniforms}, {gpu::kBindingSegments, &r.segments},
+            {gpu::kBindingMarkings, &r.markings}, {gpu::kBindingCellTable, &r.cellTable},
+            {gpu::kBindingCellLists, &r.cellLists}, {gpu::kBindingLevels, &r.levels},
+            {gpu::kBindingStats, &slot.stats}};
+        constexpr uint32_t n = std::size(buffers);
+        VkDescriptorBufferInfo infos[n];
+        VkWriteDescriptorSet writes[n];
+        for (uint32_t i = 0; i < n; ++i) {
+            infos[i] = {buffers[i].second->buffer, 0, VK_WHOLE_SIZE};
             writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
             writes[i].dstSet = slot.set;
-            writes[i].dstBinding = i;
+            writes[i].dstBinding = buffers[i].first;
             writes[i].descriptorCount = 1;
-            writes[i].descriptorType = bindings[i].descriptorType;
+            writes[i].descriptorType = bindings[buffers[i].first].descriptorType;
             writes[i].pBufferInfo = &infos[i];
         }
-        vkUpdateDescriptorSets(dev.device, 5, writes, 0, nullptr);
+        vkUpdateDescriptorSets(dev.device, n, writes, 0, nullptr);
     }
     VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -128,19 +138,20 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r) 
     const Scene& s = scene.scene;
     u.skyColor = glm::vec4(s.skyColor, 1);
     u.groundColor = glm::vec4(s.groundColor, 1);
-    u.gridOrigin = glm::vec2(scene.grid.origin - scene.localOrigin);
-    u.cellSize = float(scene.grid.cellSize);
-    u.filterMargin = float(scene.grid.filterMargin);
-    u.hashMask = uint32_t(scene.grid.table.size() - 1);
-    u.maxProbe = scene.grid.maxProbe;
+    u.sceneLo = glm::vec2(scene.strokeLo - scene.localOrigin);
+    u.sceneHi = glm::vec2(scene.strokeHi - scene.localOrigin);
+    u.levelCount = uint32_t(scene.gpuLevels.size());
+    u.coarsestList = scene.grid.coarsestList;
+    u.sceneList = scene.grid.sceneList;
     u.segmentCount = uint32_t(scene.gpuSegments.size());
-    u.gridColumns = scene.grid.columns;
-    u.gridRows = scene.grid.rows;
 }
 
 void destroyRenderer(const Device& dev, Renderer& r) {
     vkDestroyQueryPool(dev.device, r.timestamps, nullptr);
-    for (FrameSlot& slot : r.slots) destroyBuffer(dev, slot.uniforms);
+    for (FrameSlot& slot : r.slots) {
+        destroyBuffer(dev, slot.stats);
+        destroyBuffer(dev, slot.uniforms);
+    }
     vkDestroyDescriptorPool(dev.device, r.descriptorPool, nullptr);
     vkDestroySampler(dev.device, r.groundSampler, nullptr);
     destroyGround(dev, r.ground);
@@ -149,6 +160,7 @@ void destroyRenderer(const Device& dev, Renderer& r) {
     vkDestroyPipelineLayout(dev.device, r.pipelineLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev.device, r.materialLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev.device, r.setLayout, nullptr);
+    destroyBuffer(dev, r.levels);
     destroyBuffer(dev, r.cellLists);
     destroyBuffer(dev, r.cellTable);
     destroyBuffer(dev, r.markings);
@@ -184,6 +196,12 @@ void bindFrameTarget(const Device& dev, Renderer& r, uint32_t slot, const FrameT
     w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     w.pImageInfo = &ii;
     vkUpdateDescriptorSets(dev.device, 1, &w, 0, nullptr);
+}
+
+gpu::PassStats passStats(const Renderer& r, uint32_t slot) {
+    gpu::PassStats s;
+    std::memcpy(&s, r.slots[slot].stats.mapped, sizeof s);
+    return s;
 }
 
 gpu::FrameUniforms frameUniforms(const Renderer& r, const Camera& cam, VkExtent2D size, uint32_t outputKind,

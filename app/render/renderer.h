@@ -27,11 +27,12 @@ struct FrameTarget {
 
 struct FrameSlot {
     Buffer uniforms;
+    Buffer stats; // gpu::PassStats, host-visible: read after the slot's fence
     VkDescriptorSet set = VK_NULL_HANDLE;
 };
 
 struct Renderer {
-    Buffer segments, markings, cellTable, cellLists;
+    Buffer segments, markings, cellTable, cellLists, levels;
     GroundResources ground;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // ground pass multisampling
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;         // set 0: frame and scene
@@ -57,6 +58,9 @@ FrameTarget createFrameTarget(const Device& dev, const Renderer& r, VkExtent2D e
 void destroyFrameTarget(const Device& dev, FrameTarget& t);
 // Points the slot's descriptor set at the target's ground image; the slot must be idle.
 void bindFrameTarget(const Device& dev, Renderer& r, uint32_t slot, const FrameTarget& t);
+
+// The marking pass's segment evaluations in the slot's last frame (when collectStats was set).
+gpu::PassStats passStats(const Renderer& r, uint32_t slot);
 
 // The frame's uniforms for a camera; `variant` selects grid lookup or brute force.
 gpu::FrameUniforms frameUniforms(const Renderer& r, const Camera& cam, VkExtent2D size, uint32_t outputKind,

@@ -1,0 +1,170 @@
+#include "marking/stand_ins.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "layout.h"
+
+namespace tarmac {
+
+namespace {
+
+// Fractions of the level's margin.
+constexpr double kChainTolerance = 1.0 / 16; // the curve's distance from a merged piece
+constexpr double kCompactSize = 0.5;         // markings whose extent is below this become boxes
+// Levels whose margin is below this keep every segment: they serve footprints of a few
+// metres, where the paint itself is still resolved.
+constexpr double kMinReducedMargin = 8.0;
+constexpr int kArcSamples = 8;
+constexpr size_t kMaxMergedSegments = 256;
+
+glm::dvec2 perp(glm::dvec2 v) { return {-v.y, v.x}; }
+
+double arcLength(const CurveSegment& s) {
+    double len = 0;
+    glm::dvec2 prev = curvePoint(s, -s.halfLength);
+    for (int i = 1; i <= kArcSamples; ++i) {
+        glm::dvec2 q = curvePoint(s, s.halfLength * (-1.0 + 2.0 * i / kArcSamples));
+        len += glm::length(q - prev);
+        prev = q;
+    }
+    return len;
+}
+
+double pointLineDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+    glm::dvec2 ab = b - a;
+    double len2 = glm::dot(ab, ab);
+    double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + t * ab));
+}
+
+// Whether the curve of segs[i, j) stays within tol of the chord from segs[i].p1 to segs[j-1].p2.
+bool mergeable(const std::vector<CurveSegment>& segs, size_t i, size_t j, double tol) {
+    glm::dvec2 a = segs[i].p1, b = segs[j - 1].p2;
+    if (glm::length(b - a) < 1e-9) return false;
+    for (size_t k = i; k < j; ++k)
+        for (int q = 0; q <= kArcSamples; ++q) {
+            double x = segs[k].halfLength * (-1.0 + 2.0 * q / kArcSamples);
+            if (pointLineDistance(curvePoint(segs[k], x), a, b) > tol) return false;
+        }
+    return true;
+}
+
+// The run [first, end) of one marking as fewer straight pieces, or empty when no two
+// segments merge.
+std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, size_t first, size_t end, double tol,
+                                     bool closed) {
+    std::vector<CurveSegment> pieces;
+    bool merged = false;
+    for (size_t i = first; i < end;) {
+        size_t j = i + 1;
+        while (j < end && j - i < kMaxMergedSegments && mergeable(segs, i, j + 1, tol)) ++j;
+        merged |= j > i + 1;
+        glm::dvec2 a = segs[i].p1, b = segs[j - 1].p2;
+        double arc = 0;
+        for (size_t k = i; k < j; ++k) arc += arcLength(segs[k]);
+        glm::dvec2 dir = glm::normalize(b - a);
+        CurveSegment p = makeSegment(a, dir, b, dir);
+        double widen = arc / std::max(2 * p.halfLength, 1e-12);
+        p.halfWidth = segs[i].halfWidth * widen;
+        p.reach = segs[i].reach - segs[i].halfWidth + p.halfWidth;
+        p.arcStart = segs[i].arcStart;
+        p.marking = segs[i].marking;
+        p.flags = (segs[i].flags & (gpu::kSegButtStart | gpu::kSegRoundStart)) |
+                  (segs[j - 1].flags & (gpu::kSegButtEnd | gpu::kSegRoundEnd));
+        pieces.push_back(p);
+        i = j;
+    }
+    if (!merged) return {};
+    for (size_t k = 0; k + 1 < pieces.size(); ++k) setJoinCut(pieces[k], pieces[k + 1]);
+    if (closed && pieces.size() > 1) setJoinCut(pieces.back(), pieces.front());
+    return pieces;
+}
+
+struct Compact {
+    double ink = 0;
+    glm::dvec2 centroid{0};
+    glm::dvec2 doubledAngle{0}; // ink-weighted (cos 2a, sin 2a) of the segments' directions
+    size_t first = 0, end = 0;  // its segments
+};
+
+} // namespace
+
+double segmentInk(const CurveSegment& s, const Marking& m) {
+    double duty = m.dashOn > 0 ? m.dashOn / (m.dashOn + m.dashOff) : 1.0;
+    return arcLength(s) * 2 * s.halfWidth * m.lines * duty;
+}
+
+LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segs, double margin) {
+    LevelSegments out;
+    if (margin < kMinReducedMargin) {
+        for (uint32_t i = 0; i < segs.size(); ++i) out.kept.push_back(i);
+        return out;
+    }
+    // Buckets of compact markings: colour and margin-sized cell of their centroid.
+    using BucketKey = std::tuple<float, float, float, float, int64_t, int64_t>;
+    std::map<BucketKey, std::vector<Compact>> buckets;
+    for (size_t first = 0; first < segs.size();) {
+        size_t end = first + 1;
+        while (end < segs.size() && segs[end].marking == segs[first].marking) ++end;
+        const Marking& m = scene.markings[segs[first].marking];
+        glm::dvec2 lo(1e300), hi(-1e300);
+        for (size_t k = first; k < end; ++k) {
+            lo = glm::min(lo, glm::min(segs[k].p1, segs[k].p2) - segs[k].reach - segs[k].halfLength);
+            hi = glm::max(hi, glm::max(segs[k].p1, segs[k].p2) + segs[k].reach + segs[k].halfLength);
+        }
+        if (glm::length(hi - lo) < kCompactSize * margin) {
+            Compact c;
+            c.first = first, c.end = end;
+            for (size_t k = first; k < end; ++k) {
+                double ink = segmentInk(segs[k], m);
+                double a = std::atan2(segs[k].dir.y, segs[k].dir.x);
+                c.ink += ink;
+                c.centroid += ink * segs[k].mid;
+                c.doubledAngle += ink * glm::dvec2(std::cos(2 * a), std::sin(2 * a));
+            }
+            if (c.ink > 0) {
+                c.centroid /= c.ink;
+                glm::dvec2 cell = glm::floor(c.centroid / margin);
+                buckets[{m.color.x, m.color.y, m.color.z, m.color.w, int64_t(cell.x), int64_t(cell.y)}].push_back(c);
+            }
+        } else {
+            std::vector<CurveSegment> pieces = mergeChain(segs, first, end, kChainTolerance * margin, m.closed);
+            if (pieces.empty())
+                for (size_t k = first; k < end; ++k) out.kept.push_back(uint32_t(k));
+            else
+                out.standIns.insert(out.standIns.end(), pieces.begin(), pieces.end());
+        }
+        first = end;
+    }
+    for (const auto& [key, members] : buckets) {
+        double ink = 0;
+        glm::dvec2 doubled(0);
+        for (const Compact& c : members) ink += c.ink, doubled += c.doubledAngle;
+        double angle = 0.5 * std::atan2(doubled.y, doubled.x);
+        glm::dvec2 u(std::cos(angle), std::sin(angle)), v = perp(u);
+        glm::dvec2 lo(1e300), hi(-1e300); // in (u, v)
+        for (const Compact& c : members)
+            for (size_t k = c.first; k < c.end; ++k)
+                for (int q = 0; q <= kArcSamples; ++q) {
+                    glm::dvec2 p = curvePoint(segs[k], segs[k].halfLength * (-1.0 + 2.0 * q / kArcSamples));
+                    glm::dvec2 uv(glm::dot(p, u), glm::dot(p, v));
+                    lo = glm::min(lo, uv - segs[k].reach);
+                    hi = glm::max(hi, uv + segs[k].reach);
+                }
+        glm::dvec2 half = glm::max(0.5 * (hi - lo), glm::dvec2(1e-3));
+        glm::dvec2 centre = 0.5 * (lo.x + hi.x) * u + 0.5 * (lo.y + hi.y) * v;
+        CurveSegment box = makeSegment(centre - half.x * u, u, centre + half.x * u, u);
+        box.halfWidth = box.reach = half.y;
+        box.flags = gpu::kSegButtStart | gpu::kSegButtEnd;
+        box.marking = uint32_t(scene.markings.size() + out.paints.size());
+        out.paints.push_back({glm::vec4(std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key)),
+                              std::min(1.0, ink / (4 * half.x * half.y))});
+        out.standIns.push_back(box);
+    }
+    return out;
+}
+
+} // namespace tarmac

@@ -1,0 +1,106 @@
+// Grid pyramid tests: every level lists, wherever a footprint of its margin can reach,
+// every segment of that level's set (scene segments it keeps plus its stand-ins); the
+// stand-ins keep the ink of what they replace; and lists stay short on the airport.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "airport/builtin_scene.h"
+#include "marking/grid_pyramid.h"
+#include "reference/reference.h"
+
+using namespace tarmac;
+
+namespace {
+
+const CurveSegment& globalSegment(const GridPyramid& p, const std::vector<CurveSegment>& segs, uint32_t id) {
+    return id < segs.size() ? segs[id] : p.standIns[id - segs.size()];
+}
+
+// The ids a level evaluates: the union of its lists is its whole set.
+std::vector<uint32_t> levelSet(const Grid& g) {
+    std::vector<uint32_t> ids;
+    for (uint32_t at = 0; at < g.lists.size(); at += g.lists[at] + 1)
+        ids.insert(ids.end(), g.lists.begin() + at + 1, g.lists.begin() + at + 1 + g.lists[at]);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+}
+
+double inkOf(const Scene& scene, const GridPyramid& p, const std::vector<CurveSegment>& segs,
+             const std::vector<uint32_t>& ids) {
+    double ink = 0;
+    for (uint32_t id : ids) {
+        const CurveSegment& s = globalSegment(p, segs, id);
+        if (s.marking < scene.markings.size()) {
+            ink += segmentInk(s, scene.markings[s.marking]);
+        } else {
+            const StandInPaint& paint = p.paints[s.marking - scene.markings.size()];
+            ink += 4 * s.halfLength * s.halfWidth * paint.density;
+        }
+    }
+    return ink;
+}
+
+} // namespace
+
+TEST(Pyramid, EveryLevelListsItsSegmentsWithinItsMargin) {
+    Scene scene = builtinScene();
+    std::vector<CurveSegment> segs = buildSegments(scene);
+    GridPyramid p = buildPyramid(scene, segs, {});
+    ASSERT_GE(p.levels.size(), 8u);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ux(-1700, 1700), uy(-300, 500);
+    for (size_t k = 0; k < p.levels.size(); ++k) {
+        const Grid& g = p.levels[k];
+        EXPECT_DOUBLE_EQ(g.filterMargin, 2.0 * std::exp2(double(k)));
+        std::vector<uint32_t> set = levelSet(g);
+        int checked = 0;
+        for (int i = 0; i < 1500; ++i) {
+            glm::dvec2 q(ux(rng), uy(rng));
+            std::span<const uint32_t> listed = cellSegments(g, q);
+            ASSERT_TRUE(std::is_sorted(listed.begin(), listed.end()));
+            for (uint32_t id : set) {
+                const CurveSegment& s = globalSegment(p, segs, id);
+                if (glm::length(q - s.mid) > s.halfLength * 1.5 + s.reach + g.filterMargin) continue;
+                if (exactCurveDistance(s, q) > s.reach + g.filterMargin) continue;
+                ++checked;
+                ASSERT_TRUE(std::find(listed.begin(), listed.end(), id) != listed.end())
+                    << "level " << k << ": segment " << id << " within the margin of (" << q.x << ", " << q.y
+                    << ") is not listed";
+            }
+        }
+        EXPECT_GT(checked, 0) << "level " << k;
+    }
+}
+
+TEST(Pyramid, StandInsKeepTheInk) {
+    Scene scene = builtinScene();
+    std::vector<CurveSegment> segs = buildSegments(scene);
+    GridPyramid p = buildPyramid(scene, segs, {});
+    std::vector<uint32_t> all(segs.size());
+    for (uint32_t i = 0; i < segs.size(); ++i) all[i] = i;
+    double sceneInk = inkOf(scene, p, segs, all);
+    bool reduced = false;
+    for (size_t k = 1; k < p.levels.size(); ++k) {
+        std::vector<uint32_t> set = levelSet(p.levels[k]);
+        reduced |= set.back() >= segs.size();
+        double ink = inkOf(scene, p, segs, set);
+        std::printf("[pyramid] level %zu: %zu in its set, ink %.1f m2 of %.1f (%.4f)\n", k, set.size(), ink, sceneInk,
+                    ink / sceneInk);
+        EXPECT_NEAR(ink / sceneInk, 1.0, 0.01) << "level " << k;
+    }
+    EXPECT_TRUE(reduced) << "no level used stand-ins";
+}
+
+TEST(Pyramid, ListsStayShortOnTheAirport) {
+    Scene scene = builtinScene();
+    std::vector<CurveSegment> segs = buildSegments(scene);
+    GridPyramid p = buildPyramid(scene, segs, {});
+    for (size_t k = 0; k < p.levels.size(); ++k) {
+        EXPECT_LE(p.levels[k].maxSegmentsPerCell, 32u) << "level " << k;
+    }
+    EXPECT_LE(p.lists[p.coarsestList], 32u);
+    EXPECT_EQ(p.lists[p.sceneList], segs.size());
+}
