@@ -28,7 +28,7 @@ layout(location = 0) out vec4 outColor;
 const float kBulgeReach = 1.35;
 // Footprints shorter than this (metres) along their long axis are not sliced: the
 // straight-edge model is exact enough there, and slicing costs a lookup per slice.
-const float kMinSliceLength = 1.0;
+const float kMinSliceLength = 0.5;
 // How markings under one footprint combine. Close up they overlap only where they cross,
 // and crossing strokes are independent layers, painted in file order. Far away a
 // footprint holds many disjoint markings (a row of bars, both sides of a runway), whose

@@ -29,13 +29,14 @@ struct View {
 const int kWidth = 192, kHeight = 128;
 
 const View kViews[] = {
-    // Bounds from measurement (see the closing note of the core issue) with ~20% headroom.
-    // The low view is 5 degrees above the ground with 1-2 m footprints on 0.15-1.8 m
-    // strokes: the straight-edge model is weakest there (butt corners under skewed
-    // footprints, tight curves).
+    // Bounds from measurement with ~20-50% headroom. The low view is 5 degrees above the
+    // ground with 1-2 m footprints on 0.15-1.8 m strokes: the straight-edge model is
+    // weakest there (butt corners under skewed footprints, tight curves), so those
+    // footprints are sliced along their long axis (p99 0.08-0.17 before slicing, 0.02-0.08
+    // with it).
     {"top", {{0.3, 0.2, 42}, {0.3, 0.2, 0}, 45}, 2, 0.008, 0.06},
     {"oblique", {{-20, -28, 18}, {0, 0, 0}, 45}, 2, 0.010, 0.08},
-    {"low", {{2, -17, 1.6}, {0, 0, 0}, 45}, 16, 0.016, 0.18},
+    {"low", {{2, -17, 1.6}, {0, 0, 0}, 45}, 16, 0.011, 0.11},
 };
 
 struct Metrics {
