@@ -93,9 +93,9 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     a.style.arcStart = s.arcStart;
     a.style.joinTurn1 = s.joinTurn1;
     a.style.joinTurn2 = s.joinTurn2;
-    float c = tm_segmentCoverage(sh, a.style, s.flags, vec2(dot(rel, s.dir), dot(rel, n)),
+    float c = tm_segmentCoverage(sh, a.style, s.flags & 0xFFFFu, vec2(dot(rel, s.dir), dot(rel, n)),
                                  vec2(dot(jx, s.dir), dot(jx, n)), vec2(dot(jy, s.dir), dot(jy, n)));
-    a.markingCoverage += c;
+    a.markingCoverage += c * (1.0 - float(s.flags >> kSegThinningShift) / 65535.0);
 }
 
 // The list of the level's cell holding p0: (first id's offset, count), or an empty one.

@@ -33,12 +33,7 @@ double inkOf(const Scene& scene, const GridPyramid& p, const std::vector<CurveSe
     double ink = 0;
     for (uint32_t id : ids) {
         const CurveSegment& s = globalSegment(p, segs, id);
-        if (s.marking < scene.markings.size()) {
-            ink += segmentInk(s, scene.markings[s.marking]);
-        } else {
-            const StandInPaint& paint = p.paints[s.marking - scene.markings.size()];
-            ink += 4 * s.halfLength * s.halfWidth * paint.density;
-        }
+        ink += segmentInk(s, s.marking < scene.markings.size() ? &scene.markings[s.marking] : nullptr);
     }
     return ink;
 }
@@ -103,4 +98,29 @@ TEST(Pyramid, ListsStayShortOnTheAirport) {
     }
     EXPECT_LE(p.lists[p.coarsestList], 32u);
     EXPECT_EQ(p.lists[p.sceneList], segs.size());
+}
+
+TEST(Pyramid, CellsWithThousandsOfStrokesBecomeTheirMeanInk) {
+    // 3000 lines through one point: every cell near it would list all of them.
+    Scene scene;
+    for (int i = 0; i < 3000; ++i) {
+        double a = M_PI * i / 3000.0;
+        Marking m;
+        m.points = {{-20 * std::cos(a), -20 * std::sin(a)}, {20 * std::cos(a), 20 * std::sin(a)}};
+        m.width = 0.1;
+        scene.markings.push_back(m);
+    }
+    std::vector<CurveSegment> segs = buildSegments(scene);
+    GridPyramid p = buildPyramid(scene, segs, {});
+    bool replaced = false;
+    for (size_t k = 0; k < p.levels.size(); ++k) {
+        EXPECT_LE(p.levels[k].maxSegmentsPerCell, 128u) << "level " << k;
+        std::vector<uint32_t> set = levelSet(p.levels[k]);
+        replaced |= !set.empty() && set.back() >= segs.size();
+    }
+    EXPECT_TRUE(replaced);
+    for (const CurveSegment& s : p.standIns) {
+        EXPECT_GT(s.density, 0.0);
+        EXPECT_LE(s.density, 1.0);
+    }
 }

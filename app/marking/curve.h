@@ -23,6 +23,7 @@ struct CurveSegment {
     // At a join: the angle from the end's outward tangent to the cut shared with the
     // neighbour (half the turn between their tangents; 0 where the curve is C1).
     double joinTurn1 = 0, joinTurn2 = 0;
+    double density = 1; // stand-ins: the painted fraction of the area they cover
 };
 
 // Unit tangent of the curve at p1 (end 0) or p2 (end 1), along the chord's direction.

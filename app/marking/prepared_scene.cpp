@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace tarmac {
 
@@ -75,7 +76,7 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
         g.halfWidth = float(s.halfWidth);
         g.c1 = float(s.c1), g.s1 = float(s.s1), g.c2 = float(s.c2), g.s2 = float(s.s2);
         g.marking = s.marking;
-        g.flags = s.flags;
+        g.flags = s.flags | (uint32_t(std::lround((1.0 - std::clamp(s.density, 0.0, 1.0)) * 65535.0)) << gpu::kSegThinningShift);
         g.arcStart = float(s.arcStart);
         g.reach = float(s.reach);
         g.joinTurn1 = float(s.joinTurn1);
@@ -105,15 +106,7 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     }
     for (const Marking& m : p.scene.markings)
         p.gpuMarkings.push_back({m.color, float(m.dashOn), float(m.dashOff), float(m.spacing), uint32_t(m.lines)});
-    for (size_t k = 0; k < p.grid.paints.size(); ++k) {
-        // A box's coverage scaled by its density: a dash pattern so much finer than any
-        // footprint its level serves (reach above 4 m) that the dash filter takes its mean.
-        const StandInPaint& paint = p.grid.paints[k];
-        const float period = 0.01f;
-        bool solid = paint.density >= 0.999;
-        p.gpuMarkings.push_back({paint.color, solid ? 0.0f : float(paint.density) * period,
-                                 solid ? 0.0f : float(1 - paint.density) * period, 0.0f, 1u});
-    }
+    for (glm::vec4 colour : p.grid.paints) p.gpuMarkings.push_back({colour, 0.0f, 0.0f, 0.0f, 1u});
     prepareGround(p);
     p.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return p;

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "layout.h"
+#include "marking/segment_math.h"
 
 namespace tarmac {
 
@@ -92,9 +93,20 @@ struct Compact {
 
 } // namespace
 
-double segmentInk(const CurveSegment& s, const Marking& m) {
-    double duty = m.dashOn > 0 ? m.dashOn / (m.dashOn + m.dashOff) : 1.0;
-    return arcLength(s) * 2 * s.halfWidth * m.lines * duty;
+double segmentInk(const CurveSegment& s, const Marking* m) {
+    double duty = m && m->dashOn > 0 ? m->dashOn / (m->dashOn + m->dashOff) : 1.0;
+    return arcLength(s) * 2 * s.halfWidth * (m ? m->lines : 1) * duty * s.density;
+}
+
+bool strokeCovers(const CurveSegment& s, const Marking* m, glm::dvec2 q) {
+    eval64::TM_Shape sh{s.halfLength, s.c1, s.s1, s.c2, s.s2};
+    glm::dvec2 r = q - s.mid;
+    eval64::TM_Nearest n = eval64::tm_nearest(sh, {glm::dot(r, s.dir), glm::dot(r, glm::dvec2(-s.dir.y, s.dir.x))});
+    int lines = m ? m->lines : 1;
+    double spacing = m ? m->spacing : 0;
+    for (int k = 0; k < lines; ++k)
+        if (std::abs(n.signedDistance - (k - 0.5 * (lines - 1)) * spacing) <= s.halfWidth) return true;
+    return false;
 }
 
 LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segs, double margin) {
@@ -119,7 +131,7 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
             Compact c;
             c.first = first, c.end = end;
             for (size_t k = first; k < end; ++k) {
-                double ink = segmentInk(segs[k], m);
+                double ink = segmentInk(segs[k], &m);
                 double a = std::atan2(segs[k].dir.y, segs[k].dir.x);
                 c.ink += ink;
                 c.centroid += ink * segs[k].mid;
@@ -159,9 +171,11 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
         CurveSegment box = makeSegment(centre - half.x * u, u, centre + half.x * u, u);
         box.halfWidth = box.reach = half.y;
         box.flags = gpu::kSegButtStart | gpu::kSegButtEnd;
-        box.marking = uint32_t(scene.markings.size() + out.paints.size());
-        out.paints.push_back({glm::vec4(std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key)),
-                              std::min(1.0, ink / (4 * half.x * half.y))});
+        glm::vec4 colour(std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key));
+        auto paint = std::find(out.paints.begin(), out.paints.end(), colour);
+        if (paint == out.paints.end()) out.paints.push_back(colour), paint = out.paints.end() - 1;
+        box.marking = uint32_t(scene.markings.size() + size_t(paint - out.paints.begin()));
+        box.density = std::min(1.0, ink / (4 * half.x * half.y));
         out.standIns.push_back(box);
     }
     return out;

@@ -6,8 +6,7 @@
 //   length so its ink is kept;
 // - markings much smaller than the margin (a bar, a digit), grouped by colour within
 //   margin-sized buckets, become one box: a straight butt-capped stroke over their
-//   extent whose coverage is scaled by their ink over its area (a dash pattern far
-//   finer than the level, which the dash filter sees as its mean).
+//   extent whose coverage is scaled by their ink over its area (its density).
 // Level 0 always uses the scene's own segments.
 #pragma once
 #include <cstdint>
@@ -18,22 +17,20 @@
 
 namespace tarmac {
 
-// A box's paint: a colour and the fraction of the box its members cover.
-struct StandInPaint {
-    glm::vec4 color;
-    double density;
-};
-
 struct LevelSegments {
     std::vector<uint32_t> kept;            // scene segments used as they are
-    std::vector<CurveSegment> standIns;    // new ones; marking >= sceneMarkings: a paint
-    std::vector<StandInPaint> paints;      // index = marking - sceneMarkings
+    std::vector<CurveSegment> standIns;    // new ones; marking >= scene markings: a paint
+    std::vector<glm::vec4> paints;         // boxes' colours, index = marking - scene markings
 };
 
 // What a level of this margin evaluates instead of the scene's segments.
 LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segments, double margin);
 
-// Ink (covered area, square metres) of a segment's strokes, dashes counted by duty cycle.
-double segmentInk(const CurveSegment& s, const Marking& m);
+// Ink (covered area, square metres) of a segment's strokes, dashes counted by duty cycle,
+// scaled by its density. `m` is its marking (unused for boxes, which have no style).
+double segmentInk(const CurveSegment& s, const Marking* m);
+
+// Whether the segment's strokes (parallel copies included, dashes not) cover point q.
+bool strokeCovers(const CurveSegment& s, const Marking* m, glm::dvec2 q);
 
 } // namespace tarmac
