@@ -46,10 +46,9 @@ TM_CONST kSegButtStart = 1u; // open end at p1 with a butt cap
 TM_CONST kSegButtEnd = 2u;   // open end at p2 with a butt cap
 TM_CONST kSegRoundStart = 4u; // open end at p1 with a round cap
 TM_CONST kSegRoundEnd = 8u;   // open end at p2 with a round cap
-// The upper 16 bits scale the segment's coverage down: density = 1 - (flags >> 16) / 65535.
-// Scene segments have 0 there (density 1); stand-ins covering an area with paint on part
-// of it carry the painted fraction.
-TM_CONST kSegThinningShift = 16u;
+// The upper 16 bits scale the segment's coverage: 0 for scene segments (density 1), else
+// the IEEE half-float bits of a stand-in's density, the painted fraction of its area.
+TM_CONST kSegDensityShift = 16u;
 
 // A pixel's footprint is cut into at most this many slices along its long screen axis,
 // each looked up and filtered on its own (bounded work per pixel).
@@ -93,7 +92,7 @@ struct Segment {
     float c1, s1;    // support circle at p1
     float c2, s2;    // support circle at p2
     uint marking;    // index into Marking[]
-    uint flags;      // kSegButt*, kSegRound*, density above kSegThinningShift
+    uint flags;      // kSegButt*, kSegRound*, density above kSegDensityShift
     float arcStart;  // running chord length of the polyline at p1 (dash phase)
     float reach;     // half width plus the offset of the outermost parallel copy
     // At a join, the angle (radians, left positive) from the end's outward tangent to the

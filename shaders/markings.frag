@@ -68,6 +68,9 @@ void flushMarking(inout Accum a) {
 
 void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) {
     Segment s = segments[id];
+    vec2 rel = p0 - s.mid;
+    float r = kBulgeReach * s.halfLength + s.reach + reach;
+    if (dot(rel, rel) > r * r) return;
     if (s.marking != a.marking) {
         flushMarking(a);
         a.marking = s.marking;
@@ -78,9 +81,6 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
         a.style.dashOn = m.dashOn;
         a.style.dashOff = m.dashOff;
     }
-    vec2 rel = p0 - s.mid;
-    float r = kBulgeReach * s.halfLength + s.reach + reach;
-    if (dot(rel, rel) > r * r) return;
     ++a.evaluated;
     vec2 n = vec2(-s.dir.y, s.dir.x);
     TM_Shape sh;
@@ -95,7 +95,8 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     a.style.joinTurn2 = s.joinTurn2;
     float c = tm_segmentCoverage(sh, a.style, s.flags & 0xFFFFu, vec2(dot(rel, s.dir), dot(rel, n)),
                                  vec2(dot(jx, s.dir), dot(jx, n)), vec2(dot(jy, s.dir), dot(jy, n)));
-    a.markingCoverage += c * (1.0 - float(s.flags >> kSegThinningShift) / 65535.0);
+    uint density = s.flags >> kSegDensityShift;
+    a.markingCoverage += density == 0u ? c : c * unpackHalf2x16(density).x;
 }
 
 // The list of the level's cell holding p0: (first id's offset, count), or an empty one.
@@ -149,11 +150,19 @@ void main() {
         vec2 jy = h.t * (-up.xy + h.dir.xy * (up.z / h.dir.z));
         bool alongX = length(jx) >= length(jy);
         float major = max(length(jx), length(jy)), minor = min(length(jx), length(jy));
+        // Slices about as long as the footprint is wide (slicing even 1.2:1 footprints
+        // halves the straight-edge model's p99 error on tight curves at grazing views).
         uint n = uint(clamp(ceil(major / max(minor, kMinSliceLength)), 1.0, float(kMaxSlices)));
         // One lookup for the whole pixel first: where nothing is near, skip the slices. The
         // footprint is a trapezoid, longer on its far side than the parallelogram at its
-        // centre, hence the doubled reach.
-        if (n > 1u && footprintList(h.p0, 2.0 * jx, 2.0 * jy, length(jx) + length(jy)).y == 0u) n = 0u;
+        // centre; doubling the reach covers it while the far edge's ray meets the ground
+        // at most twice as far as the centre's (checked; near the horizon, no early-out).
+        if (n > 1u) {
+            GroundHit farEdge = groundHit(frame, gl_FragCoord.xy + (alongX ? vec2(0.5, 0.0) : vec2(0.0, -0.5)));
+            GroundHit nearEdge = groundHit(frame, gl_FragCoord.xy - (alongX ? vec2(0.5, 0.0) : vec2(0.0, -0.5)));
+            float tFar = max(farEdge.hit ? farEdge.t : 1e30, nearEdge.hit ? nearEdge.t : 1e30);
+            if (tFar <= 2.0 * h.t && footprintList(h.p0, 2.0 * jx, 2.0 * jy, length(jx) + length(jy)).y == 0u) n = 0u;
+        }
         sliceCount = n;
         for (uint i = 0u; i < n; ++i) {
             // Slice i of the pixel square, along its long axis: its own ray and Jacobian.

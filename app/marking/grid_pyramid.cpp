@@ -48,79 +48,119 @@ const Marking* styleOf(const CurveSegment& s, const Scene& scene) {
     return s.marking < scene.markings.size() ? &scene.markings[s.marking] : nullptr;
 }
 
-// Per colour, the fraction of the square [lo, lo + size] that the listed strokes cover,
-// from a grid of samples (their union: piled-up strokes overlap).
-std::vector<std::pair<glm::vec4, double>> coveredFraction(const Grid& g, std::span<const uint32_t> list, glm::dvec2 lo,
-                                                          double size, const Scene& scene,
-                                                          const std::vector<CurveSegment>& segs, const GridPyramid& p) {
-    constexpr int kSamples = 8;
-    std::vector<std::pair<glm::vec4, double>> out;
-    for (int j = 0; j < kSamples; ++j)
-        for (int i = 0; i < kSamples; ++i) {
-            glm::dvec2 q = lo + (glm::dvec2(i, j) + 0.5) * (size / kSamples);
-            std::vector<glm::vec4> hit;
-            for (uint32_t id : list) {
-                const CurveSegment& s = globalSegment(p, segs, id);
-                if (glm::length(q - s.mid) > 1.5 * s.halfLength + s.reach) continue;
-                glm::vec4 colour = colourOf(s, scene, p);
-                if (std::find(hit.begin(), hit.end(), colour) != hit.end()) continue;
-                if (strokeCovers(s, styleOf(s, scene), q)) hit.push_back(colour);
+// Fraction of the polyline's length inside the box [lo, hi] (Liang-Barsky clipping).
+double insideFraction(const std::vector<glm::dvec2>& line, glm::dvec2 lo, glm::dvec2 hi) {
+    double total = 0, inside = 0;
+    for (size_t i = 0; i + 1 < line.size(); ++i) {
+        glm::dvec2 a = line[i], d = line[i + 1] - a;
+        double t0 = 0, t1 = 1;
+        for (int axis = 0; axis < 2; ++axis) {
+            if (std::abs(d[axis]) < 1e-15) {
+                if (a[axis] < lo[axis] || a[axis] > hi[axis]) t1 = -1;
+                continue;
             }
-            for (glm::vec4 c : hit) {
-                auto it = std::find_if(out.begin(), out.end(), [&](auto& e) { return e.first == c; });
-                if (it == out.end()) out.push_back({c, 0.0}), it = out.end() - 1;
-                it->second += 1.0 / (kSamples * kSamples);
-            }
+            double ta = (lo[axis] - a[axis]) / d[axis], tb = (hi[axis] - a[axis]) / d[axis];
+            t0 = std::max(t0, std::min(ta, tb));
+            t1 = std::min(t1, std::max(ta, tb));
         }
-    (void)g;
+        double len = glm::length(d);
+        total += len;
+        if (t1 > t0) inside += (t1 - t0) * len;
+    }
+    return total > 0 ? inside / total : 0;
+}
+
+// The curves as 16 chords each, computed once per segment on demand.
+struct Polylines {
+    std::vector<std::vector<glm::dvec2>> byId;
+    const std::vector<glm::dvec2>& of(uint32_t id, const CurveSegment& s) {
+        if (id >= byId.size()) byId.resize(id + 1);
+        if (byId[id].empty())
+            for (int k = 0; k <= 16; ++k) byId[id].push_back(curvePoint(s, s.halfLength * (-1.0 + k / 8.0)));
+        return byId[id];
+    }
+};
+
+using InkByColour = std::vector<std::pair<glm::vec4, double>>;
+
+void addInk(InkByColour& ink, glm::vec4 colour, double amount) {
+    auto it = std::find_if(ink.begin(), ink.end(), [&](auto& e) { return e.first == colour; });
+    if (it == ink.end()) ink.push_back({colour, 0.0}), it = ink.end() - 1;
+    it->second += amount;
+}
+
+// Per colour, the ink of the listed strokes inside the box [lo, hi] (length clipped to
+// it, dashes by their duty cycle, stand-ins by their density).
+InkByColour inkInBox(std::span<const uint32_t> list, glm::dvec2 lo, glm::dvec2 hi, const Scene& scene,
+                     const std::vector<CurveSegment>& segs, const GridPyramid& p, Polylines& lines) {
+    InkByColour out;
+    for (uint32_t id : list) {
+        const CurveSegment& s = globalSegment(p, segs, id);
+        double inside = insideFraction(lines.of(id, s), lo, hi);
+        if (inside > 0) addInk(out, colourOf(s, scene, p), segmentInk(s, styleOf(s, scene)) * inside);
+    }
     return out;
 }
 
-// Replaces each list longer than kMaxListed by the coverage of the cells a slice looked up
+// A box over [lo, hi] of one colour covering `ink` square metres of it.
+CurveSegment inkBox(glm::dvec2 lo, glm::dvec2 hi, uint32_t paint, double ink) {
+    glm::dvec2 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    CurveSegment box = makeSegment(centre - glm::dvec2(half.x, 0), {1, 0}, centre + glm::dvec2(half.x, 0), {1, 0});
+    box.halfWidth = box.reach = half.y;
+    box.flags = gpu::kSegButtStart | gpu::kSegButtEnd;
+    box.marking = paint;
+    box.density = std::clamp(ink / (4 * half.x * half.y), 1e-6, 1.0);
+    return box;
+}
+
+// Replaces each list longer than kMaxListed by the mean ink of the cells a slice looked up
 // there can reach (the cell and its neighbours within the margin): per cell and colour, a
-// box over the cell whose density is the fraction of it the cell's strokes cover. The
-// result is resolved to the cell size, and bounded in work.
+// box over the cell whose density is the ink of that cell's strokes clipped to it over its
+// area (overlapping strokes saturate). The picture is then resolved to the cell size, and
+// the work bounded; where even the boxes are too many, one box per colour over them all.
 void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSegment>& segs, GridPyramid& p) {
     const int ring = int(std::ceil(g.filterMargin / g.cellSize));
-    std::vector<std::pair<uint32_t, std::vector<uint32_t>>> replaced; // list offset, its boxes
-    std::map<uint32_t, std::vector<std::pair<glm::vec4, double>>> coverage; // by cell key
-    for (const glm::uvec2& e : g.table) {
+    std::vector<std::pair<size_t, std::vector<CurveSegment>>> replaced; // table slot, its boxes
+    std::map<uint32_t, InkByColour> cellInk;
+    Polylines lines;
+    for (size_t slot = 0; slot < g.table.size(); ++slot) {
+        glm::uvec2 e = g.table[slot];
         if (e.x == gpu::kEmptyCellKey || g.lists[e.y] <= kMaxListed) continue;
         std::vector<CurveSegment> boxes;
+        InkByColour total;
         int col = int(e.x & 0xFFFFu), row = int(e.x >> 16);
         for (int dy = -ring; dy <= ring; ++dy)
             for (int dx = -ring; dx <= ring; ++dx) {
                 glm::dvec2 cell(col + dx, row + dy);
                 if (cell.x < 0 || cell.y < 0 || cell.x >= g.columns || cell.y >= g.rows) continue;
-                glm::dvec2 lo = g.origin + cell * g.cellSize;
+                glm::dvec2 lo = g.origin + cell * g.cellSize, hi = lo + g.cellSize;
                 uint32_t key = gpu::tm_cellKey(uint32_t(cell.x), uint32_t(cell.y));
-                if (!coverage.count(key))
-                    coverage[key] = coveredFraction(g, cellSegments(g, lo + 0.5 * g.cellSize), lo, g.cellSize, scene, segs, p);
-                for (const auto& [colour, fraction] : coverage[key]) {
-                    glm::dvec2 centre = lo + 0.5 * g.cellSize;
-                    double half = 0.5 * g.cellSize;
-                    CurveSegment box = makeSegment(centre - glm::dvec2(half, 0), {1, 0}, centre + glm::dvec2(half, 0), {1, 0});
-                    box.halfWidth = box.reach = half;
-                    box.flags = gpu::kSegButtStart | gpu::kSegButtEnd;
-                    box.marking = paintFor(p, scene, colour);
-                    box.density = fraction;
-                    boxes.push_back(box);
+                if (!cellInk.count(key))
+                    cellInk[key] = inkInBox(cellSegments(g, 0.5 * (lo + hi)), lo, hi, scene, segs, p, lines);
+                for (const auto& [colour, ink] : cellInk[key]) {
+                    boxes.push_back(inkBox(lo, hi, paintFor(p, scene, colour), ink));
+                    addInk(total, colour, ink);
                 }
             }
+        if (boxes.size() > kMaxListed) {
+            glm::dvec2 lo = g.origin + glm::dvec2(col - ring, row - ring) * g.cellSize;
+            glm::dvec2 hi = lo + double(2 * ring + 1) * g.cellSize;
+            boxes.clear();
+            for (const auto& [colour, ink] : total) boxes.push_back(inkBox(lo, hi, paintFor(p, scene, colour), ink));
+        }
         // One colour's boxes together: they add up like one marking's segments.
         std::stable_sort(boxes.begin(), boxes.end(), [](auto& a, auto& b) { return a.marking < b.marking; });
-        std::vector<uint32_t> ids;
+        replaced.push_back({slot, boxes});
+    }
+    // New lists go at the end, once every cell is measured: a neighbour's own list must
+    // still be its strokes while it is measured.
+    for (auto& [slot, boxes] : replaced) {
+        g.table[slot].y = uint32_t(g.lists.size());
+        g.lists.push_back(uint32_t(boxes.size()));
         for (const CurveSegment& b : boxes) {
-            ids.push_back(uint32_t(segs.size() + p.standIns.size()));
+            g.lists.push_back(uint32_t(segs.size() + p.standIns.size()));
             p.standIns.push_back(b);
         }
-        replaced.push_back({e.y, ids});
-    }
-    // Written after all are measured: a neighbour's own list must still be its strokes.
-    for (auto& [offset, ids] : replaced) {
-        ids.resize(std::min<size_t>(ids.size(), g.lists[offset]));
-        g.lists[offset] = uint32_t(ids.size());
-        std::copy(ids.begin(), ids.end(), g.lists.begin() + offset + 1);
     }
     g.maxSegmentsPerCell = 0;
     double entries = 0;
@@ -178,6 +218,18 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         p.lists.insert(p.lists.end(), g.lists.begin(), g.lists.end());
     }
     std::sort(levelIds.begin(), levelIds.end());
+    if (levelIds.size() > kMaxListed) {
+        // Footprints beyond the coarsest margin see the whole scene as its mean ink.
+        glm::dvec2 lo(1e300), hi(-1e300);
+        for (const CurveSegment& s : segs) lo = glm::min(lo, s.mid - s.halfLength - s.reach), hi = glm::max(hi, s.mid + s.halfLength + s.reach);
+        Polylines lines;
+        std::vector<uint32_t> boxes;
+        for (const auto& [colour, ink] : inkInBox(levelIds, lo, hi, scene, segs, p, lines)) {
+            boxes.push_back(uint32_t(segs.size() + p.standIns.size()));
+            p.standIns.push_back(inkBox(lo, hi, paintFor(p, scene, colour), ink));
+        }
+        levelIds = boxes;
+    }
     p.coarsestList = uint32_t(p.lists.size());
     appendList(p.lists, levelIds);
     std::vector<uint32_t> all(segs.size());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <glm/gtc/packing.hpp>
 
 namespace tarmac {
 
@@ -76,7 +77,8 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
         g.halfWidth = float(s.halfWidth);
         g.c1 = float(s.c1), g.s1 = float(s.s1), g.c2 = float(s.c2), g.s2 = float(s.s2);
         g.marking = s.marking;
-        g.flags = s.flags | (uint32_t(std::lround((1.0 - std::clamp(s.density, 0.0, 1.0)) * 65535.0)) << gpu::kSegThinningShift);
+        g.flags = s.flags;
+        if (s.density < 1.0) g.flags |= uint32_t(glm::packHalf1x16(float(std::max(s.density, 1e-7)))) << gpu::kSegDensityShift;
         g.arcStart = float(s.arcStart);
         g.reach = float(s.reach);
         g.joinTurn1 = float(s.joinTurn1);

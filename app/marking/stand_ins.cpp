@@ -6,7 +6,6 @@
 #include <tuple>
 
 #include "layout.h"
-#include "marking/segment_math.h"
 
 namespace tarmac {
 
@@ -34,41 +33,52 @@ double arcLength(const CurveSegment& s) {
     return len;
 }
 
-double pointLineDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-    glm::dvec2 ab = b - a;
-    double len2 = glm::dot(ab, ab);
-    double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    return glm::length(p - (a + t * ab));
-}
-
-// Whether the curve of segs[i, j) stays within tol of the chord from segs[i].p1 to segs[j-1].p2.
-bool mergeable(const std::vector<CurveSegment>& segs, size_t i, size_t j, double tol) {
-    glm::dvec2 a = segs[i].p1, b = segs[j - 1].p2;
-    if (glm::length(b - a) < 1e-9) return false;
-    for (size_t k = i; k < j; ++k)
-        for (int q = 0; q <= kArcSamples; ++q) {
-            double x = segs[k].halfLength * (-1.0 + 2.0 * q / kArcSamples);
-            if (pointLineDistance(curvePoint(segs[k], x), a, b) > tol) return false;
+// The longest run segs[i, j) (j > i) whose curve stays within tol of the chord from
+// segs[i].p1 to segs[j-1].p2, by a sleeve: each curve sample q at distance d from the start
+// confines the chord's direction to within asin(tol / d) of q's, so one pass suffices.
+size_t mergeableEnd(const std::vector<CurveSegment>& segs, size_t i, size_t end, double tol) {
+    glm::dvec2 a = segs[i].p1, base = segs[i].dir;
+    auto angleOf = [&](glm::dvec2 v) { return std::atan2(base.x * v.y - base.y * v.x, glm::dot(base, v)); };
+    double lo = -0.5 * M_PI, hi = 0.5 * M_PI;
+    size_t best = i + 1;
+    for (size_t k = i; k < end && k - i < kMaxMergedSegments; ++k) {
+        for (int q = 1; q <= kArcSamples; ++q) {
+            glm::dvec2 v = curvePoint(segs[k], segs[k].halfLength * (-1.0 + 2.0 * q / kArcSamples)) - a;
+            double d = glm::length(v);
+            if (d <= tol) continue;
+            double phi = angleOf(v), spread = std::asin(tol / d);
+            lo = std::max(lo, phi - spread);
+            hi = std::min(hi, phi + spread);
         }
-    return true;
+        if (lo > hi) break;
+        glm::dvec2 b = segs[k].p2 - a;
+        double phi = angleOf(b);
+        if (glm::length(b) > tol && phi >= lo && phi <= hi) best = k + 1;
+    }
+    return best;
 }
 
 // The run [first, end) of one marking as fewer straight pieces, or empty when no two
-// segments merge.
+// segments merge. A segment that merges with none stays as it is, curve and all.
 std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, size_t first, size_t end, double tol,
                                      bool closed) {
     std::vector<CurveSegment> pieces;
     bool merged = false;
     for (size_t i = first; i < end;) {
-        size_t j = i + 1;
-        while (j < end && j - i < kMaxMergedSegments && mergeable(segs, i, j + 1, tol)) ++j;
-        merged |= j > i + 1;
+        size_t j = mergeableEnd(segs, i, end, tol);
+        if (j == i + 1) {
+            pieces.push_back(segs[i]);
+            i = j;
+            continue;
+        }
+        merged = true;
         glm::dvec2 a = segs[i].p1, b = segs[j - 1].p2;
         double arc = 0;
         for (size_t k = i; k < j; ++k) arc += arcLength(segs[k]);
         glm::dvec2 dir = glm::normalize(b - a);
         CurveSegment p = makeSegment(a, dir, b, dir);
-        double widen = arc / std::max(2 * p.halfLength, 1e-12);
+        // Keeps the ink; the sleeve bounds how much shorter the chord can be.
+        double widen = std::min(arc / (2 * p.halfLength), 2.0);
         p.halfWidth = segs[i].halfWidth * widen;
         p.reach = segs[i].reach - segs[i].halfWidth + p.halfWidth;
         p.arcStart = segs[i].arcStart;
@@ -96,17 +106,6 @@ struct Compact {
 double segmentInk(const CurveSegment& s, const Marking* m) {
     double duty = m && m->dashOn > 0 ? m->dashOn / (m->dashOn + m->dashOff) : 1.0;
     return arcLength(s) * 2 * s.halfWidth * (m ? m->lines : 1) * duty * s.density;
-}
-
-bool strokeCovers(const CurveSegment& s, const Marking* m, glm::dvec2 q) {
-    eval64::TM_Shape sh{s.halfLength, s.c1, s.s1, s.c2, s.s2};
-    glm::dvec2 r = q - s.mid;
-    eval64::TM_Nearest n = eval64::tm_nearest(sh, {glm::dot(r, s.dir), glm::dot(r, glm::dvec2(-s.dir.y, s.dir.x))});
-    int lines = m ? m->lines : 1;
-    double spacing = m ? m->spacing : 0;
-    for (int k = 0; k < lines; ++k)
-        if (std::abs(n.signedDistance - (k - 0.5 * (lines - 1)) * spacing) <= s.halfWidth) return true;
-    return false;
 }
 
 LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segs, double margin) {

@@ -30,7 +30,4 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
 // scaled by its density. `m` is its marking (unused for boxes, which have no style).
 double segmentInk(const CurveSegment& s, const Marking* m);
 
-// Whether the segment's strokes (parallel copies included, dashes not) cover point q.
-bool strokeCovers(const CurveSegment& s, const Marking* m, glm::dvec2 q);
-
 } // namespace tarmac
