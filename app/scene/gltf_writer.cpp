@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "scene/atomic_file.h"
+#include "scene/gltf_extras.h"
 
 namespace tarmac {
 
@@ -113,48 +114,10 @@ struct ModelBuilder {
             prim.attributes["NORMAL"] = addVec3(n, false);
         }
         prim.material = material(m.color);
-        tinygltf::Value::Object extras;
-        extras["width"] = tinygltf::Value(m.width);
-        extras["cap"] = tinygltf::Value(std::string(capName(m.cap)));
-        extras["smooth"] = tinygltf::Value(m.smooth);
-        if (m.dashOn > 0)
-            extras["dash"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(m.dashOn), tinygltf::Value(m.dashOff)});
-        if (m.lines > 1) {
-            extras["lines"] = tinygltf::Value(m.lines);
-            extras["spacing"] = tinygltf::Value(m.spacing);
-        }
-        prim.extras = tinygltf::Value(extras);
+        prim.extras = markingExtras(m);
         tinygltf::Mesh mesh;
         mesh.primitives.push_back(prim);
         addNode(mesh, m.name);
-    }
-
-    // Background, extent and the runways and taxi route (world metres, Z up).
-    void addSceneExtras(const Scene& s) {
-        using V = tinygltf::Value;
-        auto color = [](glm::vec3 c) { return V(V::Array{V(double(c.x)), V(double(c.y)), V(double(c.z))}); };
-        V::Object e;
-        e["sky"] = color(s.skyColor);
-        e["ground"] = color(s.groundColor);
-        if (s.hasExtent)
-            e["extent"] = V(V::Array{V(s.extentMin.x), V(s.extentMin.y), V(s.extentMax.x), V(s.extentMax.y)});
-        if (!s.runways.empty()) {
-            V::Array runways;
-            for (const Runway& r : s.runways) {
-                V::Object o;
-                o["name"] = V(r.name);
-                o["ends"] = V(V::Array{V(r.threshold1.x), V(r.threshold1.y), V(r.threshold2.x), V(r.threshold2.y)});
-                o["width"] = V(r.width);
-                runways.push_back(V(o));
-            }
-            e["runways"] = V(runways);
-        }
-        if (!s.taxiRoute.empty()) {
-            V::Array route;
-            for (glm::dvec2 p : s.taxiRoute) route.push_back(V(p.x)), route.push_back(V(p.y));
-            e["taxiRoute"] = V(route);
-        }
-        model.scenes[0].extras = V(e);
     }
 };
 
@@ -164,7 +127,7 @@ void writeGltf(const std::string& path, const Scene& scene) {
     ModelBuilder b;
     for (const GroundMesh& g : scene.ground) b.addGround(g, scene);
     for (const Marking& m : scene.markings) b.addMarking(m);
-    b.addSceneExtras(scene);
+    b.model.scenes[0].extras = sceneExtras(scene);
     tinygltf::TinyGLTF gltf;
     std::ostringstream json;
     if (!gltf.WriteGltfSceneToStream(&b.model, json, true, false)) throw InputError(path + ": cannot encode glTF");

@@ -39,7 +39,6 @@ void validateScene(const Scene& scene) {
         auto fail = [&](const std::string& what) {
             throw InputError(scene.source + ": " + m.name + ": " + what);
         };
-        if (!(std::isfinite(m.width) && m.width > 0)) fail("width must be a positive number of metres");
         if (m.points.size() < 2) fail("a line needs at least two points");
         for (size_t i = 0; i < m.points.size(); ++i)
             if (!finite(m.points[i])) fail("point " + std::to_string(i) + " is not a finite number");
@@ -51,16 +50,6 @@ void validateScene(const Scene& scene) {
             fail("the number of normals differs from the number of points");
         for (int k = 0; k < 4; ++k)
             if (!std::isfinite(m.color[k])) fail("colour is not a finite number");
-        if (!(std::isfinite(m.dashOn) && std::isfinite(m.dashOff) && m.dashOn >= 0 && m.dashOff >= 0))
-            fail("dash lengths must be finite and not negative");
-        if (m.dashOn > 0 || m.dashOff > 0) {
-            if (m.dashOn <= 0) fail("a dash needs a positive painted length");
-            if (m.dashOn + m.dashOff <= 0) fail("a dash with a zero period");
-        }
-        if (m.lines < 1 || m.lines > kMaxParallelLines)
-            fail("lines must be 1 to " + std::to_string(kMaxParallelLines));
-        if (m.lines > 1 && !(std::isfinite(m.spacing) && m.spacing >= m.width))
-            fail("spacing of parallel lines must be at least their width");
     }
 }
 

@@ -93,9 +93,9 @@ const char* capName(Cap cap);
 // The markings' and ground's extent in the plane (or the scene's own, when it gives one).
 void sceneBounds(const Scene& scene, glm::dvec2& lo, glm::dvec2& hi);
 
-// Throws InputError (prefixed with the scene's source) when a marking cannot be drawn:
-// fewer than two distinct points, non-finite numbers, non-positive width, a dash with a
-// zero period, parallel copies that would overlap.
+// Throws InputError (prefixed with the scene's source) when the geometry cannot be drawn:
+// fewer than two points, non-finite numbers, coordinates out of range. Style rules (width,
+// dashes, parallel copies) are checked where styles are read: scene/gltf_extras.
 void validateScene(const Scene& scene);
 
 } // namespace tarmac

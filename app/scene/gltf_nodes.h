@@ -1,0 +1,27 @@
+// The node walk: the default scene's node trees flattened to the nodes that carry a mesh,
+// with their world transforms.
+#pragma once
+#include <tiny_gltf.h>
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace tarmac {
+
+struct MeshInstance {
+    int node = -1; // its mesh is model.nodes[node].mesh, checked to exist
+    glm::dmat4 world{1.0};
+};
+
+// The default scene (or scene 0), or null when the file has none.
+const tinygltf::Scene* defaultScene(const tinygltf::Model& model, const std::string& path);
+
+// In walk order (depth first, children in the order listed). Without a scene, every node
+// that is nobody's child is a root. Refuses (InputError) a missing node, a hierarchy deeper
+// than kMaxNodeDepth, or a non-finite transform.
+constexpr int kMaxNodeDepth = 64;
+std::vector<MeshInstance> meshInstances(const tinygltf::Model& model, const tinygltf::Scene* scene,
+                                        const std::string& path);
+
+} // namespace tarmac

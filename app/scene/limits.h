@@ -1,0 +1,12 @@
+// Limits on what one scene file may hold (stated in the README): a hostile file is
+// refused against these before anything is allocated for it.
+#pragma once
+#include <cstddef>
+
+namespace tarmac {
+
+constexpr size_t kMaxFileBytes = 256u << 20;
+// Line points and triangle indices, in all.
+constexpr size_t kMaxScenePoints = 4u << 20;
+
+} // namespace tarmac
