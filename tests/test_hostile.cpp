@@ -3,6 +3,8 @@
 // (tarmac_loader_sanitized_tests).
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -139,4 +141,54 @@ TEST(Hostile, SizeLimits) {
       "bufferViews": [{"buffer": 0, "byteLength": )" + std::to_string(points * 12) + R"(}],
       "buffers": [{"byteLength": )" + std::to_string(points * 12) + R"(, "uri": "points.bin"}]})";
     expectRefused(write(d, "many_points.gltf", json), "too large");
+}
+
+namespace {
+
+// A glTF whose node i lists children[i]; node 0 carries a two-point line, and the
+// scene's roots are given as JSON ("" for a file without scenes).
+std::string nodeGraphGltf(const std::vector<std::vector<int>>& children, const std::string& roots) {
+    std::string nodes;
+    for (size_t i = 0; i < children.size(); ++i) {
+        std::string list;
+        for (int c : children[i]) list += (list.empty() ? "" : ", ") + std::to_string(c);
+        nodes += std::string(i ? ", " : "") + "{\"children\": [" + list + "]" +
+                 (i == 0 ? ", \"mesh\": 0" : "") + "}";
+    }
+    std::vector<float> line = {0, 0, 0, 5, 0, 5};
+    std::vector<unsigned char> bytes(line.size() * 4);
+    std::memcpy(bytes.data(), line.data(), bytes.size());
+    return R"({"asset": {"version": "2.0"}, )" + (roots.empty() ? "" : R"("scenes": [{"nodes": )" + roots + "}], ") +
+           R"("nodes": [)" + nodes + R"(],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 3}]}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 2}],
+      "bufferViews": [{"buffer": 0, "byteLength": 24}],
+      "buffers": [{"byteLength": 24, "uri": "data:application/octet-stream;base64,)" + test::base64(bytes) + R"("}]})";
+}
+
+} // namespace
+
+TEST(Hostile, NodeGraphsThatAreNotTreesAreRefusedQuickly) {
+    std::string d = test::outputDir("hostile-nodes");
+    // 40 nodes, each listing the next one twice: walked as a tree, 2^40 visits.
+    std::vector<std::vector<int>> doubled(40);
+    for (int i = 0; i + 1 < 40; ++i) doubled[size_t(i)] = {i + 1, i + 1};
+    auto start = std::chrono::steady_clock::now();
+    expectRefused(write(d, "doubled.gltf", nodeGraphGltf(doubled, "[0]")), "node 1 ");
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+
+    struct Case { const char* name; std::vector<std::vector<int>> children; const char* roots; const char* mention; } cases[] = {
+        {"two_parents.gltf", {{2}, {2}, {}}, "[0, 1]", "node 2 "},
+        {"root_is_child.gltf", {{1}, {}}, "[0, 1]", "node 1 "},
+        {"self_child.gltf", {{0}}, "[0]", "node 0 "},
+        {"unreachable_cycle.gltf", {{1}, {0}, {}}, "[2]", "cycle"},
+        {"cycle_without_scene.gltf", {{1}, {2}, {0}}, "", "cycle"},
+        {"root_twice.gltf", {{}}, "[0, 0]", "node 0 "},
+        {"missing_child.gltf", {{5}, {}}, "[0]", "node 5 "},
+    };
+    for (const Case& c : cases) expectRefused(write(d, c.name, nodeGraphGltf(c.children, c.roots)), c.mention);
+
+    // A proper tree (0 -> 1 -> 2, 0 -> 3 -> 4 carrying the mesh) still loads.
+    Scene s = loadGltf(write(d, "tree.gltf", nodeGraphGltf({{1, 3}, {2}, {}, {4}, {}}, "[0]")));
+    EXPECT_EQ(s.markings.size(), 1u);
 }

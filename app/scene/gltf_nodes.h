@@ -1,5 +1,7 @@
-// The node walk: the default scene's node trees flattened to the nodes that carry a mesh,
-// with their world transforms.
+// The node walk: the default scene's node trees, checked to be what glTF 2.0 requires
+// (3.5.3: disjoint strict trees, a node has at most one parent, no cycles, scene roots are
+// nobody's child), flattened to the nodes that carry a mesh with their world transforms.
+// Checking first makes the walk visit each node once, whatever the file says.
 #pragma once
 #include <tiny_gltf.h>
 
@@ -18,8 +20,8 @@ struct MeshInstance {
 const tinygltf::Scene* defaultScene(const tinygltf::Model& model, const std::string& path);
 
 // In walk order (depth first, children in the order listed). Without a scene, every node
-// that is nobody's child is a root. Refuses (InputError) a missing node, a hierarchy deeper
-// than kMaxNodeDepth, or a non-finite transform.
+// that is nobody's child is a root. Refuses (InputError naming the node) a hierarchy that
+// is not a forest, deeper than kMaxNodeDepth, or with a non-finite transform.
 constexpr int kMaxNodeDepth = 64;
 std::vector<MeshInstance> meshInstances(const tinygltf::Model& model, const tinygltf::Scene* scene,
                                         const std::string& path);
