@@ -3,6 +3,8 @@
 // (tarmac_loader_sanitized_tests).
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -191,4 +193,31 @@ TEST(Hostile, NodeGraphsThatAreNotTreesAreRefusedQuickly) {
     // A proper tree (0 -> 1 -> 2, 0 -> 3 -> 4 carrying the mesh) still loads.
     Scene s = loadGltf(write(d, "tree.gltf", nodeGraphGltf({{1, 3}, {2}, {}, {4}, {}}, "[0]")));
     EXPECT_EQ(s.markings.size(), 1u);
+}
+
+TEST(Hostile, AccessorsWithoutDataCountAgainstTheLimit) {
+    // 1.5 KB: ten triangle primitives whose POSITION accessors have no buffer view (all
+    // zeros, nothing in the file) of a quarter of the limit each, with three real indices.
+    // Every element counts, so this is refused before any of it is allocated.
+    std::string d = test::outputDir("hostile-dataless");
+    size_t count = kMaxScenePoints / 4;
+    std::string prims, accessors;
+    for (int i = 0; i < 10; ++i) {
+        prims += std::string(i ? ", " : "") + R"({"attributes": {"POSITION": )" + std::to_string(i + 1) +
+                 R"(}, "indices": 0, "mode": 4})";
+        accessors += R"(, {"componentType": 5126, "type": "VEC3", "count": )" + std::to_string(count) + "}";
+    }
+    std::vector<unsigned char> idx(12, 0);
+    std::string json = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [)" + prims + R"(]}],
+      "accessors": [{"bufferView": 0, "componentType": 5125, "type": "SCALAR", "count": 3})" + accessors + R"(],
+      "bufferViews": [{"buffer": 0, "byteLength": 12}],
+      "buffers": [{"byteLength": 12, "uri": "data:application/octet-stream;base64,)" + test::base64(idx) + R"("}]})";
+    ASSERT_LT(json.size(), 2048u);
+    rusage before{}, after{};
+    getrusage(RUSAGE_SELF, &before);
+    expectRefused(write(d, "dataless.gltf", json), "too large");
+    getrusage(RUSAGE_SELF, &after);
+    // Peak resident memory (KiB) grows by less than one primitive's positions would take.
+    EXPECT_LT(after.ru_maxrss - before.ru_maxrss, long(count * sizeof(glm::dvec3) / 1024)) << "KiB";
 }

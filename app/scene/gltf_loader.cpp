@@ -67,7 +67,6 @@ struct SceneBuilder {
     Scene& scene;
     std::set<std::string> warned;
     IndexMemo materials, textures;
-    size_t totalPoints = 0;
 
     [[noreturn]] void fail(const std::string& what) const { throw InputError(path + ": " + what); }
 
@@ -89,11 +88,33 @@ struct SceneBuilder {
                std::to_string(primitive);
     }
 
-    // Line points and triangle indices in the whole scene, checked as each primitive adds its.
-    void chargePoints(size_t n, const char* what) {
-        totalPoints += n;
-        if (totalPoints > kMaxScenePoints)
-            fail("more than " + std::to_string(kMaxScenePoints) + " " + what + ": the scene is too large");
+    // Every element the primitives will read or store (each instance of a mesh again),
+    // counted from the accessors' counts before anything is allocated: a tiny file cannot
+    // ask for gigabytes (an accessor without a buffer view is all zeros, however many it
+    // says). Texture coordinates count even where no texture will use them.
+    void checkBudget(const std::vector<MeshInstance>& instances) const {
+        size_t total = 0;
+        for (const MeshInstance& inst : instances) {
+            int meshIndex = model.nodes[size_t(inst.node)].mesh;
+            const tinygltf::Mesh& mesh = model.meshes[size_t(meshIndex)];
+            for (size_t i = 0; i < mesh.primitives.size(); ++i) {
+                const tinygltf::Primitive& prim = mesh.primitives[i];
+                if (!isLines(prim.mode) && !isTriangles(prim.mode)) continue;
+                std::string where = path + ": " + primitiveName(meshIndex, mesh, i);
+                PrimitiveInputs in = inputsOf(prim);
+                auto count = [&](int accessor, const char* what) {
+                    return accessor < 0 ? 0 : accessorCount(model, accessor, where + what);
+                };
+                size_t positions = count(in.position, " POSITION");
+                size_t indices = in.indices >= 0 ? count(in.indices, " indices") : positions;
+                total += positions + count(in.normal, " NORMAL") + count(in.texcoord, " TEXCOORD_0") +
+                         storedIndexCount(prim.mode, indices);
+                if (total > kMaxScenePoints)
+                    throw InputError(where + ": the scene is too large: more than the limit of " +
+                                     std::to_string(kMaxScenePoints) +
+                                     " positions, normals, texture coordinates and indices in all");
+            }
+        }
     }
 
     const tinygltf::Material* material(int index, const std::string& where) const {
@@ -185,7 +206,6 @@ struct SceneBuilder {
         applyMarkingExtras(base, {&prim.extras, &mesh.extras, &node.extras}, where);
 
         const std::vector<uint32_t>& idx = g.indices;
-        chargePoints(idx.size(), "line points");
         auto emit = [&](size_t first, size_t count, bool closed, const std::string& markingName) {
             Marking m = base;
             m.name = markingName;
@@ -231,7 +251,6 @@ struct SceneBuilder {
                 else mesh.indices.insert(mesh.indices.end(), {idx[i - 2], idx[i - 1], idx[i]});
             }
         }
-        chargePoints(mesh.indices.size(), "points and indices");
         mesh.positions.reserve(g.positions.size());
         for (glm::dvec3 v : g.positions) {
             glm::dvec3 w = glm::dvec3(xf * glm::dvec4(v, 1));
@@ -265,11 +284,12 @@ Scene loadGltfFromMemory(const std::vector<unsigned char>& data, const std::stri
     tinygltf::Model model = parseGltf(data, path, baseDir);
     Scene scene;
     scene.source = path;
-    SceneBuilder builder{model, path, scene, {}, {}, {}, 0};
+    SceneBuilder builder{model, path, scene, {}, {}, {}};
     builder.warnAboutIgnoredContent();
     const tinygltf::Scene* root = defaultScene(model, path);
     if (root) applySceneExtras(root->extras, scene, path);
     std::vector<MeshInstance> instances = meshInstances(model, root, path);
+    builder.checkBudget(instances);
     for (const MeshInstance& inst : instances) builder.addMesh(inst);
     validateScene(scene);
     return scene;

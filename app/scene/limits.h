@@ -6,7 +6,7 @@
 namespace tarmac {
 
 constexpr size_t kMaxFileBytes = 256u << 20;
-// Line points and triangle indices, in all.
+// Positions, normals, texture coordinates and indices, of every primitive, in all.
 constexpr size_t kMaxScenePoints = 4u << 20;
 
 } // namespace tarmac
