@@ -9,9 +9,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "scene/gltf_loader.h"
+#include "scene/image_io.h"
 #include "test_support.h"
 
 using namespace tarmac;
@@ -220,4 +222,33 @@ TEST(Hostile, AccessorsWithoutDataCountAgainstTheLimit) {
     getrusage(RUSAGE_SELF, &after);
     // Peak resident memory (KiB) grows by less than one primitive's positions would take.
     EXPECT_LT(after.ru_maxrss - before.ru_maxrss, long(count * sizeof(glm::dvec3) / 1024)) << "KiB";
+}
+
+TEST(Hostile, BrokenPngsAreRefused) {
+    // libpng reports these by longjmp from inside the row loop: under the sanitizers this
+    // also proves the jump skips no C++ destructor (a skipped one leaks, and LSan says so).
+    std::string d = test::outputDir("hostile-png");
+    PngImage img{64, 64, 4, 8, {}};
+    uint32_t state = 12345;
+    for (int i = 0; i < 64 * 64 * 4; ++i) img.samples.push_back(uint16_t((state = state * 1664525u + 1013904223u) >> 24));
+    writePng(d + "/good.png", img);
+    EXPECT_EQ(readPng(d + "/good.png").samples, img.samples);
+    std::ifstream in(d + "/good.png", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto refused = [&](const std::string& name, const std::string& content) {
+        std::string path = d + "/" + name;
+        std::ofstream(path, std::ios::binary) << content;
+        try {
+            readPng(path);
+            ADD_FAILURE() << name << " was accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+        }
+    };
+    refused("truncated_rows.png", bytes.substr(0, bytes.size() / 2));
+    std::string corrupt = bytes;
+    for (size_t i = 200; i < 260; ++i) corrupt[i] = char(corrupt[i] ^ 0x5a);
+    refused("corrupt_rows.png", corrupt);
+    refused("truncated_header.png", bytes.substr(0, 20));
+    refused("not_png.png", "hello");
 }

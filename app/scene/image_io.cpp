@@ -26,19 +26,24 @@ using File = std::unique_ptr<FILE, FileCloser>;
 }
 void pngWarning(png_structp, png_const_charp) {}
 
-// libpng reports errors by longjmp; keep the C++ objects out of the frame it jumps over.
-bool encode(FILE* f, const PngImage& img, std::string& err) {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, pngError, pngWarning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-        png_destroy_write_struct(&png, nullptr);
-        err = "out of memory";
-        return false;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        return false;
-    }
+// libpng reports errors by longjmp back to the setjmp of the function that called it,
+// skipping every frame in between: the functions that call setjmp below hold only
+// trivially destructible locals, and the buffers they fill are allocated by their callers.
+
+struct PngWrite {
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    ~PngWrite() { png_destroy_write_struct(&png, &info); }
+};
+
+struct PngRead {
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    ~PngRead() { png_destroy_read_struct(&png, &info, nullptr); }
+};
+
+bool writeRows(png_structp png, png_infop info, FILE* f, const PngImage& img, unsigned char* row) {
+    if (setjmp(png_jmpbuf(png))) return false;
     png_init_io(png, f);
     png_set_IHDR(png, info, png_uint_32(img.width), png_uint_32(img.height), img.bitDepth,
                  img.channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
@@ -47,56 +52,83 @@ bool encode(FILE* f, const PngImage& img, std::string& err) {
     png_write_info(png, info);
     if (img.bitDepth == 16) png_set_swap(png); // our samples are little-endian in memory
     size_t rowSamples = size_t(img.width) * img.channels;
-    std::vector<unsigned char> row(rowSamples * (img.bitDepth / 8));
     for (int y = 0; y < img.height; ++y) {
         const uint16_t* src = img.samples.data() + size_t(y) * rowSamples;
         if (img.bitDepth == 8)
             for (size_t i = 0; i < rowSamples; ++i) row[i] = static_cast<unsigned char>(src[i]);
         else
-            std::memcpy(row.data(), src, rowSamples * 2);
-        png_write_row(png, row.data());
+            std::memcpy(row, src, rowSamples * 2);
+        png_write_row(png, row);
     }
     png_write_end(png, info);
-    png_destroy_write_struct(&png, &info);
+    return true;
+}
+
+bool encode(FILE* f, const PngImage& img, std::string& err) {
+    PngWrite w;
+    w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, pngError, pngWarning);
+    w.info = w.png ? png_create_info_struct(w.png) : nullptr;
+    if (!w.info) {
+        err = "out of memory";
+        return false;
+    }
+    std::vector<unsigned char> row(size_t(img.width) * img.channels * (img.bitDepth / 8));
+    return writeRows(w.png, w.info, f, img, row.data());
+}
+
+// What the decoded image will be, from the header, once the expansions are set up.
+struct PngLayout {
+    int width = 0, height = 0, channels = 0;
+    bool sixteen = false;
+    size_t rowBytes = 0;
+};
+
+bool readHeader(png_structp png, png_infop info, FILE* f, PngLayout& layout) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_init_io(png, f);
+    png_read_info(png, info);
+    layout.sixteen = png_get_bit_depth(png, info) == 16;
+    png_set_expand(png);
+    if (layout.sixteen) png_set_swap(png);
+    png_read_update_info(png, info);
+    layout.width = int(png_get_image_width(png, info));
+    layout.height = int(png_get_image_height(png, info));
+    layout.channels = png_get_channels(png, info);
+    layout.rowBytes = png_get_rowbytes(png, info);
+    return true;
+}
+
+bool readRows(png_structp png, const PngLayout& layout, unsigned char* row, uint16_t* samples) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    size_t rowSamples = size_t(layout.width) * layout.channels;
+    for (int y = 0; y < layout.height; ++y) {
+        png_read_row(png, row, nullptr);
+        uint16_t* dst = samples + size_t(y) * rowSamples;
+        if (layout.sixteen)
+            std::memcpy(dst, row, rowSamples * 2);
+        else
+            for (size_t i = 0; i < rowSamples; ++i) dst[i] = row[i];
+    }
     return true;
 }
 
 bool decode(FILE* f, PngImage& img, std::string& err) {
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, pngError, pngWarning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-        png_destroy_read_struct(&png, nullptr, nullptr);
+    PngRead r;
+    r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, pngError, pngWarning);
+    r.info = r.png ? png_create_info_struct(r.png) : nullptr;
+    if (!r.info) {
         err = "out of memory";
         return false;
     }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_read_struct(&png, &info, nullptr);
-        return false;
-    }
-    png_init_io(png, f);
-    png_read_info(png, info);
-    bool sixteen = png_get_bit_depth(png, info) == 16;
-    png_set_expand(png);
-    if (sixteen) png_set_swap(png);
-    png_read_update_info(png, info);
-    img.width = int(png_get_image_width(png, info));
-    img.height = int(png_get_image_height(png, info));
-    img.channels = png_get_channels(png, info);
-    img.bitDepth = sixteen ? 16 : 8;
-    size_t rowBytes = png_get_rowbytes(png, info);
-    std::vector<unsigned char> row(rowBytes);
-    size_t rowSamples = size_t(img.width) * img.channels;
-    img.samples.resize(rowSamples * img.height);
-    for (int y = 0; y < img.height; ++y) {
-        png_read_row(png, row.data(), nullptr);
-        uint16_t* dst = img.samples.data() + size_t(y) * rowSamples;
-        if (img.bitDepth == 16)
-            std::memcpy(dst, row.data(), rowSamples * 2);
-        else
-            for (size_t i = 0; i < rowSamples; ++i) dst[i] = row[i];
-    }
-    png_destroy_read_struct(&png, &info, nullptr);
-    return true;
+    PngLayout layout;
+    if (!readHeader(r.png, r.info, f, layout)) return false;
+    img.width = layout.width;
+    img.height = layout.height;
+    img.channels = layout.channels;
+    img.bitDepth = layout.sixteen ? 16 : 8;
+    std::vector<unsigned char> row(layout.rowBytes);
+    img.samples.resize(size_t(img.width) * img.channels * img.height);
+    return readRows(r.png, layout, row.data(), img.samples.data());
 }
 
 } // namespace
