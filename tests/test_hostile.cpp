@@ -14,6 +14,7 @@
 
 #include "scene/gltf_loader.h"
 #include "scene/image_io.h"
+#include "scene/texture_fit.h"
 #include "test_support.h"
 
 using namespace tarmac;
@@ -251,4 +252,29 @@ TEST(Hostile, BrokenPngsAreRefused) {
     refused("corrupt_rows.png", corrupt);
     refused("truncated_header.png", bytes.substr(0, 20));
     refused("not_png.png", "hello");
+}
+
+TEST(Hostile, TexturesBeyondTheDeviceLimitShrinkToFit) {
+    // The renderer fits textures to maxImageDimension2D with this (lavapipe: 16384; the
+    // sizes here are a tenth of the binary test's, for speed under the sanitizers).
+    Texture wide;
+    wide.width = 2000, wide.height = 2;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2000; ++x) wide.rgba.insert(wide.rgba.end(), {uint8_t(x < 1000 ? 255 : 0), 0, 0, 255});
+    Texture fitted = fitTexture(wide, 1638);
+    EXPECT_EQ(fitted.width, 1638);
+    EXPECT_EQ(fitted.height, 2); // 1.64 rounds to 2: the aspect as close as whole pixels allow
+    ASSERT_EQ(fitted.rgba.size(), size_t(1638) * 2 * 4);
+    EXPECT_EQ(fitted.rgba[0], 255);             // west stays red
+    EXPECT_EQ(fitted.rgba[1637 * 4], 0);        // east stays black
+    EXPECT_EQ(fitted.rgba[1637 * 4 + 3], 255);  // opaque
+    Texture tall;
+    tall.width = 1, tall.height = 2000;
+    tall.rgba.assign(size_t(2000) * 4, 128);
+    tall.wrapS = gl::kClampToEdge;
+    Texture t = fitTexture(tall, 1638);
+    EXPECT_EQ(t.width, 1);
+    EXPECT_EQ(t.height, 1638);
+    EXPECT_EQ(t.wrapS, gl::kClampToEdge);
+    EXPECT_EQ(fitTexture(tall, 2000).rgba, tall.rgba); // already fits: unchanged
 }

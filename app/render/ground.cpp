@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "gpu/barriers.h"
 #include "gpu/vk_check.h"
+#include "scene/texture_fit.h"
 
 namespace tarmac {
 
@@ -91,7 +93,17 @@ void createGround(const Device& dev, const PreparedScene& scene, VkDescriptorSet
                                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     g.indices = createDeviceBuffer(dev, scene.groundIndices.data(), scene.groundIndices.size() * sizeof(uint32_t),
                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    for (const Texture& t : scene.scene.textures) {
+    // Past maxImageDimension2D vkCreateImage fails: shrink such a texture to fit instead.
+    int maxSide = int(std::min<uint32_t>(dev.properties.limits.maxImageDimension2D, 1u << 30));
+    for (size_t i = 0; i < scene.scene.textures.size(); ++i) {
+        const Texture& original = scene.scene.textures[i];
+        Texture fitted;
+        if (original.width > maxSide || original.height > maxSide) {
+            fitted = fitTexture(original, maxSide);
+            std::fprintf(stderr, "warning: %s: texture %zu is %d x %d, beyond this device's %d pixel limit; downscaled to %d x %d\n",
+                         scene.scene.source.c_str(), i, original.width, original.height, maxSide, fitted.width, fitted.height);
+        }
+        const Texture& t = fitted.rgba.empty() ? original : fitted;
         g.textures.push_back(uploadTexture(dev, t, true));
         g.textureBytes += t.rgba.size() * 4 / 3;
     }
