@@ -228,11 +228,10 @@ struct SceneBuilder {
     void addTriangles(const tinygltf::Primitive& prim, const glm::dmat4& xf, const std::string& name) {
         std::string where = path + ": " + name;
         PrimitiveInputs in = inputsOf(prim);
-        if (in.position < 0) fail(name + ": triangle primitive without POSITION");
+        Geometry g = readGeometry(in, where, "triangle");
         GroundMesh mesh;
         mesh.name = name;
         mesh.material = sceneMaterial(prim.material, where);
-        Geometry g = readGeometry(in, where, "triangle");
         bool textured = mesh.material >= 0 && scene.materials[size_t(mesh.material)].texture >= 0;
         if (in.texcoord >= 0 && textured) {
             mesh.uvs = readTexcoords(model, in.texcoord, where + " TEXCOORD_0");

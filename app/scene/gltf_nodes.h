@@ -19,10 +19,11 @@ struct MeshInstance {
 // The default scene (or scene 0), or null when the file has none.
 const tinygltf::Scene* defaultScene(const tinygltf::Model& model, const std::string& path);
 
+constexpr int kMaxNodeDepth = 64;
+
 // In walk order (depth first, children in the order listed). Without a scene, every node
 // that is nobody's child is a root. Refuses (InputError naming the node) a hierarchy that
 // is not a forest, deeper than kMaxNodeDepth, or with a non-finite transform.
-constexpr int kMaxNodeDepth = 64;
 std::vector<MeshInstance> meshInstances(const tinygltf::Model& model, const tinygltf::Scene* scene,
                                         const std::string& path);
 
