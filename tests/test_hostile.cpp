@@ -3,11 +3,18 @@
 // (tarmac_loader_sanitized_tests).
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "scene/gltf_loader.h"
+#include "scene/image_io.h"
+#include "scene/texture_fit.h"
 #include "test_support.h"
 
 using namespace tarmac;
@@ -139,4 +146,135 @@ TEST(Hostile, SizeLimits) {
       "bufferViews": [{"buffer": 0, "byteLength": )" + std::to_string(points * 12) + R"(}],
       "buffers": [{"byteLength": )" + std::to_string(points * 12) + R"(, "uri": "points.bin"}]})";
     expectRefused(write(d, "many_points.gltf", json), "too large");
+}
+
+namespace {
+
+// A glTF whose node i lists children[i]; node 0 carries a two-point line, and the
+// scene's roots are given as JSON ("" for a file without scenes).
+std::string nodeGraphGltf(const std::vector<std::vector<int>>& children, const std::string& roots) {
+    std::string nodes;
+    for (size_t i = 0; i < children.size(); ++i) {
+        std::string list;
+        for (int c : children[i]) list += (list.empty() ? "" : ", ") + std::to_string(c);
+        nodes += std::string(i ? ", " : "") + "{\"children\": [" + list + "]" +
+                 (i == 0 ? ", \"mesh\": 0" : "") + "}";
+    }
+    std::vector<float> line = {0, 0, 0, 5, 0, 5};
+    std::vector<unsigned char> bytes(line.size() * 4);
+    std::memcpy(bytes.data(), line.data(), bytes.size());
+    return R"({"asset": {"version": "2.0"}, )" + (roots.empty() ? "" : R"("scenes": [{"nodes": )" + roots + "}], ") +
+           R"("nodes": [)" + nodes + R"(],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 3}]}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 2}],
+      "bufferViews": [{"buffer": 0, "byteLength": 24}],
+      "buffers": [{"byteLength": 24, "uri": "data:application/octet-stream;base64,)" + test::base64(bytes) + R"("}]})";
+}
+
+} // namespace
+
+TEST(Hostile, NodeGraphsThatAreNotTreesAreRefusedQuickly) {
+    std::string d = test::outputDir("hostile-nodes");
+    // 40 nodes, each listing the next one twice: walked as a tree, 2^40 visits.
+    std::vector<std::vector<int>> doubled(40);
+    for (int i = 0; i + 1 < 40; ++i) doubled[size_t(i)] = {i + 1, i + 1};
+    auto start = std::chrono::steady_clock::now();
+    expectRefused(write(d, "doubled.gltf", nodeGraphGltf(doubled, "[0]")), "node 1 ");
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+
+    struct Case { const char* name; std::vector<std::vector<int>> children; const char* roots; const char* mention; } cases[] = {
+        {"two_parents.gltf", {{2}, {2}, {}}, "[0, 1]", "node 2 "},
+        {"root_is_child.gltf", {{1}, {}}, "[0, 1]", "node 1 "},
+        {"self_child.gltf", {{0}}, "[0]", "node 0 "},
+        {"unreachable_cycle.gltf", {{1}, {0}, {}}, "[2]", "cycle"},
+        {"cycle_without_scene.gltf", {{1}, {2}, {0}}, "", "cycle"},
+        {"root_twice.gltf", {{}}, "[0, 0]", "node 0 "},
+        {"missing_child.gltf", {{5}, {}}, "[0]", "node 5 "},
+    };
+    for (const Case& c : cases) expectRefused(write(d, c.name, nodeGraphGltf(c.children, c.roots)), c.mention);
+
+    // A proper tree (0 -> 1 -> 2, 0 -> 3 -> 4 carrying the mesh) still loads.
+    Scene s = loadGltf(write(d, "tree.gltf", nodeGraphGltf({{1, 3}, {2}, {}, {4}, {}}, "[0]")));
+    EXPECT_EQ(s.markings.size(), 1u);
+}
+
+TEST(Hostile, AccessorsWithoutDataCountAgainstTheLimit) {
+    // 1.5 KB: ten triangle primitives whose POSITION accessors have no buffer view (all
+    // zeros, nothing in the file) of a quarter of the limit each, with three real indices.
+    // Every element counts, so this is refused before any of it is allocated.
+    std::string d = test::outputDir("hostile-dataless");
+    size_t count = kMaxScenePoints / 4;
+    std::string prims, accessors;
+    for (int i = 0; i < 10; ++i) {
+        prims += std::string(i ? ", " : "") + R"({"attributes": {"POSITION": )" + std::to_string(i + 1) +
+                 R"(}, "indices": 0, "mode": 4})";
+        accessors += R"(, {"componentType": 5126, "type": "VEC3", "count": )" + std::to_string(count) + "}";
+    }
+    std::vector<unsigned char> idx(12, 0);
+    std::string json = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [)" + prims + R"(]}],
+      "accessors": [{"bufferView": 0, "componentType": 5125, "type": "SCALAR", "count": 3})" + accessors + R"(],
+      "bufferViews": [{"buffer": 0, "byteLength": 12}],
+      "buffers": [{"byteLength": 12, "uri": "data:application/octet-stream;base64,)" + test::base64(idx) + R"("}]})";
+    ASSERT_LT(json.size(), 2048u);
+    rusage before{}, after{};
+    getrusage(RUSAGE_SELF, &before);
+    expectRefused(write(d, "dataless.gltf", json), "too large");
+    getrusage(RUSAGE_SELF, &after);
+    // Peak resident memory (KiB) grows by less than one primitive's positions would take.
+    EXPECT_LT(after.ru_maxrss - before.ru_maxrss, long(count * sizeof(glm::dvec3) / 1024)) << "KiB";
+}
+
+TEST(Hostile, BrokenPngsAreRefused) {
+    // libpng reports these by longjmp from inside the row loop: under the sanitizers this
+    // also proves the jump skips no C++ destructor (a skipped one leaks, and LSan says so).
+    std::string d = test::outputDir("hostile-png");
+    PngImage img{64, 64, 4, 8, {}};
+    uint32_t state = 12345;
+    for (int i = 0; i < 64 * 64 * 4; ++i) img.samples.push_back(uint16_t((state = state * 1664525u + 1013904223u) >> 24));
+    writePng(d + "/good.png", img);
+    EXPECT_EQ(readPng(d + "/good.png").samples, img.samples);
+    std::ifstream in(d + "/good.png", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto refused = [&](const std::string& name, const std::string& content) {
+        std::string path = d + "/" + name;
+        std::ofstream(path, std::ios::binary) << content;
+        try {
+            readPng(path);
+            ADD_FAILURE() << name << " was accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+        }
+    };
+    refused("truncated_rows.png", bytes.substr(0, bytes.size() / 2));
+    std::string corrupt = bytes;
+    for (size_t i = 200; i < 260; ++i) corrupt[i] = char(corrupt[i] ^ 0x5a);
+    refused("corrupt_rows.png", corrupt);
+    refused("truncated_header.png", bytes.substr(0, 20));
+    refused("not_png.png", "hello");
+}
+
+TEST(Hostile, TexturesBeyondTheDeviceLimitShrinkToFit) {
+    // The renderer fits textures to maxImageDimension2D with this (lavapipe: 16384; the
+    // sizes here are a tenth of the binary test's, for speed under the sanitizers).
+    Texture wide;
+    wide.width = 2000, wide.height = 2;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2000; ++x) wide.rgba.insert(wide.rgba.end(), {uint8_t(x < 1000 ? 255 : 0), 0, 0, 255});
+    Texture fitted = fitTexture(wide, 1638);
+    EXPECT_EQ(fitted.width, 1638);
+    EXPECT_EQ(fitted.height, 2); // 1.64 rounds to 2: the aspect as close as whole pixels allow
+    ASSERT_EQ(fitted.rgba.size(), size_t(1638) * 2 * 4);
+    EXPECT_EQ(fitted.rgba[0], 255);             // west stays red
+    EXPECT_EQ(fitted.rgba[1637 * 4], 0);        // east stays black
+    EXPECT_EQ(fitted.rgba[1637 * 4 + 3], 255);  // opaque
+    Texture tall;
+    tall.width = 1, tall.height = 2000;
+    tall.rgba.assign(size_t(2000) * 4, 128);
+    tall.wrapS = gl::kClampToEdge;
+    Texture t = fitTexture(tall, 1638);
+    EXPECT_EQ(t.width, 1);
+    EXPECT_EQ(t.height, 1638);
+    EXPECT_EQ(t.wrapS, gl::kClampToEdge);
+    EXPECT_EQ(fitTexture(tall, 2000).rgba, tall.rgba); // already fits: unchanged
 }
