@@ -8,46 +8,37 @@
 
 #define TM_FN inline
 
+// What segment_eval.h needs beside tm_real and tm_real2, for both instantiations.
+#define TM_EVAL_NAMES                                                                                           \
+    using gpu::kSegButtEnd;                                                                                     \
+    using gpu::kSegButtStart;                                                                                   \
+    using gpu::kSegRoundEnd;                                                                                    \
+    using gpu::kSegRoundStart;                                                                                  \
+    using gpu::uint;                                                                                            \
+    using glm::clamp;                                                                                           \
+    using glm::dot;                                                                                             \
+    using glm::length;                                                                                          \
+    using glm::max;                                                                                             \
+    using glm::min;                                                                                             \
+    using glm::normalize;                                                                                       \
+    using std::abs;                                                                                             \
+    using std::cos;                                                                                             \
+    using std::floor;                                                                                           \
+    using std::sin;                                                                                             \
+    using std::sqrt;
+
 namespace tarmac::eval32 {
 using tm_real = float;
 using tm_real2 = glm::vec2;
-using gpu::kSegButtEnd;
-using gpu::kSegButtStart;
-using gpu::kSegRoundEnd;
-using gpu::kSegRoundStart;
-using gpu::uint;
-using glm::clamp;
-using std::floor;
-using glm::dot;
-using glm::length;
-using glm::max;
-using glm::min;
-using glm::normalize;
-using std::abs;
-using std::sqrt;
-using std::cos;
-using std::sin;
+TM_EVAL_NAMES
 #include "segment_eval.h"
 } // namespace tarmac::eval32
 
 namespace tarmac::eval64 {
 using tm_real = double;
 using tm_real2 = glm::dvec2;
-using gpu::kSegButtEnd;
-using gpu::kSegButtStart;
-using gpu::kSegRoundEnd;
-using gpu::kSegRoundStart;
-using gpu::uint;
-using glm::clamp;
-using std::floor;
-using glm::dot;
-using glm::length;
-using glm::max;
-using glm::min;
-using glm::normalize;
-using std::abs;
-using std::sqrt;
-using std::cos;
-using std::sin;
+TM_EVAL_NAMES
 #include "segment_eval.h"
 } // namespace tarmac::eval64
+
+#undef TM_EVAL_NAMES
