@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <regex>
 
 #include "scene/image_io.h"
 #include "test_support.h"
@@ -163,4 +164,39 @@ TEST(Cli, EverySharedGltfRendersOrIsRefused) {
     }
     EXPECT_GT(rendered, 5);
     EXPECT_GT(refused, 5);
+}
+
+TEST(Cli, UnwritableOutputIsRefusedAndEverythingIsDestroyed) {
+    // writePng fails after the frame was rendered, so the error unwinds through the live
+    // renderer: exit 2, one line, and no Vulkan object left for the validation layer to
+    // report when the device goes.
+    test::RunResult r = test::runTarmac({"render", "--size", "64x48", "--out", "/proc/x.png"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    std::vector<std::string> tarmacLines;
+    for (const std::string& l : test::lines(r.err))
+        if (l.rfind("tarmac: ", 0) == 0) tarmacLines.push_back(l);
+    ASSERT_EQ(tarmacLines.size(), 1u) << r.err;
+    EXPECT_NE(tarmacLines[0].find("/proc/x.png: cannot write"), std::string::npos) << tarmacLines[0];
+    EXPECT_NE(r.err.find("validation layer: active"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("validation error:"), std::string::npos) << r.err; // each one the layer reports
+}
+
+TEST(Cli, FailedVulkanCallExitsOneNamingTheCall) {
+    // The test hook makes the first vkQueueSubmit2 (an upload) report VK_ERROR_DEVICE_LOST: the run
+    // is an internal failure (exit 1, not an abort) whose one line names the call, file
+    // and line, nothing is written, and every object is still destroyed on the way out.
+    std::string dir = test::outputDir("cli-vk-failure");
+    test::RunResult r = test::runTarmac({"render", "--size", "64x48", "--out", dir + "/x.png"},
+                                        "TARMAC_TEST_FAIL_VK_CALL=vkQueueSubmit2");
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    std::vector<std::string> tarmacLines;
+    for (const std::string& l : test::lines(r.err))
+        if (l.rfind("tarmac: ", 0) == 0) tarmacLines.push_back(l);
+    ASSERT_EQ(tarmacLines.size(), 1u) << r.err;
+    EXPECT_TRUE(std::regex_search(tarmacLines[0], std::regex("^tarmac: internal error: vkQueueSubmit2\\(.*\\) returned "
+                                                             "VK_ERROR_DEVICE_LOST at \\S+/app/[a-z]+/[a-z_]+\\.cpp:[0-9]+$")))
+        << tarmacLines[0];
+    EXPECT_FALSE(fs::exists(dir + "/x.png"));
+    EXPECT_NE(r.err.find("validation layer: active"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("validation error:"), std::string::npos) << r.err;
 }

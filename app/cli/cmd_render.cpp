@@ -7,6 +7,7 @@
 
 #include "camera/camera_path.h"
 #include "cli/command_setup.h"
+#include "gpu/owner.h"
 #include "gpu/session.h"
 #include "cli/commands.h"
 #include "render/headless.h"
@@ -105,17 +106,17 @@ int runRender(const std::vector<std::string>& args) {
     }
 
     Session session;
-    Renderer renderer;
-    createRenderer(session.dev, scene, renderer);
+    Owned<Renderer, destroyRenderer> renderer(session.dev); // destroyed on every way out
+    createRenderer(session.dev, scene, *renderer);
     bool coverage = p.has("--coverage");
     uint32_t kind = coverage ? gpu::kOutputCoverage : gpu::kOutputColor;
     uint32_t variant = p.has("--brute-force") ? gpu::kVariantBruteForce : gpu::kVariantGrid;
     VkExtent2D extent{size.x, size.y};
-    Headless headless;
-    createHeadless(session.dev, renderer, extent, coverage, headless);
+    Owned<Headless, destroyHeadless> headless(session.dev);
+    createHeadless(session.dev, *renderer, extent, coverage, *headless);
     int code = 0;
     if (!sequence) {
-        HeadlessFrame frame = renderHeadless(session.dev, renderer, headless, frameUniforms(renderer, cam, extent, kind, variant), repeats);
+        HeadlessFrame frame = renderHeadless(session.dev, *renderer, *headless, frameUniforms(*renderer, cam, extent, kind, variant), repeats);
         if (p.has("--time")) {
             std::vector<double> ms = frame.passMs, ground = frame.groundMs;
             std::sort(ms.begin(), ms.end());
@@ -125,10 +126,10 @@ int runRender(const std::vector<std::string>& args) {
                         variant == gpu::kVariantGrid ? "grid" : "brute force", scene.segments.size());
             std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], scene.groundTriangles);
             // Counted in a frame of its own: the counters' atomics would slow the timed ones.
-            gpu::FrameUniforms counted = frameUniforms(renderer, cam, extent, kind, variant);
+            gpu::FrameUniforms counted = frameUniforms(*renderer, cam, extent, kind, variant);
             counted.collectStats = 1;
-            renderHeadless(session.dev, renderer, headless, counted);
-            gpu::PassStats st = passStats(renderer, 0);
+            renderHeadless(session.dev, *renderer, *headless, counted);
+            gpu::PassStats st = passStats(*renderer, 0);
             std::printf("segments evaluated per pixel: mean %.2f, max %u (over %u pixels that look up markings; "
                         "%.2f footprint slices each)\n",
                         st.pixels ? double(st.evaluated) / st.pixels : 0.0, st.maxPerPixel, st.pixels,
@@ -142,7 +143,7 @@ int runRender(const std::vector<std::string>& args) {
         for (int i = 0; i < frames && code == 0; ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;
             Camera c = evaluatePath(path, path.keys.front().time + t);
-            HeadlessFrame frame = renderHeadless(session.dev, renderer, headless, frameUniforms(renderer, c, extent, kind, variant));
+            HeadlessFrame frame = renderHeadless(session.dev, *renderer, *headless, frameUniforms(*renderer, c, extent, kind, variant));
             if (session.dev.validation->errors.load() > 0) break;
             char name[64];
             std::snprintf(name, sizeof name, "frame_%0*d.png", digits, i);
@@ -152,8 +153,6 @@ int runRender(const std::vector<std::string>& args) {
         code = session.finish(0);
         if (code == 0) std::printf("%d frames of the %s path written to %s\n", frames, path.name.c_str(), outDir->c_str());
     }
-    destroyHeadless(session.dev, headless);
-    destroyRenderer(session.dev, renderer);
     return code;
 }
 

@@ -4,23 +4,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "gpu/owner.h"
 #include "gpu/vk_check.h"
 
 namespace tarmac {
-
-const char* vkResultName(VkResult r) {
-    switch (r) {
-#define TM_CASE(x) case x: return #x;
-        TM_CASE(VK_SUCCESS) TM_CASE(VK_NOT_READY) TM_CASE(VK_TIMEOUT) TM_CASE(VK_INCOMPLETE)
-        TM_CASE(VK_SUBOPTIMAL_KHR) TM_CASE(VK_ERROR_OUT_OF_HOST_MEMORY) TM_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY)
-        TM_CASE(VK_ERROR_INITIALIZATION_FAILED) TM_CASE(VK_ERROR_DEVICE_LOST) TM_CASE(VK_ERROR_MEMORY_MAP_FAILED)
-        TM_CASE(VK_ERROR_LAYER_NOT_PRESENT) TM_CASE(VK_ERROR_EXTENSION_NOT_PRESENT) TM_CASE(VK_ERROR_FEATURE_NOT_PRESENT)
-        TM_CASE(VK_ERROR_INCOMPATIBLE_DRIVER) TM_CASE(VK_ERROR_TOO_MANY_OBJECTS) TM_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED)
-        TM_CASE(VK_ERROR_SURFACE_LOST_KHR) TM_CASE(VK_ERROR_OUT_OF_DATE_KHR) TM_CASE(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR)
-#undef TM_CASE
-    default: return "VkResult(unknown)";
-    }
-}
 
 namespace {
 
@@ -211,19 +198,23 @@ VkCommandBuffer beginOneShot(const Device& dev) {
 }
 
 void endOneShot(const Device& dev, VkCommandBuffer cmd) {
-    VK_CHECK(vkEndCommandBuffer(cmd));
     VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cbi.commandBuffer = cmd;
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &cbi;
+    VkFence fence = VK_NULL_HANDLE;
+    // Also when a call below throws: the queue is drained before the buffer is freed.
+    ScopeExit release([&] {
+        vkQueueWaitIdle(dev.queue);
+        vkDestroyFence(dev.device, fence, nullptr);
+        vkFreeCommandBuffers(dev.device, dev.commandPool, 1, &cmd);
+    });
+    VK_CHECK(vkEndCommandBuffer(cmd));
     VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence;
     VK_CHECK(vkCreateFence(dev.device, &fci, nullptr, &fence));
     VK_CHECK(vkQueueSubmit2(dev.queue, 1, &si, fence));
     VK_CHECK(vkWaitForFences(dev.device, 1, &fence, VK_TRUE, UINT64_MAX));
-    vkDestroyFence(dev.device, fence, nullptr);
-    vkFreeCommandBuffers(dev.device, dev.commandPool, 1, &cmd);
 }
 
 } // namespace tarmac

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "gpu/barriers.h"
+#include "gpu/owner.h"
 #include "gpu/vk_check.h"
 
 namespace tarmac {
@@ -19,20 +20,25 @@ uint32_t memoryType(const Device& dev, uint32_t bits, VkMemoryPropertyFlags want
 
 Buffer makeBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props) {
     Buffer b;
-    b.size = std::max<VkDeviceSize>(size, 16);
-    VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    bi.size = b.size;
-    bi.usage = usage;
-    bi.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VK_CHECK(vkCreateBuffer(dev.device, &bi, nullptr, &b.buffer));
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(dev.device, b.buffer, &req);
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, props);
-    VK_CHECK(vkAllocateMemory(dev.device, &ai, nullptr, &b.memory));
-    VK_CHECK(vkBindBufferMemory(dev.device, b.buffer, b.memory, 0));
-    if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) VK_CHECK(vkMapMemory(dev.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+    try {
+        b.size = std::max<VkDeviceSize>(size, 16);
+        VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+        bi.size = b.size;
+        bi.usage = usage;
+        bi.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+        VK_CHECK(vkCreateBuffer(dev.device, &bi, nullptr, &b.buffer));
+        VkMemoryRequirements req;
+        vkGetBufferMemoryRequirements(dev.device, b.buffer, &req);
+        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        ai.allocationSize = req.size;
+        ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, props);
+        VK_CHECK(vkAllocateMemory(dev.device, &ai, nullptr, &b.memory));
+        VK_CHECK(vkBindBufferMemory(dev.device, b.buffer, b.memory, 0));
+        if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) VK_CHECK(vkMapMemory(dev.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+    } catch (...) {
+        destroyBuffer(dev, b); // what was made before the failure
+        throw;
+    }
     return b;
 }
 
@@ -44,24 +50,30 @@ Buffer createHostBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags
 
 Buffer createDeviceBuffer(const Device& dev, const void* data, size_t size, VkBufferUsageFlags usage) {
     Buffer b = makeBuffer(dev, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    Buffer staging = createHostBuffer(dev, b.size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    std::memset(staging.mapped, 0, staging.size);
-    if (size) std::memcpy(staging.mapped, data, size);
-    submitNow(dev, [&](VkCommandBuffer cmd) {
-        VkBufferCopy region{0, 0, b.size};
-        vkCmdCopyBuffer(cmd, staging.buffer, b.buffer, 1, &region);
-        // The copy must land before the stages that read the buffer as its usage says.
-        VkPipelineStageFlags2 stages = 0;
-        VkAccessFlags2 access = 0;
-        if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)
-            stages |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, access |= VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
-        if (usage & VK_BUFFER_USAGE_VERTEX_BUFFER_BIT)
-            stages |= VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, access |= VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
-        if (usage & VK_BUFFER_USAGE_INDEX_BUFFER_BIT)
-            stages |= VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, access |= VK_ACCESS_2_INDEX_READ_BIT;
-        bufferBarrier(cmd, b.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, stages, access);
-    });
-    destroyBuffer(dev, staging);
+    Buffer staging;
+    ScopeExit dropStaging([&] { destroyBuffer(dev, staging); }); // submitNow waits, also when it throws
+    try {
+        staging = createHostBuffer(dev, b.size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+        std::memset(staging.mapped, 0, staging.size);
+        if (size) std::memcpy(staging.mapped, data, size);
+        submitNow(dev, [&](VkCommandBuffer cmd) {
+            VkBufferCopy region{0, 0, b.size};
+            vkCmdCopyBuffer(cmd, staging.buffer, b.buffer, 1, &region);
+            // The copy must land before the stages that read the buffer as its usage says.
+            VkPipelineStageFlags2 stages = 0;
+            VkAccessFlags2 access = 0;
+            if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)
+                stages |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, access |= VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+            if (usage & VK_BUFFER_USAGE_VERTEX_BUFFER_BIT)
+                stages |= VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, access |= VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
+            if (usage & VK_BUFFER_USAGE_INDEX_BUFFER_BIT)
+                stages |= VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, access |= VK_ACCESS_2_INDEX_READ_BIT;
+            bufferBarrier(cmd, b.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, stages, access);
+        });
+    } catch (...) {
+        destroyBuffer(dev, b); // the caller never sees it
+        throw;
+    }
     return b;
 }
 
@@ -76,32 +88,37 @@ namespace {
 Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, uint32_t mipLevels,
                 VkSampleCountFlagBits samples, VkImageAspectFlags aspect) {
     Image img;
-    img.format = format;
-    img.extent = extent;
-    VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    ii.imageType = VK_IMAGE_TYPE_2D;
-    ii.format = format;
-    ii.extent = {extent.width, extent.height, 1};
-    ii.mipLevels = mipLevels;
-    ii.arrayLayers = 1;
-    ii.samples = samples;
-    ii.tiling = VK_IMAGE_TILING_OPTIMAL;
-    ii.usage = usage;
-    ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_CHECK(vkCreateImage(dev.device, &ii, nullptr, &img.image));
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(dev.device, img.image, &req);
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VK_CHECK(vkAllocateMemory(dev.device, &ai, nullptr, &img.memory));
-    VK_CHECK(vkBindImageMemory(dev.device, img.image, img.memory, 0));
-    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    vi.image = img.image;
-    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    vi.format = format;
-    vi.subresourceRange = {aspect, 0, mipLevels, 0, 1};
-    VK_CHECK(vkCreateImageView(dev.device, &vi, nullptr, &img.view));
+    try {
+        img.format = format;
+        img.extent = extent;
+        VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+        ii.imageType = VK_IMAGE_TYPE_2D;
+        ii.format = format;
+        ii.extent = {extent.width, extent.height, 1};
+        ii.mipLevels = mipLevels;
+        ii.arrayLayers = 1;
+        ii.samples = samples;
+        ii.tiling = VK_IMAGE_TILING_OPTIMAL;
+        ii.usage = usage;
+        ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        VK_CHECK(vkCreateImage(dev.device, &ii, nullptr, &img.image));
+        VkMemoryRequirements req;
+        vkGetImageMemoryRequirements(dev.device, img.image, &req);
+        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        ai.allocationSize = req.size;
+        ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        VK_CHECK(vkAllocateMemory(dev.device, &ai, nullptr, &img.memory));
+        VK_CHECK(vkBindImageMemory(dev.device, img.image, img.memory, 0));
+        VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        vi.image = img.image;
+        vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        vi.format = format;
+        vi.subresourceRange = {aspect, 0, mipLevels, 0, 1};
+        VK_CHECK(vkCreateImageView(dev.device, &vi, nullptr, &img.view));
+    } catch (...) {
+        destroyImage(dev, img); // what was made before the failure
+        throw;
+    }
     return img;
 }
 } // namespace
