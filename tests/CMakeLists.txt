@@ -29,9 +29,17 @@ target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_reference 
 add_dependencies(tarmac_unit_tests tarmac)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
 
-add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp)
+# A Vulkan program with deliberate faults, which Validation.* runs to prove the layer
+# settings the render tests use really report them.
+add_executable(tarmac_vulkan_probe vulkan_probe.cpp)
+target_link_libraries(tarmac_vulkan_probe PRIVATE tarmac_gpu)
+target_compile_options(tarmac_vulkan_probe PRIVATE ${TARMAC_WARNINGS})
+
+add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp
+  test_validation.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
-add_dependencies(tarmac_render_tests tarmac)
+target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TARGET_FILE:tarmac_vulkan_probe>")
+add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe)
 gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)
 
 # `cmake --build build --target update-goldens` rewrites tests/goldens/ from this machine.

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Drives `tarmac view` as a person would, under Xvfb with xdotool: the help overlay, a few
-# steps forward, an F12 screenshot, Esc. Fails unless the window opened, the camera moved,
+# Drives `tarmac view` as a person would, under Xvfb with xdotool: the help overlay (so its
+# pass runs under synchronization validation too), a few steps forward, an F12 screenshot
+# (with the overlay in it), Esc. Fails unless the window opened, the camera moved,
 # the screenshot was written, validation stayed clean and the exit code was 0.
 # usage: interactive_view.sh TARMAC WORKDIR   (run inside xvfb-run)
 set -u
 tarmac=$1 work=$2
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+# The same pins as runTarmac (tests/test_support.cpp): lavapipe, validation, synchronization validation.
 export VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
+export VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT:VALIDATION_CHECK_ENABLE_SYNCHRONIZATION_VALIDATION_QUEUE_SUBMIT
 "$tarmac" view --size 640x360 >out.txt 2>err.txt &
 pid=$!
 fail() { echo "FAIL: $*"; cat err.txt; kill $pid 2>/dev/null; exit 1; }

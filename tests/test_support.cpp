@@ -57,13 +57,22 @@ ImageDiff compareImages(const PngImage& a, const PngImage& b, PngImage* diffImag
 }
 
 RunResult runTarmac(const std::vector<std::string>& args, const std::string& prefix) {
+    return runProgram(TARMAC_EXE, args, prefix);
+}
+
+RunResult runProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& prefix) {
     static int counter = 0;
     std::string base = std::string(TARMAC_TEST_OUTPUT) + "/run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    // Every run is pinned to lavapipe under the validation layer, however the test binary
-    // itself was started (DEVELOPERS.md: render tests).
+    // Every run is pinned to lavapipe under the validation layer, with its synchronization
+    // validation (within a command buffer and across submissions; this layer version
+    // reads the enables from VK_LAYER_ENABLES), however the test binary itself was
+    // started. Validation.* proves these settings take effect.
     std::string cmd = "env VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
-                      " VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation NODEVICE_SELECT=1 LVP_POISON_MEMORY=true " +
-                      prefix + " " + quote(TARMAC_EXE);
+                      " VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation"
+                      " VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT:"
+                      "VALIDATION_CHECK_ENABLE_SYNCHRONIZATION_VALIDATION_QUEUE_SUBMIT"
+                      " NODEVICE_SELECT=1 LVP_POISON_MEMORY=true " +
+                      prefix + " " + quote(exe);
     for (const std::string& a : args) cmd += " " + quote(a);
     cmd += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
     int status = std::system(cmd.c_str());

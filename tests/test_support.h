@@ -16,6 +16,8 @@ struct RunResult {
 // Runs build/tarmac with the arguments (shell-quoted) and captures both streams.
 // `prefix` goes before the program (a shell fragment: an environment change, xvfb-run).
 RunResult runTarmac(const std::vector<std::string>& args, const std::string& prefix = "");
+// The same for another program (a test's own Vulkan probe), under the same settings.
+RunResult runProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& prefix = "");
 
 // The golden gate: a pixel differs when any colour channel is off by more than
 // kChannelTolerance; images match when at most kAllowedFraction of pixels differ.

@@ -1,14 +1,14 @@
 #include "gpu/barriers.h"
 
+#include <vector>
+
 namespace tarmac {
 
-void transition(VkCommandBuffer cmd, std::initializer_list<ImageTransition> images) {
-    VkImageMemoryBarrier2 barriers[4];
-    uint32_t n = 0;
-    for (const ImageTransition& t : images) {
-        if (n == 4) break;
-        VkImageMemoryBarrier2& b = barriers[n++];
-        b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+void transition(VkCommandBuffer cmd, std::span<const ImageTransition> images) {
+    std::vector<VkImageMemoryBarrier2> barriers(images.size(), {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2});
+    for (size_t i = 0; i < images.size(); ++i) {
+        const ImageTransition& t = images[i];
+        VkImageMemoryBarrier2& b = barriers[i];
         b.srcStageMask = t.srcStage;
         b.srcAccessMask = t.srcAccess;
         b.dstStageMask = t.dstStage;
@@ -20,8 +20,8 @@ void transition(VkCommandBuffer cmd, std::initializer_list<ImageTransition> imag
         b.subresourceRange = {t.aspect, t.baseMip, t.mipCount, 0, 1};
     }
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = n;
-    dep.pImageMemoryBarriers = barriers;
+    dep.imageMemoryBarrierCount = uint32_t(barriers.size());
+    dep.pImageMemoryBarriers = barriers.data();
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 

@@ -3,6 +3,7 @@
 #include <vulkan/vulkan.h>
 
 #include <initializer_list>
+#include <span>
 
 namespace tarmac {
 
@@ -18,8 +19,11 @@ struct ImageTransition {
     uint32_t baseMip = 0, mipCount = 1;
 };
 
-// One vkCmdPipelineBarrier2 for up to four image transitions.
-void transition(VkCommandBuffer cmd, std::initializer_list<ImageTransition> images);
+// One vkCmdPipelineBarrier2 for all the image transitions, however many.
+void transition(VkCommandBuffer cmd, std::span<const ImageTransition> images);
+inline void transition(VkCommandBuffer cmd, std::initializer_list<ImageTransition> images) {
+    transition(cmd, std::span<const ImageTransition>(images.begin(), images.size()));
+}
 
 void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);

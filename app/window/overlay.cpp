@@ -23,7 +23,6 @@ namespace {
 constexpr size_t kMaxVertices = 60000;
 constexpr float kScale = 2.0f;
 
-
 } // namespace
 
 void createOverlay(const Device& dev, Overlay& o) {
@@ -72,9 +71,13 @@ void recordOverlay(VkCommandBuffer cmd, const Overlay& o, uint32_t slot, const F
         transition(cmd, {{target.output.image, srcStage, srcAccess, from, dstStage, dstAccess, to}});
     };
     const VkPipelineStageFlags2 attach = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    const VkPipelineStageFlags2 transfer = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
     const VkAccessFlags2 rw = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-    // The marking pass's writes must land before the blended text reads them.
-    barrier(attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, attach, rw,
+    // recordFrame's last barrier moved the output to TRANSFER_SRC with the transfer stage
+    // as its destination, and made the marking pass's writes available. This barrier's
+    // source stage is that same stage, so the two layout transitions chain (this one
+    // happens after that one); the blended text then sees the marking pass's pixels.
+    barrier(transfer, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, attach, rw,
             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     beginColorPass(cmd, target.output.view, target.extent, VK_ATTACHMENT_LOAD_OP_LOAD);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, o.pipeline);
@@ -89,8 +92,8 @@ void recordOverlay(VkCommandBuffer cmd, const Overlay& o, uint32_t slot, const F
         vkCmdDraw(cmd, o.vertexCount[slot], 1, 0, 0);
     }
     vkCmdEndRendering(cmd);
-    barrier(attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    barrier(attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, transfer,
+            VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
 }
 
 } // namespace tarmac

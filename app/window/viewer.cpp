@@ -217,8 +217,10 @@ bool drawFrame(Viewer& v, uint32_t slot, const Camera& cam, const std::string& s
     blit.dstOffsets[1] = {int32_t(v.swapchain.extent.width), int32_t(v.swapchain.extent.height), 1};
     vkCmdBlitImage(cmd, target.output.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_NEAREST);
+    // The transition to PRESENT_SRC must happen before the present semaphore is signalled:
+    // its destination stage is the signal's stage, so the two chain.
     transition(cmd, {{image, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE,
                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR}});
     VK_CHECK(vkEndCommandBuffer(cmd));
 
