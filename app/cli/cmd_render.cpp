@@ -10,7 +10,8 @@
 #include "gpu/owner.h"
 #include "gpu/session.h"
 #include "cli/commands.h"
-#include "render/headless.h"
+#include "render/frame_loop.h"
+#include "render/readback.h"
 #include "scene/image_io.h"
 
 namespace tarmac {
@@ -112,13 +113,23 @@ int runRender(const std::vector<std::string>& args) {
     uint32_t kind = coverage ? gpu::kOutputCoverage : gpu::kOutputColor;
     uint32_t variant = p.has("--brute-force") ? gpu::kVariantBruteForce : gpu::kVariantGrid;
     VkExtent2D extent{size.x, size.y};
-    Owned<Headless, destroyHeadless> headless(session.dev);
-    createHeadless(session.dev, *renderer, extent, coverage, *headless);
+    // Two frames in flight: while the GPU renders one, the CPU writes the last one's PNG.
+    Owned<FrameLoop, destroyFrameLoop> loop(session.dev);
+    createFrameLoop(session.dev, *renderer, extent, coverage ? kCoverageFormat : kColorFormat, *loop);
+    auto clean = [&] { return session.dev.validation->errors.load() == 0; };
     int code = 0;
     if (!sequence) {
-        HeadlessFrame frame = renderHeadless(session.dev, *renderer, *headless, frameUniforms(*renderer, cam, extent, kind, variant), repeats);
+        HeadlessFrame last;
+        std::vector<double> ms, ground;
+        ReadbackPresenter keepLast(coverage, [&](uint64_t, HeadlessFrame&& f, const PassTimes& t) {
+            ms.push_back(t.markingMs);
+            ground.push_back(t.groundMs);
+            last = std::move(f);
+        });
+        gpu::FrameUniforms u = frameUniforms(*renderer, cam, extent, kind, variant);
+        for (int i = 0; i < repeats; ++i) renderFrame(*loop, keepLast, u);
+        finishFrames(*loop, keepLast);
         if (p.has("--time")) {
-            std::vector<double> ms = frame.passMs, ground = frame.groundMs;
             std::sort(ms.begin(), ms.end());
             std::sort(ground.begin(), ground.end());
             std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames at %ux%u (%s, %zu segments)\n",
@@ -126,30 +137,35 @@ int runRender(const std::vector<std::string>& args) {
                         variant == gpu::kVariantGrid ? "grid" : "brute force", scene.segments.size());
             std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], scene.groundTriangles);
             // Counted in a frame of its own: the counters' atomics would slow the timed ones.
-            gpu::FrameUniforms counted = frameUniforms(*renderer, cam, extent, kind, variant);
+            gpu::FrameUniforms counted = u;
             counted.collectStats = 1;
-            renderHeadless(session.dev, *renderer, *headless, counted);
-            gpu::PassStats st = passStats(*renderer, 0);
+            ReadbackPresenter discard(coverage, [](uint64_t, HeadlessFrame&&, const PassTimes&) {});
+            renderFrame(*loop, discard, counted);
+            finishFrames(*loop, discard);
+            gpu::PassStats st = passStats(*renderer, lastSlot(*loop));
             std::printf("segments evaluated per pixel: mean %.2f, max %u (over %u pixels that look up markings; "
                         "%.2f footprint slices each)\n",
                         st.pixels ? double(st.evaluated) / st.pixels : 0.0, st.maxPerPixel, st.pixels,
                         st.pixels ? double(st.slices) / st.pixels : 0.0);
         }
         code = session.finish(0);
-        if (code == 0) writePng(*out, toPng(std::move(frame), coverage)); // nothing from a faulted run
+        if (code == 0) writePng(*out, toPng(std::move(last), coverage)); // nothing from a faulted run
     } else {
         auto start = std::chrono::steady_clock::now();
         int digits = std::min(9, std::max(4, int(std::to_string(frames - 1).size())));
-        for (int i = 0; i < frames && code == 0; ++i) {
+        ReadbackPresenter writeFiles(coverage, [&](uint64_t i, HeadlessFrame&& f, const PassTimes&) {
+            if (!clean()) return; // nothing from a faulted run
+            char name[64];
+            std::snprintf(name, sizeof name, "frame_%0*d.png", digits, int(i));
+            writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(f), coverage));
+            progress(int(i) + 1, frames, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        });
+        for (int i = 0; i < frames && clean(); ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;
             Camera c = evaluatePath(path, path.keys.front().time + t);
-            HeadlessFrame frame = renderHeadless(session.dev, *renderer, *headless, frameUniforms(*renderer, c, extent, kind, variant));
-            if (session.dev.validation->errors.load() > 0) break;
-            char name[64];
-            std::snprintf(name, sizeof name, "frame_%0*d.png", digits, i);
-            writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(frame), coverage));
-            progress(i + 1, frames, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            renderFrame(*loop, writeFiles, frameUniforms(*renderer, c, extent, kind, variant));
         }
+        finishFrames(*loop, writeFiles);
         code = session.finish(0);
         if (code == 0) std::printf("%d frames of the %s path written to %s\n", frames, path.name.c_str(), outDir->c_str());
     }

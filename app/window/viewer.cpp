@@ -12,7 +12,7 @@
 #include "gpu/barriers.h"
 #include "gpu/session.h"
 #include "render/frame.h"
-#include "render/headless.h"
+#include "render/readback.h"
 #include "scene/image_io.h"
 #include "window/overlay.h"
 #include "window/swapchain.h"
