@@ -21,9 +21,10 @@ target_compile_definitions(tarmac_test_support PUBLIC
   TARMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TARMAC_TEST_OUTPUT="${TEST_OUTPUT}")
 
-# Unit tests link the layers below the GPU only: math, grid, loaders, paths, airport.
+# Unit tests link the layers below the GPU only: math, grid, loaders, paths, flight model,
+# airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
-  test_camera_path.cpp test_pyramid.cpp)
+  test_camera_path.cpp test_pyramid.cpp test_flight.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
 add_dependencies(tarmac_unit_tests tarmac)

@@ -1,1 +1,1 @@
-tarmac_layer(camera SOURCES camera.cpp camera_path.cpp LAYERS scene)
+tarmac_layer(camera SOURCES camera.cpp camera_path.cpp flight.cpp LAYERS scene)
