@@ -4,10 +4,10 @@
 # it does not depend on: dependencies only point down.
 #
 #   cli       argument parsing, the subcommands
-#   window    the GLFW viewer: swapchain, overlay, flight model      -> render
-#   render    renderer, ground pass, the frame, headless submission  -> gpu marking camera
-#   gpu       device, resources, barriers, pipelines                 -> (shaders only)
-#   camera    camera, camera paths                                    -> scene
+#   window    the GLFW viewer: swapchain and its presenter, overlay  -> render
+#   render    renderer, ground pass, the frame, frame loop, readback -> gpu marking camera
+#   gpu       device, resources, barriers, pipelines, owners         -> (shaders only)
+#   camera    camera, camera paths, the viewer's flight model        -> scene
 #   marking   curves, the grid, GPU-ready scene data (no Vulkan)      -> scene
 #   airport   default airport generator, stroke font, built-in scene  -> scene
 #   scene     scene model, glTF loader and writer, image and file I/O
