@@ -208,9 +208,12 @@ void main() {
         atomicAdd(stats.pixels, 1u);
         atomicAdd(stats.slices, sliceCount);
     }
+    // The ground pass cleared to the ground colour; where the ray sees the sky, whatever
+    // raised geometry did not cover (alpha) is sky.
+    vec3 base = h.hit ? ground.rgb : ground.rgb + (frame.skyColor.rgb - frame.groundColor.rgb) * (1.0 - ground.a);
     float visible = 1.0 - ground.a;
     if (frame.outputKind == kOutputCoverage)
         outColor = vec4(coverage * visible, 0.0, 0.0, 1.0);
     else
-        outColor = vec4(color * visible + ground.rgb * (1.0 - alpha * visible), 1.0);
+        outColor = vec4(color * visible + base * (1.0 - alpha * visible), 1.0);
 }

@@ -1,5 +1,4 @@
-// A pixel's ray and where it meets the ground plane z = 0 (GLSL only). Shared by the
-// background and the marking pass so both agree on what is ground and what is sky.
+// A pixel's ray and where it meets the ground plane z = 0 (GLSL only).
 
 // Rays meeting the ground farther than this are treated as the horizon.
 const float kMaxRange = 1.0e7;

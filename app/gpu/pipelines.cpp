@@ -98,13 +98,10 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
 }
 } // namespace
 
-VkPipeline createFullscreenPipeline(const Device& dev, VkPipelineLayout layout, FullscreenPass pass, VkFormat format,
-                                    VkSampleCountFlagBits samples, VkFormat depthFormat) {
-    bool background = pass == FullscreenPass::Background;
-    PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert,
-                   background ? spv_background_frag : spv_markings_frag,
-                   background ? sizeof spv_background_frag : sizeof spv_markings_frag, nullptr, false};
-    return build(dev, layout, d, format, samples, depthFormat);
+VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format) {
+    PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert, spv_markings_frag, sizeof spv_markings_frag,
+                   nullptr, false};
+    return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
 }
 
 VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,

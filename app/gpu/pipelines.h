@@ -6,12 +6,10 @@
 
 namespace tarmac {
 
-enum class FullscreenPass { Background, Markings };
 enum class GroundKind { Flat, Raised };
 
-// A full-screen triangle into one colour attachment.
-VkPipeline createFullscreenPipeline(const Device& dev, VkPipelineLayout layout, FullscreenPass pass, VkFormat format,
-                                    VkSampleCountFlagBits samples, VkFormat depthFormat);
+// The marking pass: a full-screen triangle into one colour attachment.
+VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format);
 // Ground triangles: flat ones paint in order without depth; raised ones test and write
 // reversed-Z depth.
 VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,

@@ -54,7 +54,11 @@ void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gp
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = target.groundMsaa.view;
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the background writes every pixel
+    // Cleared to the ground colour, not drawn: the marking pass, which casts every ray
+    // anyway, paints the sky where its ray misses the ground (a full-screen draw into the
+    // multisampled image cost a third of the frame on lavapipe).
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.clearValue.color = {{uniforms.groundColor.x, uniforms.groundColor.y, uniforms.groundColor.z, 0.0f}};
     color.storeOp = resolve ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     if (resolve) {
         color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
@@ -76,8 +80,6 @@ void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gp
     vkCmdBeginRendering(cmd, &ri);
     setViewport(cmd, target.extent);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &r.slots[slot].set, 0, nullptr);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.backgroundPipeline);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
     if (!r.flatDraws.empty() || !r.raisedDraws.empty()) {
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &r.ground.vertices.buffer, &offset);

@@ -49,7 +49,8 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r) 
     r.cellTable = createDeviceBuffer(dev, scene.grid.table.data(), scene.grid.table.size() * sizeof(glm::uvec2), ssbo);
     r.cellLists = createDeviceBuffer(dev, scene.grid.lists.data(), scene.grid.lists.size() * sizeof(uint32_t), ssbo);
     r.levels = createDeviceBuffer(dev, scene.gpuLevels.data(), scene.gpuLevels.size() * sizeof(gpu::GridLevel), ssbo);
-    r.samples = pickSamples(dev);
+    // Multisampling only smooths polygon edges; a scene without ground polygons has none.
+    r.samples = scene.flatDraws.empty() && scene.raisedDraws.empty() ? VK_SAMPLE_COUNT_1_BIT : pickSamples(dev);
 
     VkDescriptorSetLayoutBinding bindings[kSetBindings]{};
     for (uint32_t i = 0; i < kSetBindings; ++i) {
@@ -77,14 +78,10 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r) 
     pli.pushConstantRangeCount = 1;
     pli.pPushConstantRanges = &push;
     VK_CHECK(vkCreatePipelineLayout(dev.device, &pli, nullptr, &r.pipelineLayout));
-    r.backgroundPipeline = createFullscreenPipeline(dev, r.pipelineLayout, FullscreenPass::Background, kColorFormat,
-                                                    r.samples, kDepthFormat);
     r.flatPipeline = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Flat, kColorFormat, r.samples, kDepthFormat);
     r.raisedPipeline = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Raised, kColorFormat, r.samples, kDepthFormat);
-    r.colorPipeline = createFullscreenPipeline(dev, r.pipelineLayout, FullscreenPass::Markings, kColorFormat,
-                                               VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
-    r.coveragePipeline = createFullscreenPipeline(dev, r.pipelineLayout, FullscreenPass::Markings, kCoverageFormat,
-                                                  VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
+    r.colorPipeline = createMarkingPipeline(dev, r.pipelineLayout, kColorFormat);
+    r.coveragePipeline = createMarkingPipeline(dev, r.pipelineLayout, kCoverageFormat);
     createGround(dev, scene, r.materialLayout, r.ground);
     r.flatDraws = scene.flatDraws;
     r.raisedDraws = scene.raisedDraws;
@@ -155,7 +152,7 @@ void destroyRenderer(const Device& dev, Renderer& r) {
     vkDestroyDescriptorPool(dev.device, r.descriptorPool, nullptr);
     vkDestroySampler(dev.device, r.groundSampler, nullptr);
     destroyGround(dev, r.ground);
-    for (VkPipeline p : {r.coveragePipeline, r.colorPipeline, r.raisedPipeline, r.flatPipeline, r.backgroundPipeline})
+    for (VkPipeline p : {r.coveragePipeline, r.colorPipeline, r.raisedPipeline, r.flatPipeline})
         vkDestroyPipeline(dev.device, p, nullptr);
     vkDestroyPipelineLayout(dev.device, r.pipelineLayout, nullptr);
     vkDestroyDescriptorSetLayout(dev.device, r.materialLayout, nullptr);

@@ -38,7 +38,7 @@ struct Renderer {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;         // set 0: frame and scene
     VkDescriptorSetLayout materialLayout = VK_NULL_HANDLE;    // set 1: material texture
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
-    VkPipeline backgroundPipeline = VK_NULL_HANDLE, flatPipeline = VK_NULL_HANDLE, raisedPipeline = VK_NULL_HANDLE;
+    VkPipeline flatPipeline = VK_NULL_HANDLE, raisedPipeline = VK_NULL_HANDLE;
     VkPipeline colorPipeline = VK_NULL_HANDLE, coveragePipeline = VK_NULL_HANDLE;
     VkSampler groundSampler = VK_NULL_HANDLE;
     VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
