@@ -6,7 +6,7 @@ file(MAKE_DIRECTORY ${TEST_OUTPUT})
 set(TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # The CPU reference: the truth for coverage, independent of the shader, and not shipped.
-add_library(tarmac_reference STATIC reference/reference.cpp)
+add_library(tarmac_reference STATIC reference/reference.cpp reference/stroke.cpp reference/footprint.cpp)
 target_include_directories(tarmac_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tarmac_reference PUBLIC tarmac_marking tarmac_camera)
 target_compile_options(tarmac_reference PRIVATE ${TARMAC_WARNINGS})

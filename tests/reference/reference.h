@@ -10,19 +10,41 @@
 
 namespace tarmac {
 
+// Far away a pixel's square covers a ground footprint many times longer than wide, and a
+// fixed grid of samples would leave strata tens of metres long on dashes and bars. So the
+// samples along each screen axis follow the footprint's ground extent along that axis:
+// one per `spacing` metres, clamped to [minPerAxis, maxPerAxis], at most maxPerPixel in
+// all (the longer axis gives way first). `scale` multiplies the density and all three
+// limits per axis: scale 2 is "double the samples" for the convergence check.
 struct ReferenceOptions {
-    int samplesPerAxis = 16; // 16 x 16 stratified samples per pixel
+    double spacing = 0.375; // metres: 64 across a 24 m footprint (8 km on a 3 degree approach)
+    int minPerAxis = 16;    // the near field keeps 16 x 16 at least
+    int maxPerAxis = 512;
+    int maxPerPixel = 1 << 16;
+    double scale = 1;
     unsigned seed = 1;
+    int threads = 0; // 0: every hardware thread
+};
+
+// What a run cost, for harnesses and the convergence check to print.
+struct ReferenceStats {
+    double seconds = 0;
+    long long samples = 0;       // rays traced in all
+    long long sampledPixels = 0; // pixels whose footprint can meet a stroke
+    int maxAcross = 0, maxAlong = 0; // largest per-axis counts used (screen x, screen y)
 };
 
 // Coverage in [0, 1], row-major, row 0 at the top.
 // `scene` supplies the markings' styles (parallel copies, dashes).
 std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segments, const Scene& scene,
-                                      const Camera& cam, int width, int height, const ReferenceOptions& opt = {});
+                                      const Camera& cam, int width, int height, const ReferenceOptions& opt = {},
+                                      ReferenceStats* stats = nullptr);
 
 // Exact distance from p to the segment's curve (and the chord-frame parameter of the
 // nearest point), and whether p lies in the segment's strokes as the style defines them.
-double exactCurveDistance(const CurveSegment& s, glm::dvec2 p, double* nearestX = nullptr);
+// With `within` finite only curve points within that distance are searched: a result
+// above `within` then only means "farther than within".
+double exactCurveDistance(const CurveSegment& s, glm::dvec2 p, double* nearestX = nullptr, double within = -1);
 bool insideStroke(const CurveSegment& s, const Marking& style, glm::dvec2 p);
 
 } // namespace tarmac
