@@ -21,12 +21,23 @@ target_compile_definitions(tarmac_test_support PUBLIC
   TARMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TARMAC_TEST_OUTPUT="${TEST_OUTPUT}")
 
+# The accuracy harness of issue 8 (frames along the built-in paths, tarmac's coverage
+# images, per-band figures and flicker) and a program that prints them.
+add_library(tarmac_accuracy_lib STATIC accuracy/frames.cpp accuracy/render.cpp accuracy/metrics.cpp
+  accuracy/reference_runs.cpp)
+target_link_libraries(tarmac_accuracy_lib PUBLIC tarmac_reference tarmac_camera tarmac_test_support)
+target_compile_options(tarmac_accuracy_lib PRIVATE ${TARMAC_WARNINGS})
+add_executable(tarmac_accuracy accuracy/tarmac_accuracy.cpp)
+target_link_libraries(tarmac_accuracy PRIVATE tarmac_accuracy_lib tarmac_airport)
+target_compile_options(tarmac_accuracy PRIVATE ${TARMAC_WARNINGS})
+add_dependencies(tarmac_accuracy tarmac)
+
 # Unit tests link the layers below the GPU only: math, grid, loaders, paths, flight model,
 # airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
-  test_camera_path.cpp test_pyramid.cpp test_flight.cpp)
+  test_camera_path.cpp test_pyramid.cpp test_flight.cpp test_reference_convergence.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
-target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
+target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_unit_tests tarmac)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
 

@@ -34,15 +34,17 @@ struct Jitter {
 std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, const Scene& scene, const Camera& cam,
                                       int width, int height, const ReferenceOptions& opt, ReferenceStats* stats) {
     auto start = std::chrono::steady_clock::now();
-    std::vector<GroundBox> boxes;
+    std::vector<StrokeTester> strokes;
     GroundBox all{glm::dvec2(std::numeric_limits<double>::infinity()), glm::dvec2(-std::numeric_limits<double>::infinity())};
     for (const CurveSegment& s : segs) {
-        boxes.push_back(segmentBox(s));
-        all.lo = glm::min(all.lo, boxes.back().lo), all.hi = glm::max(all.hi, boxes.back().hi);
+        strokes.emplace_back(s, scene.markings[s.marking]);
+        all.lo = glm::min(all.lo, strokes.back().box.lo), all.hi = glm::max(all.hi, strokes.back().box.hi);
     }
     FootprintPlanner planner(cam, width, height, all, opt);
     ScreenRect bounds = planner.screenBounds();
     std::vector<double> out(size_t(width) * height, 0.0);
+    if (opt.record) *opt.record = SamplePlan{width, height, std::vector<int>(out.size(), 0), std::vector<int>(out.size(), 0)};
+    const SamplePlan* reuse = opt.reuse && opt.reuse->width == width && opt.reuse->height == height ? opt.reuse : nullptr;
     std::atomic<int> nextRow{int(bounds.y0)};
     std::mutex statsLock;
     ReferenceStats total;
@@ -55,8 +57,12 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, con
                 if (f.empty) continue;
                 near.clear();
                 for (size_t i = 0; i < segs.size(); ++i)
-                    if (boxes[i].meets(f.ground)) near.push_back(i);
+                    if (strokes[i].box.meets(f.ground)) near.push_back(i);
                 if (near.empty()) continue;
+                size_t at = size_t(y) * width + x;
+                if (opt.wholePixels) f.rect = {double(x), double(y), x + 1.0, y + 1.0};
+                if (reuse && reuse->across[at] > 0) f.across = reuse->across[at], f.along = reuse->along[at];
+                if (opt.record) opt.record->across[at] = f.across, opt.record->along[at] = f.along;
                 ++mine.sampledPixels;
                 mine.maxAcross = std::max(mine.maxAcross, f.across);
                 mine.maxAlong = std::max(mine.maxAlong, f.along);
@@ -71,14 +77,14 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, con
                         glm::dvec2 p;
                         if (!planner.ground(px, py, p)) continue;
                         for (size_t i : near)
-                            if (boxes[i].contains(p) && insideStroke(segs[i], scene.markings[segs[i].marking], p)) {
+                            if (strokes[i].contains(p)) {
                                 ++hits;
                                 break;
                             }
                     }
                 mine.samples += (long long)f.across * f.along;
                 // The rest of the pixel square sees no stroke: its rays miss the scene's box.
-                out[size_t(y) * width + x] = double(hits) / (double(f.across) * f.along) * w * h;
+                out[at] = double(hits) / (double(f.across) * f.along) * w * h;
             }
         }
         std::lock_guard<std::mutex> lock(statsLock);

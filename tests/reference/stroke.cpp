@@ -31,6 +31,8 @@ glm::dvec2 localPoint(const CurveSegment& s, double x) {
 // under a nanometre: the chord itself is the curve, and the distance is closed form.
 bool isStraight(const CurveSegment& s) { return s.halfLength * std::max(std::abs(s.s1), std::abs(s.s2)) < 1e-9; }
 
+double curveOffsetAt(const CurveSegment& s, double x) { return localPoint(s, x).y; }
+
 } // namespace
 
 GroundBox segmentBox(const CurveSegment& s) {
@@ -43,6 +45,32 @@ GroundBox segmentBox(const CurveSegment& s) {
     // Sampling at 1/128 of the chord misses at most a sliver of bulge.
     double pad = s.reach + 1e-3 * s.halfLength + 1e-9;
     return {b.lo - pad, b.hi + pad};
+}
+
+StrokeTester::StrokeTester(const CurveSegment& s, const Marking& m) : segment(&s), style(&m), box(segmentBox(s)) {
+    // The steepest secant over 512 pieces, widened: the slope of a blend of minor arcs
+    // changes little over 1/512 of the chord (end angles stay below 80 degrees), and the
+    // end tangents' own slopes are included since the steepest point is usually an end.
+    double slope = 0, prev = curveOffsetAt(s, -s.halfLength);
+    for (int i = 1; i <= 512; ++i) {
+        double x = s.halfLength * (-1 + i / 256.0), y = curveOffsetAt(s, x);
+        slope = std::max(slope, std::abs(y - prev) / (s.halfLength / 256.0));
+        prev = y;
+    }
+    for (double c : {s.c1, s.c2}) slope = std::max(slope, std::sqrt(std::max(0.0, 1 - c * c)) / std::max(std::abs(c), 1e-3));
+    slope = 1.25 * slope + 1e-3;
+    rejectBand = s.reach * std::sqrt(1 + slope * slope) * (1 + 1e-9) + 1e-12;
+}
+
+bool StrokeTester::contains(glm::dvec2 p) const {
+    if (!box.contains(p)) return false;
+    const CurveSegment& s = *segment;
+    glm::dvec2 r = p - s.mid;
+    glm::dvec2 local{glm::dot(r, s.dir), glm::dot(r, glm::dvec2(-s.dir.y, s.dir.x))};
+    double x = std::clamp(local.x, -s.halfLength, s.halfLength);
+    if (std::abs(local.x - x) > s.reach) return false; // beyond an end by more than the reach
+    if (std::abs(local.y - curveOffsetAt(s, x)) > rejectBand) return false;
+    return insideStroke(s, *style, p);
 }
 
 double exactCurveDistance(const CurveSegment& s, glm::dvec2 world, double* nearestX, double within) {

@@ -16,4 +16,17 @@ struct GroundBox {
 // Every point of the segment's strokes (bulge, half width, parallel copies) lies inside.
 GroundBox segmentBox(const CurveSegment& s);
 
+// One segment's stroke test with cheap, conservative rejections in front of the exact
+// one: its box, then a slope bound. A curve whose offset from the chord changes by at
+// most `slope` per metre along it cannot come within r of p unless
+// |p.y - y(p.x)| <= r sqrt(1 + slope^2) (chord frame). Only the exact test says yes.
+struct StrokeTester {
+    explicit StrokeTester(const CurveSegment& s, const Marking& style);
+    bool contains(glm::dvec2 p) const;
+    const CurveSegment* segment;
+    const Marking* style;
+    GroundBox box;
+    double rejectBand; // reach * sqrt(1 + slope^2), chord-frame metres
+};
+
 } // namespace tarmac

@@ -1,0 +1,26 @@
+// Reference images for the harness and the tests: single frames, and slow-move sequences
+// sampled at the same screen positions in every frame (see SamplePlan), so that the
+// reference's own frame-to-frame change, the denominator of flicker, is not its noise.
+#pragma once
+#include <vector>
+
+#include "accuracy/frames.h"
+#include "reference/reference.h"
+
+namespace tarmac::accuracy {
+
+// The reference's density (ReferenceOptions::scale) for flicker runs: their figure is a
+// difference of nearly equal images, so it needs less noise than single frames do.
+constexpr double kFlickerScale = 2;
+
+// One image per shot; `stats`, when given, gets one entry per shot.
+std::vector<std::vector<double>> referenceImages(const std::vector<Shot>& shots, const Scene& scene,
+                                                 const std::vector<CurveSegment>& segs, int width, int height,
+                                                 const ReferenceOptions& opt, std::vector<ReferenceStats>* stats = nullptr);
+
+// The first frame plans the per-pixel counts; the others reuse them.
+std::vector<std::vector<double>> referenceSequence(const std::vector<Shot>& shots, const Scene& scene,
+                                                   const std::vector<CurveSegment>& segs, int width, int height,
+                                                   const ReferenceOptions& opt, std::vector<ReferenceStats>* stats = nullptr);
+
+} // namespace tarmac::accuracy
