@@ -89,7 +89,10 @@ double exactCurveDistance(const CurveSegment& s, glm::dvec2 world, double* neare
         if (nearestX) *nearestX = x;
         return std::sqrt(d2(x));
     }
-    const int n = 64;
+    // The whole segment may hold several local minima (a hairpin): scan it finely. A
+    // stretch of at most twice the reach is far shorter than the curve's radius, so a
+    // coarser scan brackets the one minimum there.
+    const int n = within >= 0 ? 16 : 64;
     int best = 0;
     double bestD = std::numeric_limits<double>::infinity();
     auto at = [&](int i) { return lo + (hi - lo) * i / n; };
@@ -101,7 +104,8 @@ double exactCurveDistance(const CurveSegment& s, glm::dvec2 world, double* neare
     double a0 = at(std::max(best - 1, 0)), b0 = at(std::min(best + 1, n));
     const double g = 0.5 * (std::sqrt(5.0) - 1);
     double a = b0 - g * (b0 - a0), b = a0 + g * (b0 - a0), fa = d2(a), fb = d2(b);
-    for (int i = 0; i < 60; ++i) {
+    // Each step keeps 0.618 of the bracket: 40 steps take 2/16 of a metre to under a nm.
+    for (int i = 0, steps = within >= 0 ? 40 : 60; i < steps; ++i) {
         if (fa < fb) b0 = b, b = a, fb = fa, a = b0 - g * (b0 - a0), fa = d2(a);
         else a0 = a, a = b, fa = fb, b = a0 + g * (b0 - a0), fb = d2(b);
     }
