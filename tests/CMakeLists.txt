@@ -54,6 +54,19 @@ target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TA
 add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe)
 gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)
 
+# Issue 8's far-field targets on the real renderer. Built, but deliberately not registered
+# with ctest while today's renderer fails them: `cmake --build build --target
+# far-field-targets` runs them. Register with gtest_discover_tests once the far-field
+# filtering lands.
+add_executable(tarmac_far_field_targets test_far_field_targets.cpp)
+target_link_libraries(tarmac_far_field_targets PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
+add_dependencies(tarmac_far_field_targets tarmac)
+add_custom_target(far-field-targets
+  COMMAND $<TARGET_FILE:tarmac_far_field_targets>
+  DEPENDS tarmac tarmac_far_field_targets
+  COMMENT "Issue 8's far-field accuracy targets (expected to fail until the far-field filtering lands)"
+  VERBATIM)
+
 # `cmake --build build --target update-goldens` rewrites tests/goldens/ from this machine.
 add_custom_target(update-goldens
   COMMAND ${CMAKE_COMMAND} -E env TARMAC_UPDATE_GOLDENS=1 $<TARGET_FILE:tarmac_render_tests> --gtest_filter=Golden.*
