@@ -116,18 +116,24 @@ std::string base64(const std::vector<unsigned char>& bytes) {
 }
 
 std::string lineGltf(const std::vector<float>& xyz, int mode, const std::string& primitiveExtras,
-                     const std::string& nodeExtras, const std::string& nodeTransform) {
-    std::vector<unsigned char> bytes(xyz.size() * 4);
-    std::memcpy(bytes.data(), xyz.data(), bytes.size());
+                     const std::string& nodeExtras, const std::string& nodeTransform, const std::vector<float>& normals) {
+    std::vector<unsigned char> bytes((xyz.size() + normals.size()) * 4);
+    std::memcpy(bytes.data(), xyz.data(), xyz.size() * 4);
+    if (!normals.empty()) std::memcpy(bytes.data() + xyz.size() * 4, normals.data(), normals.size() * 4);
     std::string extras = primitiveExtras.empty() ? "" : ", \"extras\": " + primitiveExtras;
     std::string nextras = nodeExtras.empty() ? "" : ", \"extras\": " + nodeExtras;
+    std::string count = std::to_string(xyz.size() / 3), positionBytes = std::to_string(xyz.size() * 4);
+    std::string normalAttribute = normals.empty() ? "" : ", \"NORMAL\": 1";
+    std::string normalAccessor = normals.empty() ? "" : R"(, {"bufferView": 1, "componentType": 5126, "type": "VEC3", "count": )" + count + "}";
+    std::string normalView = normals.empty() ? "" : R"(, {"buffer": 0, "byteOffset": )" + positionBytes +
+                                                        R"(, "byteLength": )" + std::to_string(normals.size() * 4) + "}";
     return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
       "nodes": [{"mesh": 0)" + nodeTransform + nextras + R"(}],
-      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": )" + std::to_string(mode) + extras + R"(, "material": 0}]}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0)" + normalAttribute + R"(}, "mode": )" + std::to_string(mode) +
+           extras + R"(, "material": 0}]}],
       "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1.0, 0.5, 0.25, 1.0]}}],
-      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": )" +
-           std::to_string(xyz.size() / 3) + R"(}],
-      "bufferViews": [{"buffer": 0, "byteLength": )" + std::to_string(bytes.size()) + R"(}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": )" + count + "}" + normalAccessor + R"(],
+      "bufferViews": [{"buffer": 0, "byteLength": )" + positionBytes + "}" + normalView + R"(],
       "buffers": [{"byteLength": )" + std::to_string(bytes.size()) +
            R"(, "uri": "data:application/octet-stream;base64,)" + base64(bytes) + R"("}]})";
 }

@@ -44,8 +44,10 @@ void expectValidated(const RunResult& r);
 std::string base64(const std::vector<unsigned char>& bytes);
 
 // A one-primitive glTF (JSON text) with float VEC3 positions in a data URI; the extras
-// and transform are spliced in as JSON fragments.
+// and transform are spliced in as JSON fragments. `normals`, when given, become the
+// primitive's NORMAL attribute (one VEC3 per position).
 std::string lineGltf(const std::vector<float>& xyz, int mode, const std::string& primitiveExtras = "",
-                     const std::string& nodeExtras = "", const std::string& nodeTransform = "");
+                     const std::string& nodeExtras = "", const std::string& nodeTransform = "",
+                     const std::vector<float>& normals = {});
 
 } // namespace tarmac::test

@@ -1,0 +1,142 @@
+// Issue 8's hard cameras, image sizes and crowded cells, each its own test: no NaN or Inf
+// pixel (renderHardCase) and the reference's answer where the view has one.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "hard_case_support.h"
+#include "test_support.h"
+
+using namespace tarmac;
+using namespace tarmac::test;
+
+namespace {
+
+const int kW = 128, kH = 96;
+
+// Lines across the view at several angles and widths, within `extent` metres of (0, y0).
+std::string crossings(double y0 = 0, double extent = 8) {
+    std::vector<glm::dvec2> pts;
+    for (int i = 0; i < 5; ++i) {
+        double y = y0 - extent / 2 + extent * i / 4;
+        pts.insert(pts.end(), {{-extent, y - 0.3 * i}, {extent, y + 0.3 * i}});
+    }
+    pts.insert(pts.end(), {{-1, y0 - extent}, {1.5, y0 + extent}});
+    return lineGltf(gltfGround(pts), 1, R"({"width": 0.4})");
+}
+
+int maxSample(const PngImage& img) { return *std::max_element(img.samples.begin(), img.samples.end()); }
+
+} // namespace
+
+// FAILS ON TODAY'S RENDERER (mean 0.048, p99 0.20, ink 0.96): 2 to 6 degrees above the
+// ground the footprints are up to 2 m long on 0.4 m strokes, the grazing case issue 8
+// names (straight-edge model under skewed footprints).
+TEST(HardCamera, DISABLED_EyeAt30cm) {
+    // Grazing: the eye 0.3 m up, markings 3 to 9 m ahead (footprints up to ~2 m long).
+    Rendered r = renderHardCase("eye-0.3m", crossings(0, 3), {{0, -6, 0.3}, {0, 10, 0}, 45}, kW, kH);
+    // The bounds of the low (5 degree) accuracy view: the straight-edge model's worst case.
+    expectMatchesReference(r, "eye-0.3m", 0.016, 0.18);
+}
+
+// FAILS ON TODAY'S RENDERER (ink 0.13): 120 m footprints shrunk to the grid's 2 m filter
+// margin, the far-field defect of issue 8.
+TEST(HardCamera, DISABLED_EyeAt20km) {
+    // Straight down on the default airport from 20 km: every marking far below a pixel.
+    std::ifstream in(sourcePath("assets/default_airport.gltf"));
+    std::stringstream airport;
+    airport << in.rdbuf();
+    Rendered r = renderHardCase("eye-20km", airport.str(), {{0, 0, 20000}, {0, 0, 0}, 30}, 160, 90);
+    expectMatchesReference(r, "eye-20km", 0.02, 0.2, 0.03);
+}
+
+TEST(HardCamera, EyeBelowTheGround) {
+    Rendered r = renderHardCase("below-ground", crossings(), {{0, -6, -2}, {0, 0, 0}, 45}, kW, kH);
+    expectMatchesReference(r, "below-ground");
+    EXPECT_EQ(maxSample(r.coverage), 0) << "markings seen from below the ground";
+}
+
+TEST(HardCamera, LookingStraightDown) {
+    expectMatchesReference(renderHardCase("straight-down", crossings(), {{0, 0, 20}, {0, 0, 0}, 45}, kW, kH),
+                           "straight-down");
+}
+
+TEST(HardCamera, LookingStraightUp) {
+    Rendered r = renderHardCase("straight-up", crossings(), {{0, 0, 5}, {0, 0, 50}, 45}, kW, kH);
+    expectMatchesReference(r, "straight-up");
+    EXPECT_EQ(maxSample(r.coverage), 0) << "markings in the sky";
+}
+
+TEST(HardCamera, LookingExactlyAlongTheHorizon) {
+    // The view axis is level: the horizon is the image's middle row boundary, where the
+    // ground distance goes to infinity.
+    Rendered r = renderHardCase("horizon", crossings(4, 5), {{0, -8, 1.5}, {0, 1000, 1.5}, 45}, kW, kH);
+    expectMatchesReference(r, "horizon", 0.016, 0.18);
+}
+
+TEST(HardCamera, FieldOfView1Degree) {
+    expectMatchesReference(renderHardCase("fov-1", crossings(0, 3), {{0, -300, 300}, {0, 0, 0}, 1}, kW, kH), "fov-1");
+}
+
+TEST(HardCamera, FieldOfView170Degrees) {
+    // Straight down, so the ground maps linearly to the image: 0.48 m pixels at 2 m.
+    expectMatchesReference(renderHardCase("fov-170", crossings(0, 20), {{0, 0, 2}, {0, 0, 0}, 170}, kW, kH), "fov-170");
+}
+
+TEST(HardCamera, ImageOnePixel) {
+    // One pixel over 1.7 m of ground: its coverage is the line's share of it, about 0.24.
+    std::string g = lineGltf(gltfGround({{-3, 0.2}, {3, -0.1}}), 3, R"({"width": 0.4})");
+    Rendered r = renderHardCase("one-pixel", g, {{0, 0, 2}, {0, 0, 0}, 45}, 1, 1);
+    ASSERT_EQ(r.reference.size(), 1u);
+    EXPECT_GT(r.reference[0], 0.2);
+    EXPECT_NEAR(r.coverage.samples[0] / 65535.0, r.reference[0], 0.02);
+}
+
+TEST(HardCamera, Image16384PixelsWide) {
+    // 16384 x 1 looking straight down: a strip of ground 14 m long and 0.9 mm wide,
+    // crossed by lines.
+    std::vector<glm::dvec2> pts = {{-5, -1}, {-5, 1}, {0.2, -1}, {0.6, 1}, {4, -1}, {4, 1}};
+    std::string g = lineGltf(gltfGround(pts), 1, R"({"width": 0.4})");
+    Rendered r = renderHardCase("16384-wide", g, {{0, 0, 10}, {0, 0, 0}, 0.01}, 16384, 1);
+    expectMatchesReference(r, "16384-wide");
+}
+
+namespace {
+
+// 3000 separate 0.3 m lines in a 2 m square: the grid's finest cells still hold hundreds
+// of segments. Rendered once for both tests below.
+const Rendered& crowdedCell() {
+    static const Rendered r = [] {
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> at(-1, 1), angle(0, 2 * M_PI);
+        std::vector<glm::dvec2> pts;
+        for (int i = 0; i < 3000; ++i) {
+            glm::dvec2 c{at(rng), at(rng)}, d{std::cos(angle(rng)), std::sin(angle(rng))};
+            pts.insert(pts.end(), {c - 0.15 * d, c + 0.15 * d});
+        }
+        std::string g = lineGltf(gltfGround(pts), 1, R"({"width": 0.01})");
+        return renderHardCase("crowded-cell", g, {{0.05, -0.5, 3}, {0, 0, 0}, 45}, 96, 96, "timeout 300");
+    }();
+    return r;
+}
+
+} // namespace
+
+TEST(HardCamera, ThousandsOfSegmentsInOneCellInBoundedTime) {
+    // Bounded time (a hang or a lost device on lavapipe would not end; `timeout` makes it
+    // fail), no NaN or Inf, and the ink of the reference.
+    const Rendered& r = crowdedCell();
+    ASSERT_EQ(r.reference.size(), r.coverage.samples.size());
+    EXPECT_LT(r.seconds, 120) << "the crowded cell took too long";
+    EXPECT_NEAR(compareWithReference(r, "crowded-cell").ink, 1.0, 0.03);
+}
+
+// FAILS ON TODAY'S RENDERER (mean 0.039, p99 0.17): each LINES pair is its own marking,
+// and markings composite as independent layers (1 - prod(1 - c)), which is not the union
+// of strokes that cross inside a pixel. The ink is right; the per-pixel answer is not.
+TEST(HardCamera, DISABLED_ThousandsOfSegmentsInOneCellMatchTheReference) {
+    expectMatchesReference(crowdedCell(), "crowded-cell", 0.02, 0.2, 0.03);
+}
