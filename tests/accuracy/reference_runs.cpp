@@ -14,21 +14,4 @@ std::vector<std::vector<double>> referenceImages(const std::vector<Shot>& shots,
     return out;
 }
 
-std::vector<std::vector<double>> referenceSequence(const std::vector<Shot>& shots, const Scene& scene,
-                                                   const std::vector<CurveSegment>& segs, int width, int height,
-                                                   const ReferenceOptions& opt, std::vector<ReferenceStats>* stats) {
-    std::vector<std::vector<double>> out;
-    SamplePlan plan;
-    for (size_t i = 0; i < shots.size(); ++i) {
-        ReferenceOptions o = opt;
-        o.wholePixels = true;
-        if (i == 0) o.record = &plan;
-        else o.reuse = &plan;
-        ReferenceStats st;
-        out.push_back(referenceCoverage(segs, scene, shots[i].camera, width, height, o, &st));
-        if (stats) stats->push_back(st);
-    }
-    return out;
-}
-
 } // namespace tarmac::accuracy

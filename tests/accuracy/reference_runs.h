@@ -1,6 +1,4 @@
-// Reference images for the harness and the tests: single frames, and slow-move sequences
-// sampled at the same screen positions in every frame (see SamplePlan), so that the
-// reference's own frame-to-frame change, the denominator of flicker, is not its noise.
+// Reference images for the harness and the tests, one per shot.
 #pragma once
 #include <vector>
 
@@ -17,10 +15,5 @@ constexpr double kFlickerScale = 2;
 std::vector<std::vector<double>> referenceImages(const std::vector<Shot>& shots, const Scene& scene,
                                                  const std::vector<CurveSegment>& segs, int width, int height,
                                                  const ReferenceOptions& opt, std::vector<ReferenceStats>* stats = nullptr);
-
-// The first frame plans the per-pixel counts; the others reuse them.
-std::vector<std::vector<double>> referenceSequence(const std::vector<Shot>& shots, const Scene& scene,
-                                                   const std::vector<CurveSegment>& segs, int width, int height,
-                                                   const ReferenceOptions& opt, std::vector<ReferenceStats>* stats = nullptr);
 
 } // namespace tarmac::accuracy

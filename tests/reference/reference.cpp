@@ -43,8 +43,6 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, con
     FootprintPlanner planner(cam, width, height, all, opt);
     ScreenRect bounds = planner.screenBounds();
     std::vector<double> out(size_t(width) * height, 0.0);
-    if (opt.record) *opt.record = SamplePlan{width, height, std::vector<int>(out.size(), 0), std::vector<int>(out.size(), 0)};
-    const SamplePlan* reuse = opt.reuse && opt.reuse->width == width && opt.reuse->height == height ? opt.reuse : nullptr;
     std::atomic<int> nextRow{int(bounds.y0)};
     std::mutex statsLock;
     ReferenceStats total;
@@ -59,10 +57,6 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, con
                 for (size_t i = 0; i < segs.size(); ++i)
                     if (strokes[i].box.meets(f.ground)) near.push_back(i);
                 if (near.empty()) continue;
-                size_t at = size_t(y) * width + x;
-                if (opt.wholePixels) f.rect = {double(x), double(y), x + 1.0, y + 1.0};
-                if (reuse && reuse->across[at] > 0) f.across = reuse->across[at], f.along = reuse->along[at];
-                if (opt.record) opt.record->across[at] = f.across, opt.record->along[at] = f.along;
                 ++mine.sampledPixels;
                 mine.maxAcross = std::max(mine.maxAcross, f.across);
                 mine.maxAlong = std::max(mine.maxAlong, f.along);
@@ -84,7 +78,7 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, con
                     }
                 mine.samples += (long long)f.across * f.along;
                 // The rest of the pixel square sees no stroke: its rays miss the scene's box.
-                out[at] = double(hits) / (double(f.across) * f.along) * w * h;
+                out[size_t(y) * width + x] = double(hits) / (double(f.across) * f.along) * w * h;
             }
         }
         std::lock_guard<std::mutex> lock(statsLock);

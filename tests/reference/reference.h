@@ -16,14 +16,6 @@ namespace tarmac {
 // one per `spacing` metres, clamped to [minPerAxis, maxPerAxis], at most maxPerPixel in
 // all (the longer axis gives way first). `scale` multiplies the density and all three
 // limits per axis: scale 2 is "double the samples" for the convergence check.
-// Per-pixel sample counts of one frame, to sample the next frames of a slow move at the
-// same screen positions (common random numbers): the reference's own frame-to-frame
-// change is then the change of the image, not the difference of two noises.
-struct SamplePlan {
-    int width = 0, height = 0;
-    std::vector<int> across, along; // 0: the pixel was not sampled
-};
-
 struct ReferenceOptions {
     double spacing = 0.375; // metres: 64 across a 24 m footprint (8 km on a 3 degree approach)
     int minPerAxis = 32;    // near field: 32 x 32, so its noise (~0.002 mean) is a tenth of the 0.02 target
@@ -32,12 +24,6 @@ struct ReferenceOptions {
     double scale = 1;
     unsigned seed = 1;
     int threads = 0; // 0: every hardware thread
-    // Flicker runs: sample every pixel that can see a stroke over its whole square (not
-    // only the part that sees the scene's box), take the counts from `reuse` where it has
-    // them, and write the counts used to `record`.
-    bool wholePixels = false;
-    const SamplePlan* reuse = nullptr;
-    SamplePlan* record = nullptr;
 };
 
 // What a run cost, for harnesses and the convergence check to print.
