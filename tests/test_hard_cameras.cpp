@@ -32,9 +32,10 @@ int maxSample(const PngImage& img) { return *std::max_element(img.samples.begin(
 
 } // namespace
 
-// FAILS ON TODAY'S RENDERER (mean 0.048, p99 0.20, ink 0.96): 2 to 6 degrees above the
-// ground the footprints are up to 2 m long on 0.4 m strokes, the grazing case issue 8
-// names (straight-edge model under skewed footprints).
+// FAILS ON TODAY'S RENDERER (mean 0.048, p99 0.20, ink 0.96, the same with
+// --filter-margin 16, so not the far-field clamp): 2 to 6 degrees above the ground the
+// footprints are up to 2 m long and skewed on 0.4 m strokes, the grazing case issue 8
+// names. The reference agrees with itself at twice the samples (mean 0.0473).
 TEST(HardCamera, DISABLED_EyeAt30cm) {
     // Grazing: the eye 0.3 m up, markings 3 to 9 m ahead (footprints up to ~2 m long).
     Rendered r = renderHardCase("eye-0.3m", crossings(0, 3), {{0, -6, 0.3}, {0, 10, 0}, 45}, kW, kH);
