@@ -4,11 +4,10 @@
 // |error| <= 0.02, p99 <= 0.2, ink within 3%; flicker on 3 m moves at 300 m, 1 km and
 // 5 km before the threshold <= 1.2 times the reference's own.
 //
-// Today's renderer fails these (the marking pass shrinks far footprints to the grid's
-// filter margin), so this program is built but not registered with ctest: run it with
-// `cmake --build build --target far-field-targets` or build/tests/tarmac_far_field_targets.
-// Register it (gtest_discover_tests in tests/CMakeLists.txt) when the far-field filtering
-// lands.
+// Written against the renderer before the far-field filtering, which failed all but the
+// 2-10 m band, so this program is built but registered with ctest only with
+// -DTARMAC_FAR_FIELD_TARGETS=ON: run it with `cmake --build build --target
+// far-field-targets` or build/tests/tarmac_far_field_targets.
 #include <gtest/gtest.h>
 
 #include <cstdio>

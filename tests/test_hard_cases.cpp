@@ -111,9 +111,10 @@ TEST(HardCase, HairpinSmoothed) {
     expectMatchesReference(renderHardCase("hairpin-smooth", strip(kHairpin), kAbove, kW, kH), "hairpin-smooth");
 }
 
-// FAILS ON TODAY'S RENDERER (p99 0.108, max 0.40 at the tip): the two straight strokes
-// of one marking overlap near the tip, and markings.frag combines a marking's segments by
-// max(), which undercounts their union where each covers part of a pixel.
+// FAILS ON TODAY'S RENDERER (p99 0.22, max 0.46 near the tip): the two straight strokes
+// of one marking overlap near the tip. Since 05761f5 a join is a bisector cut and the
+// segments' coverages add; at a hairpin the strokes overlap beyond the cut. Before it,
+// segments combined by max() (p99 0.108, max 0.40).
 TEST(HardCase, DISABLED_HairpinPolyline) {
     expectMatchesReference(renderHardCase("hairpin-polyline", strip(kHairpin, R"({"width": 0.4, "smooth": false})"), kAbove,
                                           kW, kH),
