@@ -111,7 +111,7 @@ TEST(HardCase, HairpinSmoothed) {
     expectMatchesReference(renderHardCase("hairpin-smooth", strip(kHairpin), kAbove, kW, kH), "hairpin-smooth");
 }
 
-// FAILS ON TODAY'S RENDERER (p99 0.22, max 0.46 near the tip): the two straight strokes
+// FAILS ON TODAY'S RENDERER (p99 0.22, max 0.46 near the tip; 9e8ad8e): the two straight strokes
 // of one marking overlap near the tip. Since 05761f5 a join is a bisector cut and the
 // segments' coverages add; at a hairpin the strokes overlap beyond the cut. Before it,
 // segments combined by max() (p99 0.108, max 0.40).
