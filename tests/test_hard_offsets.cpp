@@ -17,17 +17,14 @@ const std::vector<glm::dvec2> kPoints = {{-12, -6}, {-4, 3}, {4, -3}, {12, 6}, {
 const Camera kView{{0.3125, -6, 24}, {0, 0, 0}, 45};
 const char* kExtras = R"({"width": 0.5})";
 
-const Rendered& base() {
-    static const Rendered r = renderHardCase("offset-base", lineGltf(gltfGround(kPoints), 3, kExtras), kView, 128, 96);
-    return r;
-}
-
 void expectSameImage(const std::string& name, const std::string& shiftedGltf, glm::dvec2 shift) {
+    // Each test renders its own base, in its own directory: ctest runs them in parallel.
+    Rendered base = renderHardCase(name + "-base", lineGltf(gltfGround(kPoints), 3, kExtras), kView, 128, 96);
     Camera moved = kView;
     moved.eye += glm::dvec3(shift, 0), moved.target += glm::dvec3(shift, 0);
     Rendered shifted = renderHardCase(name, shiftedGltf, moved, 128, 96);
     expectMatchesReference(shifted, name);
-    ImageDiff d = compareImages(base().colour, shifted.colour);
+    ImageDiff d = compareImages(base.colour, shifted.colour);
     EXPECT_LE(d.fraction, kAllowedFraction) << name << ": " << d.differing << " pixels differ, worst by " << d.worst;
 }
 
