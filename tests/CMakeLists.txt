@@ -6,7 +6,7 @@ file(MAKE_DIRECTORY ${TEST_OUTPUT})
 set(TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # The CPU reference: the truth for coverage, independent of the shader, and not shipped.
-add_library(tarmac_reference STATIC reference/reference.cpp)
+add_library(tarmac_reference STATIC reference/reference.cpp reference/stroke.cpp reference/footprint.cpp)
 target_include_directories(tarmac_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tarmac_reference PUBLIC tarmac_marking tarmac_camera)
 target_compile_options(tarmac_reference PRIVATE ${TARMAC_WARNINGS})
@@ -21,12 +21,23 @@ target_compile_definitions(tarmac_test_support PUBLIC
   TARMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TARMAC_TEST_OUTPUT="${TEST_OUTPUT}")
 
+# The accuracy harness of issue 8 (frames along the built-in paths, tarmac's coverage
+# images, per-band figures and flicker) and a program that prints them.
+add_library(tarmac_accuracy_lib STATIC accuracy/frames.cpp accuracy/render.cpp accuracy/metrics.cpp
+  accuracy/reference_runs.cpp)
+target_link_libraries(tarmac_accuracy_lib PUBLIC tarmac_reference tarmac_camera tarmac_test_support)
+target_compile_options(tarmac_accuracy_lib PRIVATE ${TARMAC_WARNINGS})
+add_executable(tarmac_accuracy accuracy/tarmac_accuracy.cpp)
+target_link_libraries(tarmac_accuracy PRIVATE tarmac_accuracy_lib tarmac_airport)
+target_compile_options(tarmac_accuracy PRIVATE ${TARMAC_WARNINGS})
+add_dependencies(tarmac_accuracy tarmac)
+
 # Unit tests link the layers below the GPU only: math, grid, loaders, paths, flight model,
 # airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
-  test_camera_path.cpp test_pyramid.cpp test_flight.cpp)
+  test_camera_path.cpp test_pyramid.cpp test_flight.cpp test_reference_convergence.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
-target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
+target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_unit_tests tarmac)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
 
@@ -37,11 +48,30 @@ target_link_libraries(tarmac_vulkan_probe PRIVATE tarmac_gpu)
 target_compile_options(tarmac_vulkan_probe PRIVATE ${TARMAC_WARNINGS})
 
 add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp
-  test_validation.cpp)
+  test_validation.cpp test_hard_cases.cpp test_hard_cameras.cpp test_hard_offsets.cpp hard_case_support.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
 target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TARGET_FILE:tarmac_vulkan_probe>")
 add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe)
 gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)
+
+# Issue 8's far-field targets on the real renderer. Always built; registered with ctest
+# only with -DTARMAC_FAR_FIELD_TARGETS=ON (they were written to fail on the renderer before
+# the far-field filtering; the lead decides when they join the suite).
+# `cmake --build build --target far-field-targets` runs them either way.
+option(TARMAC_FAR_FIELD_TARGETS "Register the far-field accuracy targets with ctest" OFF)
+add_executable(tarmac_far_field_targets test_far_field_targets.cpp)
+target_link_libraries(tarmac_far_field_targets PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
+add_dependencies(tarmac_far_field_targets tarmac)
+if(TARMAC_FAR_FIELD_TARGETS)
+  # One test for the whole program: its seven tests share one measurement (~25 s).
+  add_test(NAME FarField.Targets COMMAND tarmac_far_field_targets)
+  set_tests_properties(FarField.Targets PROPERTIES LABELS render TIMEOUT 300)
+endif()
+add_custom_target(far-field-targets
+  COMMAND $<TARGET_FILE:tarmac_far_field_targets>
+  DEPENDS tarmac tarmac_far_field_targets
+  COMMENT "Issue 8's far-field accuracy targets"
+  VERBATIM)
 
 # `cmake --build build --target update-goldens` rewrites tests/goldens/ from this machine.
 add_custom_target(update-goldens
