@@ -46,6 +46,9 @@ TM_CONST kSegButtStart = 1u; // open end at p1 with a butt cap
 TM_CONST kSegButtEnd = 2u;   // open end at p2 with a butt cap
 TM_CONST kSegRoundStart = 4u; // open end at p1 with a round cap
 TM_CONST kSegRoundEnd = 8u;   // open end at p2 with a round cap
+// A join at either end turns sharply: the strokes of the two segments overlap beyond the
+// cut, so close up they combine by max rather than add.
+TM_CONST kSegSharpJoin = 16u;
 // The upper 16 bits scale the segment's coverage: 0 for scene segments (density 1), else
 // the IEEE half-float bits of a stand-in's density, the painted fraction of its area.
 TM_CONST kSegDensityShift = 16u;

@@ -93,10 +93,23 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     a.style.arcStart = s.arcStart;
     a.style.joinTurn1 = s.joinTurn1;
     a.style.joinTurn2 = s.joinTurn2;
-    float c = tm_segmentCoverage(sh, a.style, s.flags & 0xFFFFu, vec2(dot(rel, s.dir), dot(rel, n)),
-                                 vec2(dot(jx, s.dir), dot(jx, n)), vec2(dot(jy, s.dir), dot(jy, n)));
-    uint density = s.flags >> kSegDensityShift;
-    a.markingCoverage += density == 0u ? c : c * unpackHalf2x16(density).x;
+    vec2 p = vec2(dot(rel, s.dir), dot(rel, n));
+    vec2 fx = vec2(dot(jx, s.dir), dot(jx, n)), fy = vec2(dot(jy, s.dir), dot(jy, n));
+    uint caps = s.flags & 0xFu;
+    float scale = (s.flags >> kSegDensityShift) != 0u ? unpackHalf2x16(s.flags >> kSegDensityShift).x : 1.0;
+    if ((s.flags & kSegSharpJoin) == 0u) {
+        a.markingCoverage += scale * tm_segmentCoverage(sh, a.style, caps, p, fx, fy);
+        return;
+    }
+    // Beside a sharp corner the two strokes overlap and are not cut (segment_eval.h):
+    // close up, where the overlap is resolved, the larger coverage wins; far away, where
+    // ink must add up, each stroke is cut flush at its own end, as a butt end would be.
+    float far = smoothstep(kNearReach, kFarReach, reach);
+    float near = far < 1.0 ? tm_segmentCoverage(sh, a.style, caps, p, fx, fy) : 0.0;
+    uint flush = caps | (abs(s.joinTurn1) > TM_SHARP_HALF_TURN ? kSegButtStart : 0u) |
+                 (abs(s.joinTurn2) > TM_SHARP_HALF_TURN ? kSegButtEnd : 0u);
+    float cut = far > 0.0 ? tm_segmentCoverage(sh, a.style, flush, p, fx, fy) : 0.0;
+    a.markingCoverage = mix(max(a.markingCoverage, scale * near), a.markingCoverage + scale * cut, far);
 }
 
 // The list of the level's cell holding p0: (first id's offset, count), or an empty one.

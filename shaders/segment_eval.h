@@ -104,6 +104,10 @@ struct TM_Style {
 
 // A join whose cut turns less than this from the end's normal is smooth (C1).
 #define TM_SMOOTH_JOIN tm_real(1e-4)
+// Beyond this half turn (30 degrees: marking/curve.h's kSharpJoinDeg) a join is not cut:
+// a bisector that far from the normal would run along the strokes instead of across.
+// Both ends keep their round discs, and the marking pass combines them by max close up.
+#define TM_SHARP_HALF_TURN tm_real(0.5235988)
 
 // Coverage by a round cap's half disc (radius r, centre at -rel from p) of the part of the
 // footprint beyond the cut. The disc's edge is curved on the scale of the footprint, so
@@ -169,6 +173,7 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
         uint round = end == 0 ? kSegRoundStart : kSegRoundEnd;
         bool join = (flags & (butt | round)) == 0u;
         tm_real turn = join ? (end == 0 ? st.joinTurn1 : st.joinTurn2) : tm_real(0);
+        if (abs(turn) > TM_SHARP_HALF_TURN) continue;
         bool corner = abs(turn) > TM_SMOOTH_JOIN;
         tm_real xe = end == 0 ? -sh.halfLength : sh.halfLength;
         TM_CurveSample ce = tm_curveAt(sh, xe);

@@ -54,19 +54,14 @@ target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TA
 add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe)
 gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)
 
-# Issue 8's far-field targets on the real renderer. Always built; registered with ctest
-# only with -DTARMAC_FAR_FIELD_TARGETS=ON (they were written to fail on the renderer before
-# the far-field filtering; the lead decides when they join the suite).
-# `cmake --build build --target far-field-targets` runs them either way.
-option(TARMAC_FAR_FIELD_TARGETS "Register the far-field accuracy targets with ctest" OFF)
+# Issue 8's far-field targets at a CI size (160x90): band errors, ink and flicker against
+# the reference along the approach and taxi paths. One test for the whole program: its
+# seven tests share one measurement (~25 s).
 add_executable(tarmac_far_field_targets test_far_field_targets.cpp)
 target_link_libraries(tarmac_far_field_targets PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_far_field_targets tarmac)
-if(TARMAC_FAR_FIELD_TARGETS)
-  # One test for the whole program: its seven tests share one measurement (~25 s).
-  add_test(NAME FarField.Targets COMMAND tarmac_far_field_targets)
-  set_tests_properties(FarField.Targets PROPERTIES LABELS render TIMEOUT 300)
-endif()
+add_test(NAME FarField.Targets COMMAND tarmac_far_field_targets)
+set_tests_properties(FarField.Targets PROPERTIES LABELS render TIMEOUT 300)
 add_custom_target(far-field-targets
   COMMAND $<TARGET_FILE:tarmac_far_field_targets>
   DEPENDS tarmac tarmac_far_field_targets

@@ -111,10 +111,10 @@ TEST(HardCase, HairpinSmoothed) {
     expectMatchesReference(renderHardCase("hairpin-smooth", strip(kHairpin), kAbove, kW, kH), "hairpin-smooth");
 }
 
-// FAILS ON TODAY'S RENDERER (p99 0.22, max 0.46 near the tip; 9e8ad8e): the two straight strokes
-// of one marking overlap near the tip. Since 05761f5 a join is a bisector cut and the
-// segments' coverages add; at a hairpin the strokes overlap beyond the cut. Before it,
-// segments combined by max() (p99 0.108, max 0.40).
+// FAILS ON TODAY'S RENDERER (mean 0.0049, p99 0.108, max 0.40 near the tip): the two straight
+// strokes of one marking overlap near the tip. A join turning more than 60 degrees is not
+// cut and its segments combine by max close up (as all joins did before 05761f5, with the
+// same figures); the union of two overlapping strokes inside one pixel is then too low.
 TEST(HardCase, DISABLED_HairpinPolyline) {
     expectMatchesReference(renderHardCase("hairpin-polyline", strip(kHairpin, R"({"width": 0.4, "smooth": false})"), kAbove,
                                           kW, kH),

@@ -127,6 +127,10 @@ void setJoinCut(CurveSegment& before, CurveSegment& after) {
     glm::dvec2 ta = endTangent(before, 1), tb = endTangent(after, 0);
     double turn = std::atan2(ta.x * tb.y - ta.y * tb.x, glm::dot(ta, tb));
     double half = std::clamp(0.5 * turn, -85.0 * M_PI / 180.0, 85.0 * M_PI / 180.0);
+    if (std::abs(turn) > kSharpJoinDeg * M_PI / 180.0) {
+        before.flags |= gpu::kSegSharpJoin;
+        after.flags |= gpu::kSegSharpJoin;
+    }
     before.joinTurn2 = half;        // from ta to the cut's normal
     after.joinTurn1 = half - turn;  // from -tb (outward at the start) to minus it: the same line
 }

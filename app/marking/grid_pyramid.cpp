@@ -48,8 +48,10 @@ const Marking* styleOf(const CurveSegment& s, const Scene& scene) {
     return s.marking < scene.markings.size() ? &scene.markings[s.marking] : nullptr;
 }
 
-// Fraction of the polyline's length inside the box [lo, hi] (Liang-Barsky clipping).
-double insideFraction(const std::vector<glm::dvec2>& line, glm::dvec2 lo, glm::dvec2 hi) {
+// Fraction of the polyline's length inside the box [lo, hi] (Liang-Barsky clipping); the
+// inside parts' extent grows [extentLo, extentHi].
+double insideFraction(const std::vector<glm::dvec2>& line, glm::dvec2 lo, glm::dvec2 hi, glm::dvec2& extentLo,
+                      glm::dvec2& extentHi) {
     double total = 0, inside = 0;
     for (size_t i = 0; i + 1 < line.size(); ++i) {
         glm::dvec2 a = line[i], d = line[i + 1] - a;
@@ -65,7 +67,11 @@ double insideFraction(const std::vector<glm::dvec2>& line, glm::dvec2 lo, glm::d
         }
         double len = glm::length(d);
         total += len;
-        if (t1 > t0) inside += (t1 - t0) * len;
+        if (t1 > t0) {
+            inside += (t1 - t0) * len;
+            extentLo = glm::min(extentLo, glm::min(a + t0 * d, a + t1 * d));
+            extentHi = glm::max(extentHi, glm::max(a + t0 * d, a + t1 * d));
+        }
     }
     return total > 0 ? inside / total : 0;
 }
@@ -81,35 +87,48 @@ struct Polylines {
     }
 };
 
-using InkByColour = std::vector<std::pair<glm::vec4, double>>;
+// Per colour: ink (square metres) and the extent it lies in.
+struct Ink {
+    glm::vec4 colour;
+    double amount = 0;
+    glm::dvec2 lo{1e300}, hi{-1e300};
+};
+using InkByColour = std::vector<Ink>;
 
-void addInk(InkByColour& ink, glm::vec4 colour, double amount) {
-    auto it = std::find_if(ink.begin(), ink.end(), [&](auto& e) { return e.first == colour; });
-    if (it == ink.end()) ink.push_back({colour, 0.0}), it = ink.end() - 1;
-    it->second += amount;
+void addInk(InkByColour& ink, glm::vec4 colour, double amount, glm::dvec2 lo, glm::dvec2 hi) {
+    auto it = std::find_if(ink.begin(), ink.end(), [&](auto& e) { return e.colour == colour; });
+    if (it == ink.end()) ink.push_back({colour}), it = ink.end() - 1;
+    it->amount += amount;
+    it->lo = glm::min(it->lo, lo), it->hi = glm::max(it->hi, hi);
 }
 
 // Per colour, the ink of the listed strokes inside the box [lo, hi] (length clipped to
-// it, dashes by their duty cycle, stand-ins by their density).
+// it, dashes by their duty cycle, stand-ins by their density) and the part of the box it
+// lies in.
 InkByColour inkInBox(std::span<const uint32_t> list, glm::dvec2 lo, glm::dvec2 hi, const Scene& scene,
                      const std::vector<CurveSegment>& segs, const GridPyramid& p, Polylines& lines) {
     InkByColour out;
     for (uint32_t id : list) {
         const CurveSegment& s = globalSegment(p, segs, id);
-        double inside = insideFraction(lines.of(id, s), lo, hi);
-        if (inside > 0) addInk(out, colourOf(s, scene, p), segmentInk(s, styleOf(s, scene)) * inside);
+        glm::dvec2 extentLo(1e300), extentHi(-1e300);
+        double inside = insideFraction(lines.of(id, s), lo, hi, extentLo, extentHi);
+        if (inside > 0)
+            addInk(out, colourOf(s, scene, p), segmentInk(s, styleOf(s, scene)) * inside,
+                   glm::max(lo, extentLo - s.reach), glm::min(hi, extentHi + s.reach));
     }
     return out;
 }
 
-// A box over [lo, hi] of one colour covering `ink` square metres of it.
+// A box over [lo, hi] of one colour with `ink` square metres of strokes in it. Strokes
+// piled up this densely overlap: their union covers 1 - exp(-ink / area) of it if they
+// lie at random (and ink / area, to first order, when they are sparse and disjoint).
 CurveSegment inkBox(glm::dvec2 lo, glm::dvec2 hi, uint32_t paint, double ink) {
     glm::dvec2 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
     CurveSegment box = makeSegment(centre - glm::dvec2(half.x, 0), {1, 0}, centre + glm::dvec2(half.x, 0), {1, 0});
     box.halfWidth = box.reach = half.y;
     box.flags = gpu::kSegButtStart | gpu::kSegButtEnd;
     box.marking = paint;
-    box.density = std::clamp(ink / (4 * half.x * half.y), 1e-6, 1.0);
+    box.density = std::clamp(1.0 - std::exp(-ink / (4 * half.x * half.y)), 1e-6, 1.0);
     return box;
 }
 
@@ -126,27 +145,28 @@ void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSe
     for (size_t slot = 0; slot < g.table.size(); ++slot) {
         glm::uvec2 e = g.table[slot];
         if (e.x == gpu::kEmptyCellKey || g.lists[e.y] <= kMaxListed) continue;
-        std::vector<CurveSegment> boxes;
-        InkByColour total;
+        // Blocks of cells, as small as keep the boxes within the bound.
         int col = int(e.x & 0xFFFFu), row = int(e.x >> 16);
-        for (int dy = -ring; dy <= ring; ++dy)
-            for (int dx = -ring; dx <= ring; ++dx) {
-                glm::dvec2 cell(col + dx, row + dy);
-                if (cell.x < 0 || cell.y < 0 || cell.x >= g.columns || cell.y >= g.rows) continue;
-                glm::dvec2 lo = g.origin + cell * g.cellSize, hi = lo + g.cellSize;
-                uint32_t key = gpu::tm_cellKey(uint32_t(cell.x), uint32_t(cell.y));
-                if (!cellInk.count(key))
-                    cellInk[key] = inkInBox(cellSegments(g, 0.5 * (lo + hi)), lo, hi, scene, segs, p, lines);
-                for (const auto& [colour, ink] : cellInk[key]) {
-                    boxes.push_back(inkBox(lo, hi, paintFor(p, scene, colour), ink));
-                    addInk(total, colour, ink);
-                }
-            }
-        if (boxes.size() > kMaxListed) {
-            glm::dvec2 lo = g.origin + glm::dvec2(col - ring, row - ring) * g.cellSize;
-            glm::dvec2 hi = lo + double(2 * ring + 1) * g.cellSize;
+        std::vector<CurveSegment> boxes;
+        for (int block = 1;; block *= 2) {
             boxes.clear();
-            for (const auto& [colour, ink] : total) boxes.push_back(inkBox(lo, hi, paintFor(p, scene, colour), ink));
+            for (int by = -ring; by <= ring; by += block)
+                for (int bx = -ring; bx <= ring; bx += block) {
+                    InkByColour ink;
+                    for (int dy = by; dy < std::min(by + block, ring + 1); ++dy)
+                        for (int dx = bx; dx < std::min(bx + block, ring + 1); ++dx) {
+                            glm::dvec2 cell(col + dx, row + dy);
+                            if (cell.x < 0 || cell.y < 0 || cell.x >= g.columns || cell.y >= g.rows) continue;
+                            glm::dvec2 cellLo = g.origin + cell * g.cellSize, cellHi = cellLo + g.cellSize;
+                            uint32_t key = gpu::tm_cellKey(uint32_t(cell.x), uint32_t(cell.y));
+                            if (!cellInk.count(key))
+                                cellInk[key] = inkInBox(cellSegments(g, 0.5 * (cellLo + cellHi)), cellLo, cellHi, scene,
+                                                        segs, p, lines);
+                            for (const Ink& i : cellInk[key]) addInk(ink, i.colour, i.amount, i.lo, i.hi);
+                        }
+                    for (const Ink& i : ink) boxes.push_back(inkBox(i.lo, i.hi, paintFor(p, scene, i.colour), i.amount));
+                }
+            if (boxes.size() <= kMaxListed || block > 2 * ring + 1) break;
         }
         // One colour's boxes together: they add up like one marking's segments.
         std::stable_sort(boxes.begin(), boxes.end(), [](auto& a, auto& b) { return a.marking < b.marking; });
@@ -224,9 +244,9 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         for (const CurveSegment& s : segs) lo = glm::min(lo, s.mid - s.halfLength - s.reach), hi = glm::max(hi, s.mid + s.halfLength + s.reach);
         Polylines lines;
         std::vector<uint32_t> boxes;
-        for (const auto& [colour, ink] : inkInBox(levelIds, lo, hi, scene, segs, p, lines)) {
+        for (const Ink& i : inkInBox(levelIds, lo, hi, scene, segs, p, lines)) {
             boxes.push_back(uint32_t(segs.size() + p.standIns.size()));
-            p.standIns.push_back(inkBox(lo, hi, paintFor(p, scene, colour), ink));
+            p.standIns.push_back(inkBox(i.lo, i.hi, paintFor(p, scene, i.colour), i.amount));
         }
         levelIds = boxes;
     }

@@ -68,6 +68,7 @@ std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, size
         size_t j = mergeableEnd(segs, i, end, tol);
         if (j == i + 1) {
             pieces.push_back(segs[i]);
+            pieces.back().flags &= ~gpu::kSegSharpJoin; // setJoinCut below decides again
             i = j;
             continue;
         }
@@ -84,7 +85,7 @@ std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, size
         p.arcStart = segs[i].arcStart;
         p.marking = segs[i].marking;
         p.flags = (segs[i].flags & (gpu::kSegButtStart | gpu::kSegRoundStart)) |
-                  (segs[j - 1].flags & (gpu::kSegButtEnd | gpu::kSegRoundEnd));
+                  (segs[j - 1].flags & (gpu::kSegButtEnd | gpu::kSegRoundEnd));  // setJoinCut adds sharpness
         pieces.push_back(p);
         i = j;
     }
