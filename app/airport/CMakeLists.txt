@@ -1,6 +1,6 @@
 # The default airport is generated in the build from its description; the library embeds
 # the generated file, and a test checks it against assets/default_airport.gltf.
-set(generator_sources default_airport.cpp stroke_font.cpp)
+set(generator_sources default_airport.cpp runway_markings.cpp stroke_font.cpp)
 add_executable(tarmac_airport_gen airport_gen.cpp ${generator_sources})
 target_link_libraries(tarmac_airport_gen PRIVATE tarmac_scene)
 target_compile_options(tarmac_airport_gen PRIVATE ${TARMAC_WARNINGS})

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "airport/stroke_font.h"
+#include "airport/runway_markings.h"
 
 namespace tarmac {
 
@@ -88,44 +88,6 @@ struct Builder {
     }
 };
 
-// Markings of one runway end: threshold at `t`, landing direction `h` (unit).
-void runwayEnd(Builder& b, const AirportSpec& s, glm::dvec2 t, glm::dvec2 h, const std::string& designator) {
-    glm::dvec2 right = -leftOf(h);
-    const std::string end = "runway " + designator + " ";
-    // Threshold: 150 ft stripes, 5.75 ft wide and apart, from 20 ft inside the threshold.
-    int perSide = s.runwayWidth >= 45 ? 6 : 4;
-    for (int side : {-1, 1})
-        for (int k = 0; k < perSide; ++k) {
-            double y = side * (5.75 + 5.75 / 2 + 11.5 * k) * kFt;
-            b.bar(end + "threshold stripe", t + h * ((20 + 75) * kFt) + right * y, h, 150 * kFt, 5.75 * kFt);
-        }
-    // Designator: 60 ft numerals with a 5 ft stroke, 40 ft past the threshold stripes,
-    // read by the landing pilot (glyph up = landing direction).
-    double gap = 10 * kFt, width = kGlyphWidthFt * kFt;
-    double total = double(designator.size()) * width + double(designator.size() - 1) * gap;
-    glm::dvec2 origin = t + h * ((20 + 150 + 40) * kFt) - right * (0.5 * total);
-    for (size_t i = 0; i < designator.size(); ++i)
-        for (const GlyphStroke& g : glyph(designator[i])) {
-            std::vector<glm::dvec2> pts;
-            for (glm::dvec2 p : g.points)
-                pts.push_back(origin + right * (double(i) * (width + gap) + p.x * kFt) + h * (p.y * kFt));
-            b.scene.markings.push_back({.name = end + "designator " + designator[i], .points = pts, .closed = g.closed,
-                                        .smooth = g.smooth, .width = kGlyphStrokeFt * kFt, .color = kWhite});
-        }
-    // Aiming point: 150 x 30 ft bars from 1020 ft, inner edges 72 ft apart.
-    for (int side : {-1, 1})
-        b.bar(end + "aiming point", t + h * ((1020 + 75) * kFt) + right * (side * (36 + 15) * kFt), h, 150 * kFt, 30 * kFt);
-    // Touchdown zone: 75 x 6 ft bars in groups every 500 ft (3, -, 2, 2, 1, 1), inner edge
-    // 36 ft from the centre line, 5 ft apart.
-    const int groups[] = {3, 0, 2, 2, 1, 1};
-    for (int g = 0; g < 6; ++g)
-        for (int side : {-1, 1})
-            for (int k = 0; k < groups[g]; ++k) {
-                double y = side * (36 + 3 + 11 * k) * kFt;
-                b.bar(end + "touchdown zone", t + h * ((500 + 500 * g) + 37.5) * kFt + right * y, h, 75 * kFt, 6 * kFt);
-            }
-}
-
 // Hold-short marking across a taxiway at `p`, with `towardRunway` the unit direction to
 // the runway: four 6 in lines 12 in apart, the dashed pair (3 ft on, 3 ft off) on the
 // runway side, the solid pair on the holding side.
@@ -190,17 +152,10 @@ Scene defaultAirport(const AirportSpec& s) {
     for (size_t i = 0; i < connectors.size(); ++i) b.ribbon("connector " + std::to_string(i), connectors[i], tw, b.asphalt);
     b.rect("apron", {apronX - apronHalf, apronLo - 15}, {apronX + apronHalf, apronHi}, b.concrete);
 
-    // Runway: side stripes (3 ft, outer edge on the pavement edge), centre line stripes
-    // (120 ft on, 80 ft off, 36 in wide) between the designators, then each end.
-    for (int side : {-1, 1})
-        b.line("runway side stripe", {{-half, side * (hw - 1.5 * kFt)}, {half, side * (hw - 1.5 * kFt)}}, 3 * kFt, kWhite,
-               Cap::Butt, false);
-    double clStart = -half + (20 + 150 + 40 + 60 + 20) * kFt, clEnd = -clStart;
-    b.scene.markings.push_back({.name = "runway centre line", .points = {{clStart, 0}, {clEnd, 0}}, .smooth = false,
-                                .width = 36 * 0.0254, .cap = Cap::Butt, .color = kWhite, .dashOn = 120 * kFt,
-                                .dashOff = 80 * kFt});
-    runwayEnd(b, s, {-half, 0}, {1, 0}, s.designators[0]);
-    runwayEnd(b, s, {half, 0}, {-1, 0}, s.designators[1]);
+    // Runway markings: precision at both ends, from the shared generator.
+    RunwaySpec runway{.ends = {{-half, 0}, {half, 0}}, .width = s.runwayWidth,
+                      .designators = {s.designators[0], s.designators[1]}};
+    appendRunwayMarkings(runway, b.scene.markings);
 
     // Taxiway centre lines (yellow, 6 in) and hold-short markings on every connector.
     b.line("parallel taxiway centre line", {{-taxiEnd, ty}, {taxiEnd, ty}}, 0.15, kYellow, Cap::Butt, false);
