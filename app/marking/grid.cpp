@@ -57,12 +57,26 @@ void appendCells(const CurveHull& hull, double reach, const Frame& f, std::vecto
         glm::dvec2 hi = (glm::max(a, b) + r - f.origin) / f.cell;
         int c0 = std::max(0, int(std::floor(lo.x))), c1 = std::min(int(f.columns) - 1, int(std::floor(hi.x)));
         int r0 = std::max(0, int(std::floor(lo.y))), r1 = std::min(int(f.rows) - 1, int(std::floor(hi.y)));
-        for (int row = r0; row <= r1; ++row)
-            for (int col = c0; col <= c1; ++col) {
+        for (int row = r0; row <= r1; ++row) {
+            // Only the columns near the sub-chord's part in this row's band (widened by
+            // r) can be within r of it: a diagonal chord (a long runway stripe at an
+            // angle) would otherwise test its whole bounding box at fine cell sizes.
+            double yLo = f.origin.y + row * f.cell - r, yHi = yLo + f.cell + 2 * r;
+            double xLo = std::min(a.x, b.x), xHi = std::max(a.x, b.x);
+            if (a.y != b.y) {
+                double t0 = std::clamp((yLo - a.y) / (b.y - a.y), 0.0, 1.0), t1 = std::clamp((yHi - a.y) / (b.y - a.y), 0.0, 1.0);
+                double x0 = a.x + (b.x - a.x) * t0, x1 = a.x + (b.x - a.x) * t1;
+                xLo = std::min(x0, x1), xHi = std::max(x0, x1);
+            }
+            // One column more each side: the distance test below decides ties.
+            int cLo = std::max(c0, int(std::floor((xLo - r - f.origin.x) / f.cell)) - 1);
+            int cHi = std::min(c1, int(std::floor((xHi + r - f.origin.x) / f.cell)) + 1);
+            for (int col = cLo; col <= cHi; ++col) {
                 glm::dvec2 boxLo = f.origin + glm::dvec2(col, row) * f.cell;
                 if (segmentBoxDistance(a, b, boxLo, boxLo + f.cell) <= r)
                     keys.push_back(gpu::tm_cellKey(uint32_t(col), uint32_t(row)));
             }
+        }
     }
 }
 
