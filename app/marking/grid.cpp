@@ -51,8 +51,25 @@ struct Frame {
 // Appends the keys of every cell within `reach` of the segment's curve.
 void appendCells(const CurveHull& hull, double reach, const Frame& f, std::vector<uint32_t>& keys) {
     double r = reach + hull.slack;
-    for (size_t i = 0; i + 1 < hull.vertices.size(); ++i) {
-        glm::dvec2 a = hull.vertices[i], b = hull.vertices[i + 1];
+    // A hair over half the diagonal, so that rounding never rejects a cell the exact test
+    // would keep.
+    const double halfDiagonal = f.cell * (0.5 * std::sqrt(2.0) + 1e-9);
+    // A curve this close to its chord (against the cell size) is tested as the chord
+    // widened by the deviation: every sub-chord lies within it, so no cell is lost, the
+    // few extra cells are harmless, and each cell is tested once instead of once per
+    // overlapping sub-chord.
+    glm::dvec2 first = hull.vertices.front(), last = hull.vertices.back();
+    double deviation = 0;
+    for (glm::dvec2 v : hull.vertices) deviation = std::max(deviation, pointSegmentDistance(v, first, last));
+    std::vector<glm::dvec2> chord;
+    const std::vector<glm::dvec2>* pieces = &hull.vertices;
+    if (deviation <= 0.05 * f.cell) {
+        chord = {first, last};
+        pieces = &chord;
+        r += deviation;
+    }
+    for (size_t i = 0; i + 1 < pieces->size(); ++i) {
+        glm::dvec2 a = (*pieces)[i], b = (*pieces)[i + 1];
         glm::dvec2 lo = (glm::min(a, b) - r - f.origin) / f.cell;
         glm::dvec2 hi = (glm::max(a, b) + r - f.origin) / f.cell;
         int c0 = std::max(0, int(std::floor(lo.x))), c1 = std::min(int(f.columns) - 1, int(std::floor(hi.x)));
@@ -73,7 +90,11 @@ void appendCells(const CurveHull& hull, double reach, const Frame& f, std::vecto
             int cHi = std::min(c1, int(std::floor((xHi + r - f.origin.x) / f.cell)) + 1);
             for (int col = cLo; col <= cHi; ++col) {
                 glm::dvec2 boxLo = f.origin + glm::dvec2(col, row) * f.cell;
-                if (segmentBoxDistance(a, b, boxLo, boxLo + f.cell) <= r)
+                // The box is within half its diagonal of its centre: the centre's distance
+                // settles most cells, the exact box distance only the ring between.
+                double centre = pointSegmentDistance(boxLo + 0.5 * f.cell, a, b);
+                if (centre > r + halfDiagonal) continue;
+                if (centre <= r || segmentBoxDistance(a, b, boxLo, boxLo + f.cell) <= r)
                     keys.push_back(gpu::tm_cellKey(uint32_t(col), uint32_t(row)));
             }
         }
