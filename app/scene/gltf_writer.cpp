@@ -130,7 +130,10 @@ void writeGltf(const std::string& path, const Scene& scene) {
     b.model.scenes[0].extras = sceneExtras(scene);
     tinygltf::TinyGLTF gltf;
     std::ostringstream json;
-    if (!gltf.WriteGltfSceneToStream(&b.model, json, true, false)) throw InputError(path + ": cannot encode glTF");
+    // A .glb path gets the binary container (the buffer in its BIN chunk), others JSON
+    // with the buffer embedded as base64.
+    bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
+    if (!gltf.WriteGltfSceneToStream(&b.model, json, !binary, binary)) throw InputError(path + ": cannot encode glTF");
     std::string text = json.str();
     writeFileAtomically(path, [&](FILE* f, std::string& err) {
         if (std::fwrite(text.data(), 1, text.size(), f) == text.size()) return true;
