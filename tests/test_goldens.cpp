@@ -91,3 +91,24 @@ TEST(Golden, CurvedOblique) {
     checkGolden("curved-oblique", {"render", test::sceneFile("golden-curved", test::curvedScene()), "--eye",
                                    "-20,-28,18", "--target", "0,0,0", "--size", "320x200"});
 }
+
+// X-Plane apt.dat airports from tests/data/apt, top down: Sabadell (LELL) whole, and close
+// up where a runway hold line crosses a curved taxiway centre line; KBJC's runways and
+// black-bordered lines.
+TEST(Golden, AptLellAbove) {
+    checkGolden("apt-lell-above", {"render", test::sourcePath("tests/data/apt/xplane_airports_test_apt.dat"),
+                                   "--airport", "LELL", "--eye", "0,0,1100", "--target", "0,0.01,0", "--fov", "50",
+                                   "--size", "400x400"});
+}
+
+TEST(Golden, AptLellHoldLine) {
+    checkGolden("apt-lell-hold", {"render", test::sourcePath("tests/data/apt/xplane_airports_test_apt.dat"),
+                                  "--airport", "LELL", "--eye", "-50,-15,45", "--target", "-50,-14.99,0", "--fov",
+                                  "40", "--size", "400x400"});
+}
+
+TEST(Golden, AptKbjcAbove) {
+    checkGolden("apt-kbjc-above", {"render", test::sourcePath("tests/data/apt/xplane_airports_test_apt.dat"),
+                                   "--airport", "KBJC", "--eye", "0,0,2600", "--target", "0,0.01,0", "--fov", "50",
+                                   "--size", "400x400"});
+}

@@ -6,18 +6,21 @@
 namespace tarmac {
 
 namespace {
-const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--cell-size M] [--filter-margin M]
+const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--airport ICAO] [--cell-size M] [--filter-margin M]
 
 Prints the scene's segment count, extent, ground geometry, domain grid (cell size, cells,
 segments per cell), the bytes of every GPU buffer and the preprocessing time. SCENE
-defaults to the built-in default airport.
+defaults to the built-in default airport; an X-Plane apt.dat file (FILE.dat) needs
+--airport ICAO, and info then also prints the airport's datum (the origin of its x east,
+y north frame) and what the import drew and skipped.
 )";
 }
 
 int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kInfoHelp), 0;
-    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin"}, {}});
-    PreparedScene s = prepareScene(loadScene(p), gridOptions(p));
+    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin", "--airport"}, {}});
+    std::vector<std::string> details;
+    PreparedScene s = prepareScene(loadScene(p, &details), gridOptions(p));
     const Grid& g = s.grid.levels[0];
     size_t segBytes = s.gpuSegments.size() * sizeof(gpu::Segment);
     size_t markBytes = s.gpuMarkings.size() * sizeof(gpu::Marking);
@@ -31,6 +34,7 @@ int runInfo(const std::vector<std::string>& args) {
     glm::dvec2 lo, hi;
     sceneBounds(s.scene, lo, hi);
     std::printf("scene: %s\n", s.scene.source.c_str());
+    for (const std::string& line : details) std::printf("%s\n", line.c_str());
     std::printf("markings: %zu\nsegments: %zu\n", s.scene.markings.size(), s.segments.size());
     std::printf("extent: (%.1f, %.1f) to (%.1f, %.1f), %.0f x %.0f m\n", lo.x, lo.y, hi.x, hi.y, hi.x - lo.x, hi.y - lo.y);
     std::printf("ground: %zu meshes, %zu triangles (%zu flat, %zu raised draws, %zu below the ground dropped), %zu textures\n",

@@ -21,8 +21,10 @@ namespace {
 const char* kRenderHelp = R"(usage: tarmac render [SCENE] [options] --out FILE.png
        tarmac render [SCENE] --path NAME|FILE --frames N --out-dir DIR [options]
 
-Renders SCENE (glTF .gltf/.glb; the built-in default airport when omitted) headless.
+Renders SCENE (glTF .gltf/.glb, or an X-Plane apt.dat with --airport; the built-in
+default airport when omitted) headless.
 
+  --airport ICAO    the airport to open from an apt.dat SCENE
   --eye X,Y,Z       camera position, world metres (Z up); default: the scene's runway
                     touchdown view, else an oblique view of its markings
   --target X,Y,Z    point looked at
@@ -75,7 +77,7 @@ PngImage toPng(HeadlessFrame&& f, bool coverage) {
 int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
-                     "--path", "--frames", "--out-dir"},
+                     "--path", "--frames", "--out-dir", "--airport"},
                     {"--coverage", "--time", "--brute-force"}};
     ParsedArgs p = parseArgs(args, spec);
     bool sequence = p.has("--path");

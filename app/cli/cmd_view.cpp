@@ -10,9 +10,11 @@ namespace {
 
 const char* kViewHelp = R"(usage: tarmac view [SCENE] [options]
 
-Flies through SCENE (the built-in default airport when omitted) in a window that shows the
-same offscreen frame as headless rendering.
+Flies through SCENE (glTF, or an X-Plane apt.dat with --airport ICAO; the built-in default
+airport when omitted) in a window that shows the same offscreen frame as headless
+rendering.
 
+  --airport ICAO     the airport to open from an apt.dat SCENE
   --size WxH         window size (default 1280x720)
   --fullscreen       fill the primary monitor
   --no-vsync         present without waiting for vertical blank where possible
@@ -44,7 +46,7 @@ renders the default airport's approach path headless (N frames, default 96) into
 int runView(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kViewHelp), 0;
     OptionSpec spec{{"--size", "--eye", "--target", "--fov", "--path", "--frames", "--screenshot", "--resize-to",
-                     "--cell-size", "--filter-margin"},
+                     "--cell-size", "--filter-margin", "--airport"},
                     {"--fullscreen", "--no-vsync"}};
     ParsedArgs p = parseArgs(args, spec);
     std::string why;

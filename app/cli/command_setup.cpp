@@ -1,7 +1,10 @@
 #include "cli/command_setup.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 
+#include "airport/apt_scene.h"
 #include "airport/builtin_scene.h"
 #include "scene/gltf_loader.h"
 
@@ -12,9 +15,30 @@ bool wantsHelp(const std::vector<std::string>& args) {
            std::find(args.begin(), args.end(), "-h") != args.end();
 }
 
-Scene loadScene(const ParsedArgs& p) {
+bool isAptDat(const std::string& path) {
+    if (path.size() < 4) return false;
+    std::string ext = path.substr(path.size() - 4);
+    for (char& c : ext) c = char(std::tolower((unsigned char)c));
+    return ext == ".dat";
+}
+
+Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details) {
     if (p.positional.size() > 1) throw InputError("expected at most one SCENE, got " + std::to_string(p.positional.size()));
-    return p.positional.empty() ? builtinScene() : loadGltf(p.positional[0]);
+    auto airport = p.value("--airport");
+    if (p.positional.empty() || !isAptDat(p.positional[0])) {
+        if (airport) throw InputError("--airport is for apt.dat files (FILE.dat)");
+        return p.positional.empty() ? builtinScene() : loadGltf(p.positional[0]);
+    }
+    const std::string& path = p.positional[0];
+    if (!airport) throw InputError(path + ": an apt.dat file holds many airports: name one with --airport ICAO");
+    AptImport imp = importAptDat(path, *airport);
+    char datum[160];
+    std::snprintf(datum, sizeof datum, "datum: %.8f, %.8f (%s); x east, y north, metres", imp.frame.datum.x,
+                  imp.frame.datum.y, imp.datumSource.c_str());
+    std::string summary = importSummary(imp);
+    if (details) *details = {datum, "import: " + summary};
+    else std::fprintf(stderr, "tarmac: %s\n", summary.c_str()); // the one report of what was skipped
+    return std::move(imp.scene);
 }
 
 GridOptions gridOptions(const ParsedArgs& p) {

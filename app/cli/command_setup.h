@@ -11,8 +11,10 @@ namespace tarmac {
 
 bool wantsHelp(const std::vector<std::string>& args);
 
-// SCENE (at most one positional argument), or the built-in default airport.
-Scene loadScene(const ParsedArgs& p);
+// SCENE (at most one positional argument), or the built-in default airport. An apt.dat
+// file (FILE.dat) needs --airport ICAO; its import summary goes to stderr, or into
+// `details` (with the datum) when given.
+Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details = nullptr);
 GridOptions gridOptions(const ParsedArgs& p);
 
 // --eye, --target, --fov over `base`; throws InputError when unusable.

@@ -1,0 +1,257 @@
+#include "airport/apt_scene.h"
+
+#include <cmath>
+
+#include "airport/apt_lines.h"
+#include "airport/bezier_fit.h"
+#include "airport/runway_markings.h"
+#include "airport/tessellate.h"
+
+namespace tarmac {
+
+namespace {
+
+// Joins between two segments whose tangents differ by less than this are smooth and stay
+// in one marking (with the mean tangent); larger ones are corners, where the marking
+// ends and the next begins. 0.05 degrees tilts the ends of a 20 m segment by under 5 mm,
+// and is above the noise of 8-decimal handles.
+constexpr double kCornerDeg = 0.05;
+
+// Surface colours (linear RGB) by apt.dat surface code: 1 asphalt, 2 concrete, 3 grass,
+// 4 dirt, 5 gravel, 12 dry lakebed, 13 water, 14 snow; 20-38 and 50-57 are version 1200's
+// asphalt and concrete shades. 15 (transparent) draws nothing.
+bool surfaceColor(int code, glm::vec4& c) {
+    if (code == 15) return false;
+    if (code == 1 || (code >= 20 && code <= 38)) c = {0.055f, 0.055f, 0.06f, 1};
+    else if (code == 2 || (code >= 50 && code <= 57)) c = {0.30f, 0.29f, 0.27f, 1};
+    else if (code == 3) c = {0.10f, 0.19f, 0.05f, 1};
+    else if (code == 4) c = {0.20f, 0.13f, 0.07f, 1};
+    else if (code == 5) c = {0.24f, 0.22f, 0.19f, 1};
+    else if (code == 12) c = {0.45f, 0.40f, 0.32f, 1};
+    else if (code == 13) c = {0.02f, 0.05f, 0.10f, 1};
+    else if (code == 14) c = {0.80f, 0.80f, 0.82f, 1};
+    else c = {0.055f, 0.055f, 0.06f, 1}; // unknown codes: asphalt
+    return true;
+}
+
+struct LocalSegment {
+    Cubic cubic;
+    int line = 0;
+};
+
+double angleBetween(glm::dvec2 a, glm::dvec2 b) { return std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b)); }
+
+class Builder {
+public:
+    Builder(AptImport& imp) : imp_(imp), frame_(imp.frame) {}
+
+    int material(int surface) {
+        auto it = materials_.find(surface);
+        if (it != materials_.end()) return it->second;
+        glm::vec4 c;
+        surfaceColor(surface, c);
+        imp_.scene.materials.push_back({.color = c});
+        return materials_[surface] = int(imp_.scene.materials.size() - 1);
+    }
+
+    std::vector<LocalSegment> segments(const AptChain& ch, bool count = true) {
+        std::vector<LocalSegment> segs;
+        size_t n = ch.nodes.size(), last = ch.closed ? n : n - 1;
+        for (size_t i = 0; i < last; ++i) {
+            const AptNode& a = ch.nodes[i];
+            const AptNode& b = ch.nodes[(i + 1) % n];
+            segs.push_back({{frame_.toLocal(a.pos), frame_.toLocal(a.out), frame_.toLocal(b.in), frame_.toLocal(b.pos)},
+                            a.lineCode});
+            if (count) imp_.stats.segments += 1, imp_.stats.lightSegments += a.lightCode ? 1 : 0;
+        }
+        if (count) imp_.stats.nodes += int(n);
+        return segs;
+    }
+
+    // The chain's drawn lines: runs of segments with one line type and smooth joins.
+    void chainMarkings(const AptChain& ch, const std::string& name) {
+        std::vector<LocalSegment> segs = segments(ch);
+        size_t n = segs.size();
+        auto joinsSmoothly = [&](size_t i) { // segment i into segment i + 1
+            const LocalSegment &a = segs[i], &b = segs[(i + 1) % n];
+            return a.line == b.line &&
+                   std::abs(angleBetween(cubicTangent(a.cubic, 1), cubicTangent(b.cubic, 0))) < kCornerDeg * M_PI / 180;
+        };
+        for (const LocalSegment& s : segs) {
+            if (s.line == 0) continue;
+            if (lineStyle(s.line)) ++imp_.stats.markedSegments;
+            else ++imp_.stats.unknownLineCodes[s.line];
+        }
+        // A closed chain starts its runs at a break, or is one closed run.
+        size_t start = 0;
+        bool loop = ch.closed;
+        if (ch.closed) {
+            for (size_t i = 0; i < n; ++i)
+                if (!joinsSmoothly(i)) {
+                    start = (i + 1) % n, loop = false;
+                    break;
+                }
+        }
+        size_t i = 0;
+        while (i < n) {
+            size_t first = i;
+            while (i + 1 < n && (loop || joinsSmoothly((start + i) % n))) ++i;
+            ++i;
+            int line = segs[(start + first) % n].line;
+            const LineStyle* style = lineStyle(line);
+            if (!style) continue;
+            std::vector<glm::dvec2> pts, tans;
+            for (size_t k = first; k < i; ++k) {
+                const Cubic& c = segs[(start + k) % n].cubic;
+                std::vector<double> cuts = subdivideCubic(c, kBezierTolerance);
+                if (k == first) pts.push_back(c.p0), tans.push_back(cubicTangent(c, 0));
+                else tans.back() = glm::normalize(tans.back() + cubicTangent(c, 0)); // a smooth join
+                for (size_t j = 1; j < cuts.size(); ++j)
+                    pts.push_back(cubicPoint(c, cuts[j])), tans.push_back(cubicTangent(c, cuts[j]));
+            }
+            if (loop) { // the last point is the first again
+                tans.front() = glm::normalize(tans.front() + tans.back());
+                pts.pop_back(), tans.pop_back();
+            }
+            addStrokes(*style, line, pts, tans, loop, name);
+        }
+    }
+
+    void addStrokes(const LineStyle& style, int line, const std::vector<glm::dvec2>& pts,
+                    const std::vector<glm::dvec2>& tans, bool closed, const std::string& name) {
+        for (size_t k = 0; k < style.strokes.size(); ++k) {
+            const LineStroke& s = style.strokes[k];
+            Marking m{.name = name + " line " + std::to_string(line) + " stroke " + std::to_string(k)};
+            for (size_t j = 0; j < pts.size(); ++j) {
+                glm::dvec2 normal{-tans[j].y, tans[j].x}; // left of the direction of travel
+                m.points.push_back(pts[j] + s.offset * normal);
+                m.normals.push_back(normal);
+            }
+            m.closed = closed;
+            m.width = s.width;
+            // Solid single lines end round, so that corners (where one marking ends and
+            // the next starts) join without a notch; dashes and parallel lines end cut.
+            m.cap = s.dashOn == 0 && s.lines == 1 ? Cap::Round : Cap::Butt;
+            m.color = s.color;
+            m.dashOn = s.dashOn, m.dashOff = s.dashOff;
+            m.lines = s.lines, m.spacing = s.spacing;
+            imp_.scene.markings.push_back(std::move(m));
+        }
+    }
+
+    void pavement(const AptFeature& f) {
+        std::vector<std::vector<glm::dvec2>> rings;
+        for (const AptChain& ch : f.chains) {
+            std::vector<glm::dvec2> ring;
+            for (const LocalSegment& s : segments(ch, false)) {
+                if (ring.empty()) ring.push_back(s.cubic.p0);
+                flattenCubic(s.cubic, kPavementTolerance, ring);
+            }
+            ring.pop_back(); // the closing segment's end is the first point
+            rings.push_back(std::move(ring));
+        }
+        glm::vec4 c;
+        if (surfaceColor(f.surface, c)) {
+            Triangulation t = tessellateRings(rings);
+            if (t.indices.empty()) ++imp_.stats.untessellated;
+            GroundMesh mesh{.name = "pavement " + f.name, .indices = t.indices, .material = material(f.surface)};
+            for (glm::dvec2 p : t.positions) mesh.positions.push_back({p, 0});
+            imp_.stats.pavementTriangles += int(t.indices.size() / 3);
+            if (!mesh.indices.empty()) imp_.scene.ground.push_back(std::move(mesh));
+        }
+        for (const AptChain& ch : f.chains) chainMarkings(ch, "pavement " + f.name);
+    }
+
+    void runway(const AptRunway& r) {
+        ++imp_.stats.runways;
+        RunwaySpec spec;
+        spec.width = r.width;
+        for (int e = 0; e < 2; ++e) {
+            spec.ends[e] = frame_.toLocal(r.ends[e].pos);
+            spec.displaced[e] = r.ends[e].displacedThreshold;
+            spec.designators[e] = r.ends[e].designator;
+            spec.marking[e] = runwayClassFromAptCode(r.ends[e].markings);
+        }
+        glm::dvec2 along = glm::normalize(spec.ends[1] - spec.ends[0]), across{-along.y, along.x};
+        glm::vec4 c;
+        if (surfaceColor(r.surface, c)) {
+            glm::dvec2 a = spec.ends[0], b = spec.ends[1], h = across * (0.5 * r.width);
+            GroundMesh m{.name = "runway " + r.ends[0].designator + "/" + r.ends[1].designator,
+                         .positions = {{a - h, 0}, {b - h, 0}, {b + h, 0}, {a + h, 0}}, .indices = {0, 1, 2, 0, 2, 3},
+                         .material = material(r.surface)};
+            runwayGround_.push_back(std::move(m));
+        }
+        if (r.surface != 13) appendRunwayMarkings(spec, imp_.scene.markings); // water runways have none
+        imp_.scene.runways.push_back({r.ends[0].designator + "/" + r.ends[1].designator,
+                                      spec.ends[0] + along * spec.displaced[0], spec.ends[1] - along * spec.displaced[1],
+                                      r.width});
+    }
+
+    std::vector<GroundMesh> runwayGround_;
+
+private:
+    AptImport& imp_;
+    const LocalFrame& frame_;
+    std::map<int, int> materials_;
+};
+
+} // namespace
+
+AptImport buildAptScene(AptAirport airport, const std::string& source) {
+    AptImport imp;
+    imp.airport = std::move(airport);
+    const AptAirport& a = imp.airport;
+    glm::dvec2 datum{0};
+    imp.datumSource = "none";
+    if (a.hasDatum) {
+        datum = a.datum, imp.datumSource = "1302 datum";
+    } else if (!a.runways.empty()) {
+        datum = 0.5 * (a.runways[0].ends[0].pos + a.runways[0].ends[1].pos), imp.datumSource = "first runway";
+    } else if (!a.features.empty()) {
+        datum = a.features[0].chains[0].nodes[0].pos, imp.datumSource = "first node";
+    }
+    imp.frame = localFrame(datum);
+    Scene& s = imp.scene;
+    s.source = source;
+    s.groundColor = {0.10f, 0.19f, 0.05f}; // grass around the pavement
+    Builder b(imp);
+    for (const AptRunway& r : a.runways) b.runway(r);
+    for (const AptFeature& f : a.features) {
+        if (f.code == 110) ++imp.stats.pavements, b.pavement(f);
+        else if (f.code == 120) {
+            ++imp.stats.linearFeatures;
+            for (const AptChain& ch : f.chains) b.chainMarkings(ch, f.name.empty() ? "line" : f.name);
+        } else {
+            ++imp.stats.boundaries; // the airport boundary draws nothing
+        }
+        imp.stats.nodeRecords += f.nodeRecords;
+    }
+    // Runways on top of taxiway pavement, as X-Plane draws them.
+    for (GroundMesh& m : b.runwayGround_) s.ground.push_back(std::move(m));
+    validateScene(s);
+    return imp;
+}
+
+AptImport importAptDat(const std::string& path, const std::string& icao) {
+    return buildAptScene(readAptDatFile(path, icao), path);
+}
+
+std::string importSummary(const AptImport& imp) {
+    const AptImportStats& st = imp.stats;
+    const AptAirport& a = imp.airport;
+    std::string s = a.icao + ": " + std::to_string(st.runways) + " runways, " + std::to_string(st.pavements) +
+                    " pavements, " + std::to_string(st.linearFeatures) + " linear features, " +
+                    std::to_string(st.nodes) + " nodes, " + std::to_string(st.segments) + " segments -> " +
+                    std::to_string(imp.scene.markings.size()) + " markings";
+    std::string skipped;
+    auto add = [&](const std::string& what) { skipped += (skipped.empty() ? "" : "; ") + what; };
+    if (st.lightSegments) add(std::to_string(st.lightSegments) + " lit segments (lights are not drawn)");
+    if (!st.unknownLineCodes.empty()) add("line types not drawn: " + describeSkipped(st.unknownLineCodes));
+    if (!a.skippedRows.empty()) add("rows not used: " + describeSkipped(a.skippedRows));
+    if (a.emptyFeatures) add(std::to_string(a.emptyFeatures) + " empty features");
+    if (a.droppedChains) add(std::to_string(a.droppedChains) + " chains of one point");
+    if (st.untessellated) add(std::to_string(st.untessellated) + " pavements that did not triangulate");
+    return skipped.empty() ? s : s + "; skipped " + skipped;
+}
+
+} // namespace tarmac

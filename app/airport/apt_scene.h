@@ -1,0 +1,47 @@
+// An apt.dat airport as a tarmac scene in its local frame (local_frame.h): linear
+// features and pavement edge lines as styled markings from their Bezier chains, runways
+// with generated FAA markings, pavement as ground triangles.
+#pragma once
+#include <map>
+#include <string>
+
+#include "airport/apt_dat.h"
+#include "airport/local_frame.h"
+#include "scene/scene.h"
+
+namespace tarmac {
+
+// The drawn curve through the marking points stays within this of the Bezier chain.
+constexpr double kBezierTolerance = 0.01;
+// Pavement outlines (straight polygon edges) stay within this of their Bezier edges.
+constexpr double kPavementTolerance = 0.02;
+
+struct AptImportStats {
+    int pavements = 0, linearFeatures = 0, boundaries = 0;
+    int nodeRecords = 0;   // node rows in those features
+    int nodes = 0;         // after merging split corners and repeats
+    int segments = 0;      // Bezier segments between nodes (including closing ones)
+    int markedSegments = 0; // segments with a line type tarmac draws
+    int lightSegments = 0; // segments with a light code (not drawn)
+    std::map<int, int> unknownLineCodes; // code -> segments, not drawn
+    int runways = 0;
+    int pavementTriangles = 0;
+    int untessellated = 0; // pavements GLU could not triangulate (dropped)
+};
+
+struct AptImport {
+    Scene scene;
+    AptAirport airport;
+    LocalFrame frame;
+    std::string datumSource; // "1302 datum", "first runway", "first node", "none"
+    AptImportStats stats;
+};
+
+// Reads `icao` from `path` and builds its scene. Throws InputError as readAptDat does.
+AptImport importAptDat(const std::string& path, const std::string& icao);
+AptImport buildAptScene(AptAirport airport, const std::string& source);
+
+// One line: what was imported and what was skipped (rows, lights, unknown line types).
+std::string importSummary(const AptImport& imp);
+
+} // namespace tarmac
