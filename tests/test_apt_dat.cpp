@@ -123,6 +123,19 @@ TEST(AptDat, UnknownAirportNamesTheClosestCodes) {
     }
 }
 
+// Other airports are read for their header code only, and reading stops at the end of
+// the asked one: rows that would be refused elsewhere in the file do not matter.
+TEST(AptDat, StreamsToTheAskedAirportOnly) {
+    std::string text = kHeader + "1 10 0 0 AAAA Before\n120 x\n111 999 999\n\n" +
+                       "1 100 0 0 TEST Test\n120 A\n111 41.0 2.0 1\n115 41.0 2.001\n\n" +
+                       "1 10 0 0 ZZZZ After\n111 not numbers\n";
+    std::istringstream in(text + std::string(1 << 20, '#')); // and a tail never read
+    AptAirport a = readAptDat(in, "test.dat", "TEST");
+    EXPECT_EQ(a.features.size(), 1u);
+    EXPECT_LT(size_t(in.tellg()), text.size());
+    EXPECT_EQ(a.row, 8);
+}
+
 TEST(AptDat, MalformedRowsAreRefusedWithFileAndLine) {
     struct Case {
         std::string rows, mention;
@@ -136,6 +149,8 @@ TEST(AptDat, MalformedRowsAreRefusedWithFileAndLine) {
         {"110 1 0.25 0 Apron\n111 41.0 2.0\n111 41.1 2.0\n115 41.1 2.1\n", "test.dat:8: a 110 ring must close"},
         {"abc\n", "test.dat:5: row code 'abc' is not a number"},
         {"1302 datum_lat 95\n", "test.dat:5: datum_lat is out of range"},
+        {"120 A\n111 41.0 2.0 1\n112 41.0 2.001 45.0 2.001 1\n115 41.0 2.002\n",
+         "test.dat:7: a control point is 444 km from the airport's datum (at most 50 km)"},
     };
     for (const Case& c : cases) {
         std::string m = refusal(airport(c.rows));

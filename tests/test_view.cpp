@@ -56,6 +56,22 @@ TEST(View, FixedCameraAndMinimalScript) {
     EXPECT_LE(test::compareImages(readPng(dir + "/shot.png"), readPng(dir + "/headless.png")).fraction, test::kAllowedFraction);
 }
 
+// An apt.dat airport in the window: the same frame as headless rendering.
+TEST(View, AptDatAirportMatchesHeadless) {
+    std::string dir = test::outputDir("view-apt");
+    std::string file = test::sourcePath("tests/data/apt/xplane_airports_test_apt.dat");
+    std::vector<std::string> camera = {"--eye", "0,0,900", "--target", "0,0.01,0", "--size", "320x180"};
+    std::vector<std::string> view = {"view", file, "--airport", "LELL", "--frames", "2", "--screenshot", dir + "/shot.png"};
+    view.insert(view.end(), camera.begin(), camera.end());
+    test::RunResult r = test::runTarmac(view, kXvfb);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    std::vector<std::string> render = {"render", file, "--airport", "LELL", "--out", dir + "/headless.png"};
+    render.insert(render.end(), camera.begin(), camera.end());
+    ASSERT_EQ(test::runTarmac(render).exitCode, 0);
+    EXPECT_LE(test::compareImages(readPng(dir + "/shot.png"), readPng(dir + "/headless.png")).fraction, test::kAllowedFraction);
+}
+
 TEST(View, WithoutADisplayItSaysSoAndSuggestsRender) {
     test::RunResult r = test::runTarmac({"view"}, "env -u DISPLAY -u WAYLAND_DISPLAY");
     EXPECT_EQ(r.exitCode, 2);

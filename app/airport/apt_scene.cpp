@@ -211,6 +211,22 @@ AptImport buildAptScene(AptAirport airport, const std::string& source) {
         datum = a.features[0].chains[0].nodes[0].pos, imp.datumSource = "first node";
     }
     imp.frame = localFrame(datum);
+    auto check = [&](glm::dvec2 latLon, int row, const char* what) {
+        double d = glm::length(imp.frame.toLocal(latLon));
+        if (!(d <= kMaxAirportRadius))
+            throw InputError(source + ":" + std::to_string(row) + ": " + what + " is " + std::to_string(int(d / 1000)) +
+                             " km from the airport's datum (at most " + std::to_string(int(kMaxAirportRadius / 1000)) +
+                             " km)");
+    };
+    for (const AptRunway& r : a.runways)
+        for (const AptRunwayEnd& e : r.ends) check(e.pos, r.row, "a runway end");
+    for (const AptFeature& f : a.features)
+        for (const AptChain& ch : f.chains)
+            for (const AptNode& n : ch.nodes) {
+                check(n.pos, n.row, "a node");
+                check(n.in, n.row, "a control point");
+                check(n.out, n.row, "a control point");
+            }
     Scene& s = imp.scene;
     s.source = source;
     s.groundColor = {0.10f, 0.19f, 0.05f}; // grass around the pavement

@@ -15,6 +15,10 @@ namespace tarmac {
 constexpr double kBezierTolerance = 0.01;
 // Pavement outlines (straight polygon edges) stay within this of their Bezier edges.
 constexpr double kPavementTolerance = 0.02;
+// Nodes, control points and runway ends farther than this from the datum are refused:
+// no airport is that large, the frame's error grows with the square of the distance, and
+// curves that long would be cut into millions of pieces.
+constexpr double kMaxAirportRadius = 50000;
 
 struct AptImportStats {
     int pavements = 0, linearFeatures = 0, boundaries = 0;
