@@ -87,13 +87,19 @@ add_custom_target(update-goldens
 get_property(scene_sources GLOBAL PROPERTY TARMAC_LAYER_scene_SOURCES)
 get_property(marking_sources GLOBAL PROPERTY TARMAC_LAYER_marking_SOURCES)
 set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-add_library(tarmac_loader_sanitized STATIC ${scene_sources} ${marking_sources})
+# The apt.dat reader and import (airport layer) join them; not the generated default airport.
+set(apt_sanitized_sources)
+foreach(f apt_dat apt_lines apt_scene bezier_fit local_frame tessellate runway_markings stroke_font)
+  list(APPEND apt_sanitized_sources ${PROJECT_SOURCE_DIR}/app/airport/${f}.cpp)
+endforeach()
+add_library(tarmac_loader_sanitized STATIC ${scene_sources} ${marking_sources} ${apt_sanitized_sources})
 target_include_directories(tarmac_loader_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_compile_definitions(tarmac_loader_sanitized PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
 target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
-target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB tarmac_shader_interface)
-add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_support.cpp)
+target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB tarmac_shader_interface
+  OpenGL::GLU)
+add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_apt_dat.cpp test_support.cpp)
 target_include_directories(tarmac_loader_sanitized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tarmac_loader_sanitized_tests PRIVATE tarmac_loader_sanitized GTest::gtest_main)
 target_compile_definitions(tarmac_loader_sanitized_tests PRIVATE
@@ -138,6 +144,27 @@ if(TARMAC_FUZZ)
             ${TEST_DATA}/gltf/glTF-Validator_buffer ${TEST_DATA}/gltf/glTF-Validator_mesh
             ${TEST_DATA}/gltf/tinygltf/BoundsChecking ${PROJECT_SOURCE_DIR}/assets)
   set_tests_properties(Fuzz.GltfLoader PROPERTIES LABELS fuzz TIMEOUT 120)
+
+  # The apt.dat reader and import the same way, seeded with a small airport of every row
+  # kind and (cut to -max_len) the shared test file.
+  set(FUZZ_APT_EXE ${CMAKE_BINARY_DIR}/tests/fuzz_apt_dat.bin)
+  set(FUZZ_APT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_apt_dat.cpp ${PROJECT_SOURCE_DIR}/app/scene/scene.cpp
+      ${apt_sanitized_sources})
+  add_custom_command(
+    OUTPUT ${FUZZ_APT_EXE}
+    COMMAND ${CLANGXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${PROJECT_SOURCE_DIR}/app
+            ${FUZZ_APT_SOURCES} "$<TARGET_LINKER_FILE:OpenGL::GLU>" -o ${FUZZ_APT_EXE}
+    DEPENDS ${FUZZ_APT_SOURCES}
+    COMMAND_EXPAND_LISTS
+    COMMENT "clang++ -fsanitize=fuzzer fuzz_apt_dat")
+  add_custom_target(tarmac_fuzz_apt_target ALL DEPENDS ${FUZZ_APT_EXE})
+  set(FUZZ_APT_CORPUS ${TEST_OUTPUT}/fuzz-apt-corpus)
+  file(MAKE_DIRECTORY ${FUZZ_APT_CORPUS})
+  add_test(NAME Fuzz.AptDat
+    COMMAND ${FUZZ_APT_EXE} -seed=1 -max_total_time=20 -rss_limit_mb=2048 -timeout=10 -max_len=65536
+            -artifact_prefix=${TEST_OUTPUT}/fuzz-apt- ${FUZZ_APT_CORPUS} ${TEST_DATA}/apt-seeds ${TEST_DATA}/apt)
+  set_tests_properties(Fuzz.AptDat PROPERTIES LABELS fuzz TIMEOUT 120)
 endif()
 
 # The window driven by keystrokes (xdotool) under Xvfb.

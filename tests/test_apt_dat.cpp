@@ -432,6 +432,9 @@ TEST(AptShared, EveryAirportImportsWithTheFilesCounts) {
 // budget is checked on this thread's CPU time: the suite runs tests in parallel on a
 // shared machine, where wall time measures the neighbours (it is printed too).
 TEST(AptShared, ImportAndGridOfAll32UnderOneSecond) {
+#ifdef __SANITIZE_ADDRESS__
+    GTEST_SKIP() << "timed in the plain build only";
+#endif
     std::vector<std::string> codes = allCodes();
     using Clock = std::chrono::steady_clock;
     auto cpu = [] {

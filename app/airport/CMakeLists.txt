@@ -19,7 +19,6 @@ add_custom_target(update-default-airport
   COMMENT "Copying the generated default airport to assets/")
 
 # apt.dat import; pavement polygons are triangulated by GLU's tessellator (libglu1-mesa-dev).
-find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 set(apt_sources apt_dat.cpp apt_lines.cpp apt_scene.cpp bezier_fit.cpp local_frame.cpp tessellate.cpp)
 tarmac_layer(airport SOURCES ${generator_sources} ${apt_sources} builtin_scene.cpp ${AIRPORT_CPP} LAYERS scene
   LINK OpenGL::GLU)
