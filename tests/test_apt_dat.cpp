@@ -366,13 +366,20 @@ TEST(AptRunway, RunwaysGetMarkingsByTheirCode) {
 TEST(AptPavement, HolesByRingOrderWhateverTheirWinding) {
     // 100 x 100 with a 50 x 50 hole, both rings wound the same way.
     std::vector<glm::dvec2> outer{{0, 0}, {100, 0}, {100, 100}, {0, 100}}, hole{{25, 25}, {75, 25}, {75, 75}, {25, 75}};
-    Triangulation t = tessellateRings({outer, hole});
-    double area = 0;
-    for (size_t i = 0; i < t.indices.size(); i += 3) {
-        glm::dvec2 a = t.positions[t.indices[i]], b = t.positions[t.indices[i + 1]], c = t.positions[t.indices[i + 2]];
-        area += 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-    }
-    EXPECT_NEAR(area, 10000 - 2500, 1e-6);
+    auto area = [](const Triangulation& t) {
+        double sum = 0;
+        for (size_t i = 0; i < t.indices.size(); i += 3) {
+            glm::dvec2 a = t.positions[t.indices[i]], b = t.positions[t.indices[i + 1]], c = t.positions[t.indices[i + 2]];
+            sum += 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+        }
+        return sum;
+    };
+    EXPECT_NEAR(area(tessellateRings({outer, hole})), 10000 - 2500, 1e-6);
+    // Two holes that overlap: the union is cut out (an odd-winding fill would refill the
+    // overlap), and the boundary wound clockwise is still the boundary.
+    std::vector<glm::dvec2> cw(outer.rbegin(), outer.rend());
+    std::vector<glm::dvec2> h1{{10, 10}, {50, 10}, {50, 50}, {10, 50}}, h2{{30, 30}, {70, 30}, {70, 70}, {30, 70}};
+    EXPECT_NEAR(area(tessellateRings({cw, h1, h2})), 10000 - (1600 + 1600 - 400), 1e-6);
 }
 
 TEST(AptPavement, BezierEdgesAndEdgeLines) {

@@ -2,6 +2,7 @@
 
 #include <GL/glu.h>
 
+#include <algorithm>
 #include <array>
 #include <deque>
 #include <unordered_map>
@@ -50,10 +51,17 @@ Triangulation tessellateRings(const std::vector<std::vector<glm::dvec2>>& rings)
     gluTessCallback(tess, GLU_TESS_COMBINE_DATA, reinterpret_cast<Callback>(onCombine));
     gluTessCallback(tess, GLU_TESS_ERROR_DATA, reinterpret_cast<Callback>(onError));
     gluTessCallback(tess, GLU_TESS_EDGE_FLAG_DATA, reinterpret_cast<Callback>(onEdgeFlag));
-    gluTessProperty(tess, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);
+    gluTessProperty(tess, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
     gluTessNormal(tess, 0, 0, 1);
     gluTessBeginPolygon(tess, &state);
-    for (const std::vector<glm::dvec2>& ring : rings) {
+    for (size_t r = 0; r < rings.size(); ++r) {
+        std::vector<glm::dvec2> ring = rings[r];
+        double area2 = 0; // twice the signed area: positive anticlockwise
+        for (size_t i = 0; i < ring.size(); ++i) {
+            glm::dvec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+            area2 += a.x * b.y - a.y * b.x;
+        }
+        if ((r == 0) != (area2 > 0)) std::reverse(ring.begin(), ring.end());
         gluTessBeginContour(tess);
         for (glm::dvec2 p : ring) {
             state.vertices.push_back({p.x, p.y, 0});

@@ -1,7 +1,9 @@
 // Polygons with holes as triangles, by GLU's tessellator (libglu1-mesa, the SGI reference
-// tessellator: robust to self-touching rings and to either winding). The odd winding
-// rule makes every ring after the first a hole however it is wound, as apt.dat's ring
-// order asks.
+// tessellator: robust to self-touching and overlapping rings). apt.dat's rings count by
+// order, not winding: the first is the boundary, every later one a hole. So the first is
+// wound anticlockwise and the others clockwise before tessellating with the positive
+// winding rule: inside the boundary and outside every hole is +1, and where holes
+// overlap each other it stays a hole.
 #pragma once
 #include <cstdint>
 #include <glm/glm.hpp>
