@@ -22,19 +22,19 @@ LineStroke doubled(LineStroke s, double spacing) {
     return s;
 }
 
-// Runway holding position (AC 150/5340-1M 2.3.1, figure A-3): two solid and two dashed
+// Runway holding position (AC 150/5340-1M): two solid and two dashed
 // lines of width w with gaps of w (centres 2w apart), dashes 3 ft on, 3 ft off, the
 // dashed pair on the runway side, which apt.dat puts on the left of the chain.
 std::vector<LineStroke> runwayHold(double w, glm::vec4 c) {
     return {doubled(dashed(w, 3 * kFt, 3 * kFt, c, 2 * w), 2 * w), doubled(solid(w, c, -2 * w), 2 * w)};
 }
 // One dashed and one solid line of width w, w apart, the dashed on the left: the
-// non-movement area boundary (AC 150/5340-1M 4.6: 6 in lines 6 in apart, dashes 3 ft on,
+// non-movement area boundary (AC 150/5340-1M: 6 in lines 6 in apart, dashes 3 ft on,
 // 3 ft off), which is what apt.dat's "other hold" line draws.
 std::vector<LineStroke> otherHold(double w, glm::vec4 c) {
     return {dashed(w, 3 * kFt, 3 * kFt, c, w), solid(w, c, -w)};
 }
-// ILS critical area holding position (AC 150/5340-1M 2.3.2, figure A-7): a ladder of two
+// ILS critical area holding position (AC 150/5340-1M): a ladder of two
 // solid lines 2 ft apart joined by rungs; the rungs here are bars of width 2 ft + w along
 // the chain, w long, every 10 ft (the figure's pairs of rungs drawn as one per 10 ft).
 std::vector<LineStroke> ilsHold(double w, glm::vec4 c) {
@@ -44,40 +44,40 @@ std::vector<LineStroke> ilsHold(double w, glm::vec4 c) {
 std::map<int, LineStyle> makeStyles() {
     const double w = 6 * kIn, wide = 12 * kIn;
     std::map<int, LineStyle> m;
-    // Taxiway centre line: 6 in solid yellow (AC 150/5340-1M 4.2.1).
+    // Taxiway centre line: 6 in solid yellow (AC 150/5340-1M).
     m[1] = {"solid yellow (taxiway centre line)", {solid(w, kYellow)}};
-    // Dashed taxiway edge: 6 in yellow, 15 ft on, 25 ft off (AC 150/5340-1M 4.3.2).
+    // Dashed taxiway edge: 6 in yellow, 15 ft on, 25 ft off (AC 150/5340-1M).
     m[2] = {"broken yellow", {dashed(w, 15 * kFt, 25 * kFt, kYellow)}};
-    // Continuous taxiway edge: two 6 in lines 6 in apart (AC 150/5340-1M 4.3.1).
+    // Continuous taxiway edge: two 6 in lines 6 in apart (AC 150/5340-1M).
     m[3] = {"double solid yellow (taxiway edge)", {doubled(solid(w, kYellow), 2 * w)}};
     m[4] = {"runway holding position", runwayHold(w, kYellow)};
     m[5] = {"other holding position", otherHold(w, kYellow)};
     m[6] = {"ILS critical area holding position", ilsHold(w, kYellow)};
     // Enhanced taxiway centre line: dashed 6 in lines 6 in each side of the centre line,
-    // 9 ft on, 3 ft off (AC 150/5340-1M 4.2.2).
+    // 9 ft on, 3 ft off (AC 150/5340-1M).
     m[7] = {"taxiway centre line in a runway safety area",
             {solid(w, kYellow), doubled(dashed(w, 9 * kFt, 3 * kFt, kYellow), 4 * w)}};
     // Lane and queue lines have no FAA marking: 6 in dashes, 3 ft on, 9 ft off ("widely
     // separated", X-Plane's description), single or two 2 ft apart.
     m[8] = {"single lane queue", {dashed(w, 3 * kFt, 9 * kFt, kYellow)}};
     m[9] = {"double lane queue", {doubled(dashed(w, 3 * kFt, 9 * kFt, kYellow), 2 * kFt)}};
-    // Wide versions: 12 in lines, the width AC 150/5340-1M 4.2.1 and 2.3.1 allow (and
-    // require at larger airports) for centre lines and holding positions.
+    // Wide versions: 12 in lines, the width AC 150/5340-1M allows (and requires at larger
+    // airports) for centre lines and holding positions.
     m[10] = {"wide solid yellow", {solid(wide, kYellow)}};
     // Taxiway/taxiway intermediate holding position: one 12 in dashed yellow line, 3 ft on,
-    // 3 ft off (AC 150/5340-1M 4.5).
+    // 3 ft off (AC 150/5340-1M).
     m[11] = {"taxiway holding position (wide)", {dashed(wide, 3 * kFt, 3 * kFt, kYellow)}};
     m[12] = {"runway holding position (wide)", runwayHold(wide, kYellow)};
     m[13] = {"other holding position (wide)", otherHold(wide, kYellow)};
     m[14] = {"ILS critical area holding position (wide)", ilsHold(wide, kYellow)};
     // Hatched yellow: no FAA dimension; 2 ft wide with 1 ft bars every 3 ft.
     m[19] = {"yellow hatched", {dashed(2 * kFt, 1 * kFt, 2 * kFt, kYellow)}};
-    // Vehicle roadways (AC 150/5340-1M 4.10: white 6 in edge lines; the zipper edge is
+    // Vehicle roadways (AC 150/5340-1M: white 6 in edge lines; the zipper edge is
     // two offset rows of 2 ft dashes, drawn here as one row over a solid edge line).
     m[20] = {"solid white (roadway edge)", {solid(w, kWhite)}};
     m[21] = {"white zipper (roadway edge at a taxiway)",
              {solid(w, kWhite, -w), dashed(w, 2 * kFt, 2 * kFt, kWhite, w)}};
-    // Broken white lines: MUTCD 3A.06 broken line, 10 ft on, 30 ft off.
+    // Broken white lines: MUTCD broken line, 10 ft on, 30 ft off.
     m[22] = {"broken white", {dashed(w, 10 * kFt, 30 * kFt, kWhite)}};
     m[23] = {"broken white (roadway centre line)", {dashed(w, 10 * kFt, 30 * kFt, kWhite)}};
     m[24] = {"wide solid white", {solid(wide, kWhite)}};

@@ -26,7 +26,7 @@ struct LineStyle {
 
 // The style of line type `code`, or nullptr when tarmac does not know it. Codes 51-64,
 // 70-75, 80-82 and 90-92 are the black-bordered versions of code - 50: the same strokes
-// over a black stroke 6 in wider on each side (FAA AC 150/5340-1M 1.4: a black outline
+// over a black stroke 6 in wider on each side (FAA AC 150/5340-1M: a black outline
 // of 6 in on light pavement), solid, covering all of them.
 const LineStyle* lineStyle(int code);
 

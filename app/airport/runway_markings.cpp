@@ -22,7 +22,7 @@ void bar(std::vector<Marking>& out, const std::string& name, glm::dvec2 centre, 
                    .width = width, .cap = Cap::Butt, .color = kWhite});
 }
 
-// Threshold stripes per side by runway width (AC 150/5340-1M table 2-1: 60, 75, 100, 150
+// Threshold stripes per side by runway width (AC 150/5340-1M: 60, 75, 100, 150
 // and 200 ft wide runways have 4, 6, 8, 12 and 16 stripes). The classes are taken a few
 // feet below the FAA widths so that metric runways (23, 30, 45, 60 m) fall into them.
 int stripesPerSide(double widthM) {
@@ -39,7 +39,7 @@ void runwayEnd(std::vector<Marking>& out, const RunwaySpec& s, RunwayClass cls, 
     // Lateral dimensions below are the FAA's for a 150 ft runway; narrower runways scale
     // them with their width so that the bars stay on the pavement.
     double lateral = std::min(1.0, s.width / kFt / 145);
-    if (displaced) // threshold bar: 10 ft wide across the runway (AC 150/5340-1M 2.5.2)
+    if (displaced) // threshold bar: 10 ft wide across the runway (AC 150/5340-1M)
         bar(out, end + "threshold bar", t + h * (5 * kFt), right, s.width, 10 * kFt);
     if (cls >= RunwayClass::NonPrecision) {
         // Threshold: 150 ft stripes, 5.75 ft wide and apart, from 20 ft inside the threshold.
@@ -67,7 +67,7 @@ void runwayEnd(std::vector<Marking>& out, const RunwaySpec& s, RunwayClass cls, 
                            .width = kGlyphStrokeFt * kFt, .color = kWhite});
         }
     // Aiming point: 150 x 30 ft bars from 1020 ft, inner edges 72 ft apart; on runways of
-    // 4200 ft and more (AC 150/5340-1M table 2-2 places shorter runways' elsewhere: not
+    // 4200 ft and more (AC 150/5340-1M places shorter runways' elsewhere: not
     // drawn).
     if (cls >= RunwayClass::Visual && length >= 4200 * kFt)
         for (int side : {-1, 1})
@@ -107,7 +107,7 @@ void appendRunwayMarkings(const RunwaySpec& s, std::vector<Marking>& out) {
     RunwayClass top = std::max(s.marking[0], s.marking[1]);
     double hw = 0.5 * s.width;
     // Side stripes on precision runways: 3 ft, outer edge on the pavement edge, the full
-    // length (AC 150/5340-1M 2.4.4).
+    // length (AC 150/5340-1M).
     if (top == RunwayClass::Precision)
         for (int side : {-1, 1}) {
             glm::dvec2 off = leftOf(h0) * (side * (hw - 1.5 * kFt));

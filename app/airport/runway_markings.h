@@ -1,4 +1,4 @@
-// Runway markings generated from a runway's dimensions, to FAA AC 150/5340-1M chapter 2:
+// Runway markings generated from a runway's dimensions, to FAA AC 150/5340-1M:
 // used by the default airport and by apt.dat runways (row 100).
 #pragma once
 #include <string>
