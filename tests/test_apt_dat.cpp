@@ -304,6 +304,79 @@ TEST(AptBezier, RendererCurveStaysWithin1CmOfEveryBezierInTheSharedFile) {
     EXPECT_LE(worst, 0.01);
 }
 
+// The same bound end to end, on the markings as imported: each pair of consecutive
+// points of a marking drawn on its chain (not the offset strokes of hold lines) is found
+// on its Bezier, and the renderer's curve through them, with the marking's own normals,
+// is compared with the Bezier between them.
+TEST(AptBezier, DrawnMarkingsStayWithin1CmOfTheirBeziers) {
+    double worst = 0;
+    size_t matched = 0;
+    for (const std::string& code : allCodes()) {
+        AptImport imp = importAptDat(sharedFile(), code);
+        struct Box {
+            Cubic c;
+            glm::dvec2 lo, hi;
+        };
+        std::vector<Box> cubics;
+        for (const AptFeature& f : imp.airport.features)
+            for (const AptChain& ch : f.chains)
+                for (size_t i = 0, n = ch.nodes.size(); i < (ch.closed ? n : n - 1); ++i) {
+                    const AptNode &p = ch.nodes[i], &q = ch.nodes[(i + 1) % n];
+                    Cubic c{imp.frame.toLocal(p.pos), imp.frame.toLocal(p.out), imp.frame.toLocal(q.in),
+                            imp.frame.toLocal(q.pos)};
+                    glm::dvec2 lo = glm::min(glm::min(c.p0, c.p1), glm::min(c.p2, c.p3)) - 1e-3;
+                    glm::dvec2 hi = glm::max(glm::max(c.p0, c.p1), glm::max(c.p2, c.p3)) + 1e-3;
+                    cubics.push_back({c, lo, hi});
+                }
+        // The parameter of the point of c nearest to p, and the distance.
+        auto project = [](const Cubic& c, glm::dvec2 p, double& dist) {
+            double best = 0, bestD = 1e300;
+            for (int k = 0; k <= 256; ++k) {
+                double d = glm::length(cubicPoint(c, k / 256.0) - p);
+                if (d < bestD) bestD = d, best = k / 256.0;
+            }
+            double lo = std::max(0.0, best - 1 / 256.0), hi = std::min(1.0, best + 1 / 256.0);
+            for (int it = 0; it < 80; ++it) {
+                double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+                if (glm::length(cubicPoint(c, m1) - p) < glm::length(cubicPoint(c, m2) - p)) hi = m2;
+                else lo = m1;
+            }
+            double s = 0.5 * (lo + hi);
+            dist = glm::length(cubicPoint(c, s) - p);
+            return s;
+        };
+        for (const Marking& m : imp.scene.markings) {
+            if (m.normals.empty()) continue; // runway markings
+            size_t n = m.points.size();
+            for (size_t j = 0; j < (m.closed ? n : n - 1); ++j) {
+                glm::dvec2 a = m.points[j], b = m.points[(j + 1) % n];
+                for (const Box& box : cubics) {
+                    if (glm::any(glm::lessThan(a, box.lo)) || glm::any(glm::greaterThan(a, box.hi)) ||
+                        glm::any(glm::lessThan(b, box.lo)) || glm::any(glm::greaterThan(b, box.hi)))
+                        continue;
+                    double da, db;
+                    double sa = project(box.c, a, da), sb = project(box.c, b, db);
+                    if (da > 1e-6 || db > 1e-6 || sb <= sa) continue;
+                    auto tangent = [&](size_t k) {
+                        glm::dvec2 t{m.normals[k].y, -m.normals[k].x};
+                        return glm::dot(t, b - a) < 0 ? -t : t;
+                    };
+                    CurveSegment seg = makeSegment(a, tangent(j), b, tangent((j + 1) % n));
+                    for (int k = 1; k < 32; ++k) {
+                        glm::dvec2 local = toChordFrame(seg, cubicPoint(box.c, sa + (sb - sa) * k / 32));
+                        worst = std::max(worst, std::abs(local.y - curveOffset(seg, local.x)));
+                    }
+                    ++matched;
+                    break;
+                }
+            }
+        }
+    }
+    std::printf("drawn markings: %zu pieces found on their Beziers, worst distance %.2f mm\n", matched, worst * 1000);
+    EXPECT_GT(matched, 5000u);
+    EXPECT_LE(worst, 0.01);
+}
+
 TEST(AptBezier, TangentsAtDegenerateHandles) {
     // The handle on its node: the tangent points to the next distinct control point.
     Cubic c{{0, 0}, {0, 0}, {10, 10}, {10, 0}};

@@ -100,21 +100,56 @@ public:
             int line = segs[(start + first) % n].line;
             const LineStyle* style = lineStyle(line);
             if (!style) continue;
-            std::vector<glm::dvec2> pts, tans;
+            // Cut points: (segment, parameter) with the tangent drawn there. At a smooth
+            // join both segments share one point and the mean of their tangents, so the
+            // pieces next to it are checked again with that tangent and cut further
+            // where it does not fit.
+            struct Cut {
+                size_t seg;
+                double s;
+                glm::dvec2 t;
+            };
+            std::vector<Cut> cuts;
             for (size_t k = first; k < i; ++k) {
-                const Cubic& c = segs[(start + k) % n].cubic;
-                std::vector<double> cuts = subdivideCubic(c, kBezierTolerance);
-                if (k == first) pts.push_back(c.p0), tans.push_back(cubicTangent(c, 0));
-                else tans.back() = glm::normalize(tans.back() + cubicTangent(c, 0)); // a smooth join
-                for (size_t j = 1; j < cuts.size(); ++j)
-                    pts.push_back(cubicPoint(c, cuts[j])), tans.push_back(cubicTangent(c, cuts[j]));
+                size_t seg = (start + k) % n;
+                const Cubic& c = segs[seg].cubic;
+                std::vector<double> ss = subdivideCubic(c, kBezierTolerance);
+                if (k == first) cuts.push_back({seg, 0, cubicTangent(c, 0)});
+                else cuts.back().t = glm::normalize(cuts.back().t + cubicTangent(c, 0));
+                for (size_t j = 1; j < ss.size(); ++j) cuts.push_back({seg, ss[j], cubicTangent(c, ss[j])});
+            }
+            if (loop) cuts.front().t = cuts.back().t = glm::normalize(cuts.front().t + cuts.back().t);
+            std::vector<glm::dvec2> pts, tans;
+            for (size_t j = 0; j < cuts.size(); ++j) {
+                if (j > 0) {
+                    // The piece from cuts[j - 1] to cuts[j] lies on one segment: the
+                    // later cut's, or it starts at the earlier segment's end.
+                    Cut a = cuts[j - 1], b = cuts[j];
+                    if (a.seg != b.seg) a = {b.seg, 0, a.t};
+                    const Cubic& c = segs[b.seg].cubic;
+                    std::vector<Cut> inner;
+                    refine(c, a, b, inner, 0);
+                    for (const Cut& m : inner) pts.push_back(cubicPoint(c, m.s)), tans.push_back(m.t);
+                }
+                pts.push_back(cubicPoint(segs[cuts[j].seg].cubic, cuts[j].s));
+                tans.push_back(cuts[j].t);
             }
             if (loop) { // the last point is the first again
-                tans.front() = glm::normalize(tans.front() + tans.back());
                 pts.pop_back(), tans.pop_back();
             }
             addStrokes(*style, line, pts, tans, loop, name);
         }
+    }
+
+    // Cuts strictly between a and b (one segment's parameters) until every piece, with the
+    // tangents it is drawn with, fits.
+    template <typename Cut>
+    static void refine(const Cubic& c, const Cut& a, const Cut& b, std::vector<Cut>& out, int depth) {
+        if (depth >= 8 || pieceFits(c, a.s, b.s, a.t, b.t, kBezierTolerance)) return;
+        Cut m{b.seg, 0.5 * (a.s + b.s), cubicTangent(c, 0.5 * (a.s + b.s))};
+        refine(c, a, m, out, depth + 1);
+        out.push_back(m);
+        refine(c, m, b, out, depth + 1);
     }
 
     void addStrokes(const LineStyle& style, int line, const std::vector<glm::dvec2>& pts,

@@ -29,29 +29,8 @@ glm::dvec2 firstNonZero(std::initializer_list<glm::dvec2> vs, double eps) {
 
 double angleFrom(glm::dvec2 e, glm::dvec2 t) { return std::atan2(e.x * t.y - e.y * t.x, glm::dot(e, t)); }
 
-// The piece [s0, s1] against its support circles: within `tol` at interior samples.
-bool pieceFits(const Cubic& c, double s0, double s1, double tol) {
-    glm::dvec2 a = cubicPoint(c, s0), b = cubicPoint(c, s1);
-    double h = 0.5 * glm::length(b - a);
-    if (h < 1e-9) return true;
-    glm::dvec2 e = (b - a) / (2 * h), n{-e.y, e.x}, mid = 0.5 * (a + b);
-    double a1 = angleFrom(e, cubicTangent(c, s0)), a2 = -angleFrom(e, cubicTangent(c, s1));
-    // Beyond this the piece is far from a circle anyway, and the renderer would split it.
-    const double kMaxAngle = 45 * M_PI / 180;
-    if (std::abs(a1) > kMaxAngle || std::abs(a2) > kMaxAngle) return false;
-    const int kSamples = 16;
-    for (int k = 1; k < kSamples; ++k) {
-        glm::dvec2 q = cubicPoint(c, s0 + (s1 - s0) * k / kSamples) - mid;
-        double x = glm::dot(q, e), y = glm::dot(q, n);
-        if (std::abs(x) > h) return false;
-        double y1 = supportCircleOffset(h, a1, x), y2 = supportCircleOffset(h, a2, x);
-        if (std::max(std::abs(y - y1), std::abs(y - y2)) > tol) return false;
-    }
-    return true;
-}
-
 void split(const Cubic& c, double s0, double s1, double tol, int depth, std::vector<double>& out) {
-    if (depth >= 20 || pieceFits(c, s0, s1, tol)) {
+    if (depth >= 20 || pieceFits(c, s0, s1, cubicTangent(c, s0), cubicTangent(c, s1), tol)) {
         out.push_back(s1);
         return;
     }
@@ -69,6 +48,26 @@ glm::dvec2 cubicTangent(const Cubic& c, double s) {
     glm::dvec2 d = derivative(c, s);
     if (glm::length(d) > eps) return glm::normalize(d);
     return firstNonZero({cubicPoint(c, std::min(1.0, s + 1e-6)) - cubicPoint(c, std::max(0.0, s - 1e-6))}, 0);
+}
+
+bool pieceFits(const Cubic& c, double s0, double s1, glm::dvec2 t0, glm::dvec2 t1, double tol) {
+    glm::dvec2 a = cubicPoint(c, s0), b = cubicPoint(c, s1);
+    double h = 0.5 * glm::length(b - a);
+    if (h < 1e-9) return true;
+    glm::dvec2 e = (b - a) / (2 * h), n{-e.y, e.x}, mid = 0.5 * (a + b);
+    double a1 = angleFrom(e, t0), a2 = -angleFrom(e, t1);
+    // Beyond this the piece is far from a circle anyway, and the renderer would split it.
+    const double kMaxAngle = 45 * M_PI / 180;
+    if (std::abs(a1) > kMaxAngle || std::abs(a2) > kMaxAngle) return false;
+    const int kSamples = 16;
+    for (int k = 1; k < kSamples; ++k) {
+        glm::dvec2 q = cubicPoint(c, s0 + (s1 - s0) * k / kSamples) - mid;
+        double x = glm::dot(q, e), y = glm::dot(q, n);
+        if (std::abs(x) > h) return false;
+        double y1 = supportCircleOffset(h, a1, x), y2 = supportCircleOffset(h, a2, x);
+        if (std::max(std::abs(y - y1), std::abs(y - y2)) > tol) return false;
+    }
+    return true;
 }
 
 double supportCircleOffset(double h, double angle, double x) {

@@ -27,6 +27,10 @@ glm::dvec2 cubicTangent(const Cubic& c, double s);
 // (-h, 0) at `angle` (radians, left positive) to the chord, at chord coordinate x.
 double supportCircleOffset(double h, double angle, double x);
 
+// Whether the piece [s0, s1] of `c`, drawn with end tangents t0 and t1, stays within
+// `tol` of both support circles at interior samples.
+bool pieceFits(const Cubic& c, double s0, double s1, glm::dvec2 t0, glm::dvec2 t1, double tol);
+
 // Parameters 0 = s0 < s1 < ... < sn = 1 at which to cut `c` so that each piece meets the
 // tolerance (metres) against its support circles, tested at interior samples.
 std::vector<double> subdivideCubic(const Cubic& c, double tolerance);
