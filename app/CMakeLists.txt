@@ -9,7 +9,7 @@
 #   gpu       device, resources, barriers, pipelines, owners         -> (shaders only)
 #   camera    camera, camera paths, the viewer's flight model        -> scene
 #   marking   curves, the grid, GPU-ready scene data (no Vulkan)      -> scene
-#   airport   default airport generator, stroke font, built-in scene  -> scene
+#   airport   default airport, runway markings, apt.dat import (GLU)   -> scene
 #   scene     scene model, glTF loader and writer, image and file I/O
 set(TARMAC_LAYERS scene airport marking camera gpu render window cli)
 
