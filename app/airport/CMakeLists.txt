@@ -1,6 +1,6 @@
 # The default airport is generated in the build from its description; the library embeds
 # the generated file, and a test checks it against assets/default_airport.gltf.
-set(generator_sources default_airport.cpp stroke_font.cpp)
+set(generator_sources default_airport.cpp runway_markings.cpp stroke_font.cpp)
 add_executable(tarmac_airport_gen airport_gen.cpp ${generator_sources})
 target_link_libraries(tarmac_airport_gen PRIVATE tarmac_scene)
 target_compile_options(tarmac_airport_gen PRIVATE ${TARMAC_WARNINGS})
@@ -18,4 +18,7 @@ add_custom_target(update-default-airport
   DEPENDS ${AIRPORT_GLTF}
   COMMENT "Copying the generated default airport to assets/")
 
-tarmac_layer(airport SOURCES ${generator_sources} builtin_scene.cpp ${AIRPORT_CPP} LAYERS scene)
+# apt.dat import; pavement polygons are triangulated by GLU's tessellator (libglu1-mesa-dev).
+set(apt_sources apt_dat.cpp apt_lines.cpp apt_scene.cpp bezier_fit.cpp local_frame.cpp tessellate.cpp)
+tarmac_layer(airport SOURCES ${generator_sources} ${apt_sources} builtin_scene.cpp ${AIRPORT_CPP} LAYERS scene
+  LINK OpenGL::GLU)
