@@ -175,7 +175,7 @@ add_test(NAME Layers.UpwardIncludeIsRefused
           -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
 set_tests_properties(Layers.UpwardIncludeIsRefused PROPERTIES LABELS unit TIMEOUT 120)
 
-# The suite in a copy of the repository alone (no ../shared beside it), as a user clones it.
+# The suite in a copy of the repository alone, with nothing beside it, as a user clones it.
 add_test(NAME Standalone.CopyOfTheRepositoryPassesTheSuite
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/standalone_check.sh ${PROJECT_SOURCE_DIR} /tmp/tarmac-standalone-check)
 set_tests_properties(Standalone.CopyOfTheRepositoryPassesTheSuite PROPERTIES LABELS standalone TIMEOUT 1800)

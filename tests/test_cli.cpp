@@ -154,9 +154,7 @@ TEST(Cli, EverySharedGltfRendersOrIsRefused) {
         } else {
             ++refused;
             EXPECT_EQ(r.exitCode, 2) << r.err;
-            std::vector<std::string> errLines;
-            for (const std::string& l : test::lines(r.err))
-                if (l.rfind("tarmac: ", 0) == 0) errLines.push_back(l);
+            std::vector<std::string> errLines = test::messageLines(r.err);
             EXPECT_EQ(errLines.size(), 1u) << r.err;
             EXPECT_NE(r.err.find(e.path().string()), std::string::npos) << r.err;
             EXPECT_FALSE(fs::exists(out));
@@ -172,9 +170,7 @@ TEST(Cli, UnwritableOutputIsRefusedAndEverythingIsDestroyed) {
     // report when the device goes.
     test::RunResult r = test::runTarmac({"render", "--size", "64x48", "--out", "/proc/x.png"});
     EXPECT_EQ(r.exitCode, 2) << r.err;
-    std::vector<std::string> tarmacLines;
-    for (const std::string& l : test::lines(r.err))
-        if (l.rfind("tarmac: ", 0) == 0) tarmacLines.push_back(l);
+    std::vector<std::string> tarmacLines = test::messageLines(r.err);
     ASSERT_EQ(tarmacLines.size(), 1u) << r.err;
     EXPECT_NE(tarmacLines[0].find("/proc/x.png: cannot write"), std::string::npos) << tarmacLines[0];
     EXPECT_NE(r.err.find("validation layer: active"), std::string::npos) << r.err;
@@ -189,9 +185,7 @@ TEST(Cli, FailedVulkanCallExitsOneNamingTheCall) {
     test::RunResult r = test::runTarmac({"render", "--size", "64x48", "--out", dir + "/x.png"},
                                         "TARMAC_TEST_FAIL_VK_CALL=vkQueueSubmit2");
     EXPECT_EQ(r.exitCode, 1) << r.err;
-    std::vector<std::string> tarmacLines;
-    for (const std::string& l : test::lines(r.err))
-        if (l.rfind("tarmac: ", 0) == 0) tarmacLines.push_back(l);
+    std::vector<std::string> tarmacLines = test::messageLines(r.err);
     ASSERT_EQ(tarmacLines.size(), 1u) << r.err;
     EXPECT_TRUE(std::regex_search(tarmacLines[0], std::regex("^tarmac: internal error: vkQueueSubmit2\\(.*\\) returned "
                                                              "VK_ERROR_DEVICE_LOST at \\S+/app/[a-z]+/[a-z_]+\\.cpp:[0-9]+$")))

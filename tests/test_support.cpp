@@ -93,6 +93,13 @@ std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
+std::vector<std::string> messageLines(const std::string& err) {
+    std::vector<std::string> out;
+    for (const std::string& l : lines(err))
+        if (l.rfind("tarmac: ", 0) == 0) out.push_back(l);
+    return out;
+}
+
 void expectValidated(const RunResult& r) {
     EXPECT_NE(r.err.find("validation layer: active"), std::string::npos)
         << "the Khronos validation layer is not loaded: install vulkan-validationlayers\n" << r.err;

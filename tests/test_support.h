@@ -38,6 +38,9 @@ std::string sourcePath(const std::string& relative);
 // Lines of text, without empty trailing ones.
 std::vector<std::string> lines(const std::string& text);
 
+// The lines tarmac itself printed on stderr ("tarmac: ..."), not the device banner.
+std::vector<std::string> messageLines(const std::string& err);
+
 // Asserts the run was validated: layer active and zero errors.
 void expectValidated(const RunResult& r);
 

@@ -125,9 +125,7 @@ TEST(View, UnwritableScreenshotIsRefusedAndEverythingIsDestroyed) {
     // line, and every object destroyed on the way out (the layer would report the rest).
     test::RunResult r = test::runTarmac({"view", "--frames", "2", "--size", "160x90", "--screenshot", "/proc/x.png"}, kXvfb);
     EXPECT_EQ(r.exitCode, 2) << r.err;
-    std::vector<std::string> tarmacLines;
-    for (const std::string& l : test::lines(r.err))
-        if (l.rfind("tarmac: ", 0) == 0) tarmacLines.push_back(l);
+    std::vector<std::string> tarmacLines = test::messageLines(r.err);
     ASSERT_EQ(tarmacLines.size(), 1u) << r.err;
     EXPECT_NE(tarmacLines[0].find("/proc/x.png: cannot write"), std::string::npos) << tarmacLines[0];
     EXPECT_NE(r.err.find("validation layer: active"), std::string::npos) << r.err;
