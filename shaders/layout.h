@@ -85,7 +85,7 @@ TM_CONST kOutputColor = 0u;    // sRGB colour image
 TM_CONST kOutputCoverage = 1u; // linear coverage of the union of all markings
 
 // One marking segment in its chord frame: the curve is y(x) over x in [-L/2, L/2] with
-// x along `dir` from the chord midpoint and y along the left normal (method.md's stable
+// x along `dir` from the chord midpoint and y along the left normal (METHOD.md's stable
 // closed form; c and s are the cosine and sine terms of the two support circles).
 struct Segment {
     vec2 mid;        // chord midpoint, scene-local metres

@@ -31,7 +31,7 @@ struct TM_Nearest {
     tm_real slope;          // the curve's dy/dx there
 };
 
-// method.md's stable closed form: the blend of the two support circles' minor arcs. The
+// METHOD.md's stable closed form: the blend of the two support circles' minor arcs. The
 // arc offset -(L/2) q s / (c + sqrt(c^2 + q s^2)) is exactly 0 for a straight segment and
 // has no centre at infinity; its slope simplifies to s u / sqrt(c^2 + q s^2).
 TM_FN TM_CurveSample tm_curveAt(TM_Shape sh, tm_real x) {

@@ -132,11 +132,11 @@ TEST(Curve, NearlyStraightIsFiniteAndRight) {
 }
 
 TEST(Curve, EllipseFiguresOfMethodMd) {
-    // method.md: N = 6: 0.86 m (polyline 2.03 m); 16: 0.055 m (0.36 m); 32: 0.0056 m (0.095 m).
+    // METHOD.md: N = 6: 0.86 m (polyline 2.03 m); 16: 0.055 m (0.36 m); 32: 0.0056 m (0.095 m).
     struct Row { int n; double smooth, poly; } rows[] = {{6, 0.86, 2.03}, {16, 0.055, 0.36}, {32, 0.0056, 0.095}};
     for (const Row& r : rows) {
         double e = ellipseError(r.n, true), p = ellipseError(r.n, false);
-        std::printf("[ellipse] N=%d: smoothed %.4f m (method.md %.4f), polyline %.4f m (%.3f)\n", r.n, e, r.smooth, p, r.poly);
+        std::printf("[ellipse] N=%d: smoothed %.4f m (METHOD.md %.4f), polyline %.4f m (%.3f)\n", r.n, e, r.smooth, p, r.poly);
         EXPECT_NEAR(e, r.smooth, 0.03 * r.smooth) << "N=" << r.n;
         EXPECT_NEAR(p, r.poly, 0.03 * r.poly) << "N=" << r.n;
     }

@@ -1,4 +1,4 @@
-// Pinhole camera of method.md: eye, target, vertical field of view, up = +Z, square
+// Pinhole camera of METHOD.md: eye, target, vertical field of view, up = +Z, square
 // pixels, pixel (i, j) covering [i, i+1] x [j, j+1] with row 0 at the top.
 #pragma once
 #include <glm/glm.hpp>

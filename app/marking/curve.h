@@ -1,4 +1,4 @@
-// From polylines to curve segments: tangents by method.md's normal rules, then each
+// From polylines to curve segments: tangents by METHOD.md's normal rules, then each
 // segment in its chord frame with the stable closed-form parameters.
 #pragma once
 #include <cstdint>
@@ -31,7 +31,7 @@ glm::dvec2 endTangent(const CurveSegment& s, int end);
 
 // A tangent-to-chord angle above this splits the segment on its support circle: the
 // closed form's slope grows without bound at 90 degrees and the minor-arc assumption
-// fails beyond it (method.md).
+// fails beyond it (METHOD.md).
 constexpr double kMaxEndAngleDeg = 80.0;
 // Beyond this the tangent turns back on the chord (a hairpin in the polyline): the
 // support circle's major arc would loop far away, so the tangent is clamped to

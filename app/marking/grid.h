@@ -1,4 +1,4 @@
-// The domain grid (method.md's list1 / list2): square cells over the ground, each listing
+// The domain grid (METHOD.md's list1 / list2): square cells over the ground, each listing
 // the segments whose stroke, widened by the filter margin, reaches it. Only occupied
 // cells are stored, in an open-addressing hash table keyed by the cell's corner, so
 // memory grows with the markings and not with the airport's area.

@@ -1,6 +1,6 @@
 // The reference's stroke predicate: exact distance to the curve by numerical
 // minimisation, then the style (parallel copies, caps, dashes) applied to that nearest
-// point. Written from method.md's definitions, not from the shader's evaluation.
+// point. Written from METHOD.md's definitions, not from the shader's evaluation.
 #include "reference/stroke_box.h"
 
 #include <algorithm>
@@ -14,7 +14,7 @@ namespace tarmac {
 
 namespace {
 
-// method.md's minor-arc offset, written out again here in double so the reference does
+// METHOD.md's minor-arc offset, written out again here in double so the reference does
 // not run the shader's code path.
 double arc(double halfLength, double q, double c, double s) {
     double root = std::sqrt(c * c + q * s * s);
