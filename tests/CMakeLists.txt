@@ -164,7 +164,7 @@ endif()
 
 # The window driven by keystrokes (xdotool) under Xvfb.
 add_test(NAME View.Interactive
-  COMMAND xvfb-run -a -s "-screen 0 1600x1200x24" ${CMAKE_CURRENT_SOURCE_DIR}/interactive_view.sh
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh ${CMAKE_CURRENT_SOURCE_DIR}/interactive_view.sh
           $<TARGET_FILE:tarmac> ${TEST_OUTPUT}/view-interactive)
 set_tests_properties(View.Interactive PROPERTIES LABELS render TIMEOUT 120)
 

@@ -3,7 +3,7 @@
 # pass runs under synchronization validation too), a few steps forward, an F12 screenshot
 # (with the overlay in it), Esc. Fails unless the window opened, the camera moved,
 # the screenshot was written, validation stayed clean and the exit code was 0.
-# usage: interactive_view.sh TARMAC WORKDIR   (run inside xvfb-run)
+# usage: interactive_view.sh TARMAC WORKDIR   (run inside with_xvfb.sh)
 set -u
 tarmac=$1 work=$2
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1

@@ -14,7 +14,7 @@ struct RunResult {
 };
 
 // Runs build/tarmac with the arguments (shell-quoted) and captures both streams.
-// `prefix` goes before the program (a shell fragment: an environment change, xvfb-run).
+// `prefix` goes before the program (a shell fragment: an environment change, with_xvfb.sh).
 RunResult runTarmac(const std::vector<std::string>& args, const std::string& prefix = "");
 // The same for another program (a test's own Vulkan probe), under the same settings.
 RunResult runProgram(const std::string& exe, const std::vector<std::string>& args, const std::string& prefix = "");

@@ -14,7 +14,8 @@ using namespace tarmac;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kXvfb = "xvfb-run -a -s '-screen 0 1600x1200x24'";
+// A private X server per run, exiting with tarmac's own status (see with_xvfb.sh).
+const std::string kXvfb = test::sourcePath("tests/with_xvfb.sh");
 
 std::string vec(glm::dvec3 v) {
     char buf[96];
