@@ -98,9 +98,13 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
 }
 } // namespace
 
-VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format) {
+VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format, MarkingShader shader) {
     PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert, spv_markings_frag, sizeof spv_markings_frag,
                    nullptr, false};
+    switch (shader) {
+    case MarkingShader::Tarmac: break;
+    case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;
+    }
     return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
 }
 

@@ -8,8 +8,13 @@ namespace tarmac {
 
 enum class GroundKind { Flat, Raised };
 
+// The fragment shaders a marking pass can run: tarmac's own and a constant (the floor
+// any marking pass pays). All read the frame's set 0; a shader may also read set 2.
+enum class MarkingShader { Tarmac, Empty };
+
 // The marking pass: a full-screen triangle into one colour attachment.
-VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format);
+VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format,
+                                 MarkingShader shader = MarkingShader::Tarmac);
 // Ground triangles: flat ones paint in order without depth; raised ones test and write
 // reversed-Z depth.
 VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,

@@ -102,6 +102,8 @@ void recordFrame(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, const gp
     beginColorPass(cmd, target.output.view, target.extent, VK_ATTACHMENT_LOAD_OP_DONT_CARE); // writes every pixel
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       uniforms.outputKind == gpu::kOutputCoverage ? r.coveragePipeline : r.colorPipeline);
+    if (r.extraSet)
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 2, 1, &r.extraSet, 0, nullptr);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
     vkCmdWriteTimestamp2(cmd, attach, r.timestamps, q + 2);

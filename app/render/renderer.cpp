@@ -42,7 +42,7 @@ glm::mat4 clipFromLocal(const Camera& cam, glm::dvec2 localOrigin, VkExtent2D si
 
 } // namespace
 
-void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r) {
+void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, const RendererOptions& options) {
     const VkBufferUsageFlags ssbo = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     r.segments = createDeviceBuffer(dev, scene.gpuSegments.data(), scene.gpuSegments.size() * sizeof(gpu::Segment), ssbo);
     r.markings = createDeviceBuffer(dev, scene.gpuMarkings.data(), scene.gpuMarkings.size() * sizeof(gpu::Marking), ssbo);
@@ -70,18 +70,19 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r) 
     li.bindingCount = 1;
     li.pBindings = &texture;
     VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, nullptr, &r.materialLayout));
-    VkDescriptorSetLayout layouts[2] = {r.setLayout, r.materialLayout};
+    VkDescriptorSetLayout layouts[3] = {r.setLayout, r.materialLayout, options.extraLayout};
     VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GroundPush)};
     VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    pli.setLayoutCount = 2;
+    pli.setLayoutCount = options.extraLayout ? 3 : 2;
     pli.pSetLayouts = layouts;
     pli.pushConstantRangeCount = 1;
     pli.pPushConstantRanges = &push;
     VK_CHECK(vkCreatePipelineLayout(dev.device, &pli, nullptr, &r.pipelineLayout));
     r.flatPipeline = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Flat, kColorFormat, r.samples, kDepthFormat);
     r.raisedPipeline = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Raised, kColorFormat, r.samples, kDepthFormat);
-    r.colorPipeline = createMarkingPipeline(dev, r.pipelineLayout, kColorFormat);
-    r.coveragePipeline = createMarkingPipeline(dev, r.pipelineLayout, kCoverageFormat);
+    r.colorPipeline = createMarkingPipeline(dev, r.pipelineLayout, kColorFormat, options.shader);
+    r.coveragePipeline = createMarkingPipeline(dev, r.pipelineLayout, kCoverageFormat, options.shader);
+    r.extraSet = options.extraSet;
     createGround(dev, scene, r.materialLayout, r.ground);
     r.flatDraws = scene.flatDraws;
     r.raisedDraws = scene.raisedDraws;
@@ -162,6 +163,12 @@ void destroyRenderer(const Device& dev, Renderer& r) {
     destroyBuffer(dev, r.cellTable);
     destroyBuffer(dev, r.markings);
     destroyBuffer(dev, r.segments);
+}
+
+size_t sceneBufferBytes(const Renderer& r) {
+    size_t bytes = 0;
+    for (const Buffer* b : {&r.segments, &r.markings, &r.cellTable, &r.cellLists, &r.levels}) bytes += b->size;
+    return bytes;
 }
 
 FrameTarget createFrameTarget(const Device& dev, const Renderer& r, VkExtent2D extent, VkFormat outputFormat) {

@@ -8,6 +8,7 @@
 #include "marking/prepared_scene.h"
 #include "render/ground.h"
 #include "layout.h"
+#include "gpu/pipelines.h"
 #include "gpu/resources.h"
 
 namespace tarmac {
@@ -31,6 +32,15 @@ struct FrameSlot {
     VkDescriptorSet set = VK_NULL_HANDLE;
 };
 
+// How the marking pass paints; the benchmark compares the choices on the same frames.
+struct RendererOptions {
+    MarkingShader shader = MarkingShader::Tarmac;
+    // Set 2 of the marking pass, for a shader that reads more than the scene (the
+    // bitmap's textures); owned by the caller, and must outlive the renderer.
+    VkDescriptorSetLayout extraLayout = VK_NULL_HANDLE;
+    VkDescriptorSet extraSet = VK_NULL_HANDLE;
+};
+
 struct Renderer {
     Buffer segments, markings, cellTable, cellLists, levels;
     GroundResources ground;
@@ -47,9 +57,12 @@ struct Renderer {
     std::vector<GroundDraw> flatDraws, raisedDraws;
     glm::dvec2 localOrigin{0};
     gpu::FrameUniforms sceneUniforms{}; // the scene's part of the uniforms
+    VkDescriptorSet extraSet = VK_NULL_HANDLE; // RendererOptions::extraSet
 };
 
-void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r);
+void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, const RendererOptions& options = {});
+// Bytes of the scene's GPU buffers (segments, markings, cell table and lists, levels).
+size_t sceneBufferBytes(const Renderer& r);
 void destroyRenderer(const Device& dev, Renderer& r);
 
 // A target of `extent` whose output has `outputFormat` (kColorFormat or kCoverageFormat),
