@@ -68,7 +68,9 @@ std::string cameraArgument(glm::dvec3 v) {
 Rendered renderHardCase(const std::string& name, const std::string& gltf, const Camera& cam, int width, int height,
                         const std::string& prefix) {
     Rendered r;
-    std::string dir = outputDir("hard-" + name);
+    // Per test as well: two tests of one case run as two processes, perhaps at once (ctest -j).
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string dir = outputDir("hard-" + name + (test ? std::string("-") + test->name() : std::string()));
     std::string file = dir + "/" + name + ".gltf";
     std::ofstream(file) << gltf;
     std::vector<std::string> common = {"render", file, "--eye", cameraArgument(cam.eye), "--target",

@@ -11,6 +11,7 @@
 #include "gpu/session.h"
 #include "cli/commands.h"
 #include "render/frame_loop.h"
+#include "render/method.h"
 #include "render/readback.h"
 #include "scene/image_io.h"
 
@@ -39,7 +40,11 @@ default airport when omitted) headless.
   --out-dir DIR     where the numbered PNGs go (created if missing)
   --time            print the passes' GPU times (timestamp queries)
   --repeat N        render N times and report the median GPU time (default 5 with --time)
-  --brute-force     evaluate every segment for every pixel instead of the grid's lists
+  --method NAME     how markings are painted: tarmac (default); seed, the published
+                    method as written; brute, tarmac's evaluation of every segment for
+                    every pixel; bitmap, a baked mipmapped texture; empty, a constant
+  --texel M         the bitmap's finest texel, metres (default 0.1)
+  --brute-force     the same as --method brute
   --cell-size M     grid cell size in metres (default: chosen from the scene)
   --filter-margin M largest footprint half-extent the grid serves, metres (default 2)
 
@@ -77,7 +82,7 @@ PngImage toPng(HeadlessFrame&& f, bool coverage) {
 int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
-                     "--path", "--frames", "--out-dir", "--airport"},
+                     "--path", "--frames", "--out-dir", "--airport", "--method", "--texel"},
                     {"--coverage", "--time", "--brute-force"}};
     ParsedArgs p = parseArgs(args, spec);
     bool sequence = p.has("--path");
@@ -108,12 +113,27 @@ int runRender(const std::vector<std::string>& args) {
         if (!std::filesystem::is_directory(*outDir)) throw InputError(*outDir + ": cannot create the output directory");
     }
 
+    Method method = p.has("--brute-force") ? Method::Brute : Method::Tarmac;
+    if (auto name = p.value("--method")) {
+        auto m = parseMethod(*name);
+        if (!m) throw InputError("render: unknown --method '" + *name + "' (seed, tarmac, brute, bitmap, empty)");
+        if (p.has("--brute-force") && *m != Method::Brute) throw InputError("render: --brute-force contradicts --method");
+        method = *m;
+    }
+    MethodOptions methodOptions;
+    if (auto t = p.value("--texel")) {
+        methodOptions.texelSize = parseNumber("--texel", *t);
+        if (!(methodOptions.texelSize >= 0.01 && methodOptions.texelSize <= 100))
+            throw InputError("--texel: must be 0.01 to 100 m");
+    }
+
     Session session;
-    Owned<Renderer, destroyRenderer> renderer(session.dev); // destroyed on every way out
-    createRenderer(session.dev, scene, *renderer);
+    Owned<MethodRenderer, destroyMethodRenderer> painter(session.dev); // destroyed on every way out
+    createMethodRenderer(session.dev, scene, method, methodOptions, *painter);
+    Renderer* renderer = &painter->renderer;
     bool coverage = p.has("--coverage");
     uint32_t kind = coverage ? gpu::kOutputCoverage : gpu::kOutputColor;
-    uint32_t variant = p.has("--brute-force") ? gpu::kVariantBruteForce : gpu::kVariantGrid;
+    uint32_t variant = painter->variant;
     VkExtent2D extent{size.x, size.y};
     // Two frames in flight: while the GPU renders one, the CPU writes the last one's PNG.
     Owned<FrameLoop, destroyFrameLoop> loop(session.dev);
@@ -136,7 +156,7 @@ int runRender(const std::vector<std::string>& args) {
             std::sort(ground.begin(), ground.end());
             std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames at %ux%u (%s, %zu segments)\n",
                         ms[ms.size() / 2], ms.front(), ms.size(), size.x, size.y,
-                        variant == gpu::kVariantGrid ? "grid" : "brute force", scene.segments.size());
+                        methodName(method), scene.segments.size());
             std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], scene.groundTriangles);
             // Counted in a frame of its own: the counters' atomics would slow the timed ones.
             gpu::FrameUniforms counted = u;

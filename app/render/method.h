@@ -1,0 +1,40 @@
+// The marking renderers the benchmark compares, each set up over the same prepared scene:
+// the published method as written (seed), tarmac's pass, the same evaluation without
+// the grid (brute), a baked bitmap texture (bitmap), and a constant pass (empty).
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "render/renderer.h"
+
+namespace tarmac {
+
+enum class Method { Seed, Tarmac, Brute, Bitmap, Empty };
+constexpr Method kAllMethods[] = {Method::Seed, Method::Tarmac, Method::Brute, Method::Bitmap, Method::Empty};
+
+const char* methodName(Method m);
+std::optional<Method> parseMethod(const std::string& name);
+
+struct MethodOptions {
+    double texelSize = 0.1; // metres, the bitmap's finest texel
+};
+
+// One method's GPU objects. `scene` is what it renders: the caller's, or its own (the
+// seed lists segments by chord alone, so it prepares a grid of its own).
+struct MethodRenderer {
+    Method method = Method::Tarmac;
+    std::unique_ptr<PreparedScene> ownScene;
+    const PreparedScene* scene = nullptr;
+    Renderer renderer;
+    uint32_t variant = gpu::kVariantGrid; // FrameUniforms.variant for its frames
+    double preprocessMs = 0;  // beyond the shared scene preparation
+    size_t gpuBytes = 0;      // scene buffers plus the method's own (the bitmap's textures)
+    std::string setting;      // what the method was set up with, for reports ("10 cm texels")
+};
+
+void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method method, const MethodOptions& options,
+                          MethodRenderer& m);
+void destroyMethodRenderer(const Device& dev, MethodRenderer& m);
+
+} // namespace tarmac
