@@ -4,14 +4,16 @@
 # it does not depend on: dependencies only point down.
 #
 #   cli       argument parsing, the subcommands
+#   bench     tarmac bench: every method on the same frames, error, plots -> render reference airport
 #   window    the GLFW viewer: swapchain and its presenter, overlay  -> render
 #   render    renderer, ground pass, the frame, frame loop, readback -> gpu marking camera
 #   gpu       device, resources, barriers, pipelines, owners         -> (shaders only)
+#   reference the CPU coverage reference (double, supersampled) and error -> marking camera
 #   camera    camera, camera paths, the viewer's flight model        -> scene
 #   marking   curves, the grid, GPU-ready scene data (no Vulkan)      -> scene
 #   airport   default airport, runway markings, apt.dat import (GLU)   -> scene
 #   scene     scene model, glTF loader and writer, image and file I/O
-set(TARMAC_LAYERS scene airport marking camera gpu render window cli)
+set(TARMAC_LAYERS scene airport marking camera reference gpu render window bench cli)
 
 function(tarmac_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;LAYERS;LINK" ${ARGN})

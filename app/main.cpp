@@ -19,6 +19,8 @@ commands:
   view     fly through a scene in a window
   render   render a scene (or a camera path) headless to PNG, colour or coverage
   info     print the scene's segments, grid and GPU buffer sizes
+  bench    speed against error: every marking method on the same views, against
+           the CPU reference, with scaling runs; a table, CSV files and plots
   convert  write a scene (an X-Plane apt.dat airport) as glTF
 
 SCENE is a glTF file (.gltf, .glb) or an X-Plane apt.dat file (.dat) with --airport ICAO.
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
         if (command == "view") return tarmac::runView(args);
         if (command == "demo") return tarmac::runDemo(args);
         if (command == "convert") return tarmac::runConvert(args);
+        if (command == "bench") return tarmac::runBench(args);
         std::fprintf(stderr, "tarmac: unknown command '%s' (see tarmac --help)\n", command.c_str());
         return 2;
     } catch (const tarmac::InputError& e) {

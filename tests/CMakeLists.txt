@@ -5,12 +5,6 @@ set(TEST_OUTPUT ${CMAKE_BINARY_DIR}/test-output)
 file(MAKE_DIRECTORY ${TEST_OUTPUT})
 set(TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# The CPU reference: the truth for coverage, independent of the shader, and not shipped.
-add_library(tarmac_reference STATIC reference/reference.cpp reference/stroke.cpp reference/footprint.cpp)
-target_include_directories(tarmac_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tarmac_reference PUBLIC tarmac_marking tarmac_camera)
-target_compile_options(tarmac_reference PRIVATE ${TARMAC_WARNINGS})
-
 # Helpers for tests that run build/tarmac as a user would. Render tests pin lavapipe and
 # the validation layer in runTarmac, so they hold however the test binary is started.
 add_library(tarmac_test_support STATIC test_support.cpp scene_fixtures.cpp)
@@ -35,7 +29,8 @@ add_dependencies(tarmac_accuracy tarmac)
 # Unit tests link the layers below the GPU only: math, grid, loaders, paths, flight model,
 # airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
-  test_camera_path.cpp test_pyramid.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp)
+  test_camera_path.cpp test_pyramid.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
+  test_coverage_error.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_unit_tests tarmac)
@@ -49,7 +44,7 @@ target_compile_options(tarmac_vulkan_probe PRIVATE ${TARMAC_WARNINGS})
 
 add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp
   test_validation.cpp test_hard_cases.cpp test_hard_cameras.cpp test_hard_offsets.cpp hard_case_support.cpp
-  test_apt_cli.cpp)
+  test_apt_cli.cpp test_bench.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
 target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TARGET_FILE:tarmac_vulkan_probe>")
 add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe)

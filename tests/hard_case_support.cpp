@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "marking/curve.h"
+#include "reference/coverage_error.h"
 #include "reference/reference.h"
 #include "scene/gltf_loader.h"
 #include "test_support.h"
@@ -102,22 +103,14 @@ Rendered renderHardCase(const std::string& name, const std::string& gltf, const 
 CoverageFigures compareWithReference(const Rendered& r, const std::string& name) {
     CoverageFigures f;
     if (r.reference.size() != r.coverage.samples.size()) return f;
-    std::vector<double> errors;
-    double inkT = 0, inkR = 0;
-    for (size_t i = 0; i < r.reference.size(); ++i) {
-        double t = r.coverage.samples[i] / 65535.0, ref = r.reference[i];
-        inkT += t, inkR += ref;
-        if (t > 0 || ref > 0) errors.push_back(std::abs(t - ref));
-    }
-    std::sort(errors.begin(), errors.end());
-    f.active = errors.size();
-    for (double e : errors) f.mean += e;
-    if (!errors.empty()) {
-        f.mean /= double(errors.size());
-        f.p99 = errors[std::min(errors.size() - 1, size_t(0.99 * double(errors.size())))];
-        f.max = errors.back();
-    }
-    f.ink = inkR > 0 ? inkT / inkR : (inkT > 0 ? INFINITY : 1.0);
+    std::vector<double> image(r.coverage.samples.size());
+    for (size_t i = 0; i < image.size(); ++i) image[i] = r.coverage.samples[i] / 65535.0;
+    CoverageError e = coverageError(image, r.reference);
+    f.active = e.active;
+    f.mean = e.mean;
+    f.p99 = e.p99;
+    f.max = e.max;
+    f.ink = e.ink();
     std::printf("[hard case] %-28s active %6zu px  mean |err| %.4f  p99 %.4f  max %.4f  ink %.4f  (%.1f s)\n",
                 name.c_str(), f.active, f.mean, f.p99, f.max, f.ink, r.seconds);
     return f;

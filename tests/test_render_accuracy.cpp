@@ -11,6 +11,7 @@
 #include "marking/curve.h"
 #include "scene/gltf_loader.h"
 #include "scene/image_io.h"
+#include "reference/coverage_error.h"
 #include "reference/reference.h"
 #include "scene_fixtures.h"
 #include "test_support.h"
@@ -39,34 +40,6 @@ const View kViews[] = {
     {"low", {{2, -17, 1.6}, {0, 0, 0}, 45}, 16, 0.011, 0.11},
 };
 
-struct Metrics {
-    double meanError = 0, p99Error = 0, maxError = 0, ink = 0;
-    size_t activePixels = 0;
-};
-
-// Errors over the pixels where either image has any coverage (the rest agree on zero).
-Metrics compare(const std::vector<double>& truth, const PngImage& gpu) {
-    Metrics m;
-    std::vector<double> errors;
-    double inkGpu = 0, inkRef = 0;
-    for (size_t i = 0; i < truth.size(); ++i) {
-        double g = gpu.samples[i] / 65535.0;
-        inkGpu += g, inkRef += truth[i];
-        if (g == 0 && truth[i] == 0) continue;
-        errors.push_back(std::abs(g - truth[i]));
-    }
-    std::sort(errors.begin(), errors.end());
-    m.activePixels = errors.size();
-    for (double e : errors) m.meanError += e;
-    if (!errors.empty()) {
-        m.meanError /= double(errors.size());
-        m.p99Error = errors[std::min(errors.size() - 1, size_t(0.99 * double(errors.size())))];
-        m.maxError = errors.back();
-    }
-    m.ink = inkRef > 0 ? inkGpu / inkRef : 0;
-    return m;
-}
-
 // `looser` scales the view's error bounds for scenes with many more edges per stroke (dash
 // corners take the separable width-times-along model at its weakest).
 void checkScene(const std::string& name, const Scene& scene, double looser = 1.0) {
@@ -90,16 +63,18 @@ void checkScene(const std::string& name, const Scene& scene, double looser = 1.0
         ASSERT_EQ(gpu.channels, 1);
         ASSERT_EQ(gpu.width, kWidth);
         std::vector<double> truth = referenceCoverage(segs, loaded, v.cam, kWidth, kHeight);
-        Metrics m = compare(truth, gpu);
+        std::vector<double> image(gpu.samples.size());
+        for (size_t i = 0; i < image.size(); ++i) image[i] = gpu.samples[i] / 65535.0;
+        CoverageError m = coverageError(image, truth);
         std::printf("[accuracy] %-8s %-8s active %5zu px  mean |err| %.4f  p99 %.4f  max %.4f  ink %.4f\n",
-                    name.c_str(), v.name, m.activePixels, m.meanError, m.p99Error, m.maxError, m.ink);
+                    name.c_str(), v.name, m.active, m.mean, m.p99, m.max, m.ink());
         std::ofstream(dir + "/" + v.name + ".metrics.txt")
-            << "active " << m.activePixels << "\nmean " << m.meanError << "\np99 " << m.p99Error << "\nmax "
-            << m.maxError << "\nink " << m.ink << "\n";
-        EXPECT_GT(m.activePixels, 200u) << "the view must show the markings";
-        EXPECT_NEAR(m.ink, 1.0, 0.02);
-        EXPECT_LT(m.meanError, v.maxMeanError * looser);
-        EXPECT_LT(m.p99Error, v.maxP99Error * looser);
+            << "active " << m.active << "\nmean " << m.mean << "\np99 " << m.p99 << "\nmax "
+            << m.max << "\nink " << m.ink() << "\n";
+        EXPECT_GT(m.active, 200u) << "the view must show the markings";
+        EXPECT_NEAR(m.ink(), 1.0, 0.02);
+        EXPECT_LT(m.mean, v.maxMeanError * looser);
+        EXPECT_LT(m.p99, v.maxP99Error * looser);
     }
 }
 

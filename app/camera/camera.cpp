@@ -52,4 +52,12 @@ Camera defaultCamera(const Scene& s) {
     return cam;
 }
 
+Camera topCamera(const Scene& s) {
+    glm::dvec2 lo, hi;
+    sceneBounds(s, lo, hi);
+    glm::dvec2 mid = 0.5 * (lo + hi);
+    double height = std::max(50.0, 0.6 * std::max(hi.x - lo.x, hi.y - lo.y)); // the whole scene in a 45 degree view
+    return Camera{glm::dvec3(mid, height), glm::dvec3(mid, 0), 45};
+}
+
 } // namespace tarmac

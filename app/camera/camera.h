@@ -32,4 +32,7 @@ void validateCamera(const Camera& cam);
 // from the south-west.
 Camera defaultCamera(const Scene& s);
 
+// Straight down over the middle of the scene, high enough to see all of it.
+Camera topCamera(const Scene& s);
+
 } // namespace tarmac

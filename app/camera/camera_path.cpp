@@ -194,4 +194,27 @@ void writePathFile(const std::string& path, const CameraPath& p) {
     writeFileAtomically(path, [&](FILE* f, std::string&) { return std::fwrite(text.data(), 1, text.size(), f) == text.size(); });
 }
 
+namespace {
+// Distance of the eye past the runway's first threshold, along the runway.
+double pastThreshold(const Scene& scene, const Camera& c) {
+    glm::dvec2 a = scene.runways.empty() ? glm::dvec2(0) : scene.runways[0].threshold1;
+    glm::dvec2 b = scene.runways.empty() ? glm::dvec2(1, 0) : scene.runways[0].threshold2;
+    return glm::dot(glm::dvec2(c.eye) - a, glm::normalize(b - a));
+}
+} // namespace
+
+Camera approachCameraAt(const Scene& scene, double beforeThreshold, double fovDeg) {
+    CameraPath path = approachPath(scene);
+    // The eye moves forward monotonically along the runway: bisect the path's time.
+    double lo = path.keys.front().time, hi = path.keys.back().time;
+    for (int i = 0; i < 100; ++i) {
+        double mid = 0.5 * (lo + hi);
+        if (pastThreshold(scene, evaluatePath(path, mid)) < -beforeThreshold) lo = mid;
+        else hi = mid;
+    }
+    Camera c = evaluatePath(path, 0.5 * (lo + hi));
+    c.fovDeg = fovDeg;
+    return c;
+}
+
 } // namespace tarmac

@@ -33,6 +33,9 @@ Camera evaluatePath(const CameraPath& path, double time);
 // bounds). `taxi`: the scene's taxi route (else across its bounds) at taxi speed.
 CameraPath approachPath(const Scene& scene);
 CameraPath taxiPath(const Scene& scene);
+// The approach path's camera where the eye is `beforeThreshold` metres before the first
+// runway's threshold (negative: past it), with the field of view replaced.
+Camera approachCameraAt(const Scene& scene, double beforeThreshold, double fovDeg);
 
 // NAME (approach, taxi) or a path file. Throws InputError for an unknown name or a bad file.
 CameraPath pathByName(const std::string& nameOrFile, const Scene& scene);

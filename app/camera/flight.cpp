@@ -29,11 +29,7 @@ Flight createFlight(const Scene& scene, const std::optional<Camera>& start) {
     f.approach = approachPath(scene);
     f.presets[0] = defaultCamera(scene);
     f.presets[1] = f.approach.keys.size() > 3 ? f.approach.keys[3].camera : f.presets[0];
-    glm::dvec2 lo, hi;
-    sceneBounds(scene, lo, hi);
-    glm::dvec2 mid = 0.5 * (lo + hi);
-    double height = std::max(50.0, 0.6 * std::max(hi.x - lo.x, hi.y - lo.y)); // the whole scene in a 45 degree view
-    f.presets[2] = Camera{glm::dvec3(mid, height), glm::dvec3(mid, 0), 45};
+    f.presets[2] = topCamera(scene);
     setFlightCamera(f, start ? *start : f.presets[0]);
     keepSane(f);
     return f;

@@ -1,10 +1,9 @@
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 
+#include "bench/progress.h"
 #include "camera/camera_path.h"
 #include "cli/command_setup.h"
 #include "gpu/owner.h"
@@ -51,27 +50,6 @@ default airport when omitted) headless.
 Limits: files up to 256 MiB, and 4194304 line points and triangle indices.
 Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
 )";
-
-std::string formatSeconds(double s) {
-    int t = int(s + 0.5);
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
-    return buf;
-}
-
-// A progress bar on a terminal; a line every tenth of the way otherwise.
-void progress(int done, int total, double elapsed) {
-    double fps = elapsed > 0 ? done / elapsed : 0;
-    double left = fps > 0 ? (total - done) / fps : 0;
-    if (isatty(STDERR_FILENO)) {
-        int width = 30, filled = total ? done * width / total : width;
-        std::fprintf(stderr, "\r[%s%s] %d/%d frames  %.1f fps  %s left ", std::string(size_t(filled), '#').c_str(),
-                     std::string(size_t(width - filled), '-').c_str(), done, total, fps, formatSeconds(left).c_str());
-        if (done == total) std::fprintf(stderr, "\n");
-    } else if (done == total || (total >= 10 && done % (total / 10) == 0)) {
-        std::fprintf(stderr, "%d/%d frames  %.1f fps  %s left\n", done, total, fps, formatSeconds(left).c_str());
-    }
-}
 
 PngImage toPng(HeadlessFrame&& f, bool coverage) {
     return PngImage{int(f.width), int(f.height), int(f.channels), coverage ? 16 : 8, std::move(f.samples)};
@@ -180,7 +158,8 @@ int runRender(const std::vector<std::string>& args) {
             char name[64];
             std::snprintf(name, sizeof name, "frame_%0*d.png", digits, int(i));
             writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(f), coverage));
-            progress(int(i) + 1, frames, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            printProgress(int(i) + 1, frames, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                          "frames");
         });
         for (int i = 0; i < frames && clean(); ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;

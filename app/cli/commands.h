@@ -10,5 +10,6 @@ int runInfo(const std::vector<std::string>& args);
 int runView(const std::vector<std::string>& args);
 int runDemo(const std::vector<std::string>& args);
 int runConvert(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
 
 } // namespace tarmac

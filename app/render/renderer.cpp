@@ -49,8 +49,11 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     r.cellTable = createDeviceBuffer(dev, scene.grid.table.data(), scene.grid.table.size() * sizeof(glm::uvec2), ssbo);
     r.cellLists = createDeviceBuffer(dev, scene.grid.lists.data(), scene.grid.lists.size() * sizeof(uint32_t), ssbo);
     r.levels = createDeviceBuffer(dev, scene.gpuLevels.data(), scene.gpuLevels.size() * sizeof(gpu::GridLevel), ssbo);
-    // Multisampling only smooths polygon edges; a scene without ground polygons has none.
-    r.samples = scene.flatDraws.empty() && scene.raisedDraws.empty() ? VK_SAMPLE_COUNT_1_BIT : pickSamples(dev);
+    // Multisampling is for the silhouettes of raised geometry (buildings), which hide
+    // markings and stand out against the sky. Flat polygons lie under the markings, their
+    // edges pavement against grass; they cover the whole screen on an airport, and drawn
+    // single-sampled the ground pass costs a quarter of what it did with 4 samples.
+    r.samples = scene.raisedDraws.empty() ? VK_SAMPLE_COUNT_1_BIT : pickSamples(dev);
 
     VkDescriptorSetLayoutBinding bindings[kSetBindings]{};
     for (uint32_t i = 0; i < kSetBindings; ++i) {

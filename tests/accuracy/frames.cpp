@@ -7,13 +7,6 @@ namespace tarmac::accuracy {
 
 namespace {
 
-// Distance of the eye past the runway's first threshold, along the runway.
-double pastThreshold(const Scene& scene, const Camera& c) {
-    glm::dvec2 a = scene.runways.empty() ? glm::dvec2(0) : scene.runways[0].threshold1;
-    glm::dvec2 b = scene.runways.empty() ? glm::dvec2(1, 0) : scene.runways[0].threshold2;
-    return glm::dot(glm::dvec2(c.eye) - a, glm::normalize(b - a));
-}
-
 // The touchdown point of approachPath: aiming point (300 m) plus 150 m for a 3 km runway.
 constexpr double kTouchdown = 450;
 
@@ -24,20 +17,6 @@ std::string metres(const char* what, double m) {
 }
 
 } // namespace
-
-Camera approachCameraAt(const Scene& scene, double beforeThreshold, double fovDeg) {
-    CameraPath path = approachPath(scene);
-    // The eye moves forward monotonically along the runway: bisect the path's time.
-    double lo = path.keys.front().time, hi = path.keys.back().time;
-    for (int i = 0; i < 100; ++i) {
-        double mid = 0.5 * (lo + hi);
-        if (pastThreshold(scene, evaluatePath(path, mid)) < -beforeThreshold) lo = mid;
-        else hi = mid;
-    }
-    Camera c = evaluatePath(path, 0.5 * (lo + hi));
-    c.fovDeg = fovDeg;
-    return c;
-}
 
 std::vector<Shot> approachShots(const Scene& scene, int count, double fovDeg) {
     std::vector<Shot> shots;

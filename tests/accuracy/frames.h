@@ -13,10 +13,6 @@ struct Shot {
     Camera camera;
 };
 
-// The approach path's camera where the eye is `beforeThreshold` metres before the
-// runway's threshold (negative: past it), with the field of view replaced.
-Camera approachCameraAt(const Scene& scene, double beforeThreshold, double fovDeg);
-
 // `count` frames from 10 km before the threshold to just before touchdown, evenly spaced
 // in the logarithm of the distance to the touchdown point, so that every distance band
 // gets frames (an even spacing in time would spend them all far away).

@@ -1,0 +1,1 @@
+tarmac_layer(bench SOURCES measure.cpp progress.cpp report.cpp run.cpp scaling.cpp views.cpp LAYERS render reference airport)

@@ -1,0 +1,51 @@
+// One method on one view, as the benchmark measures it: the marking pass's GPU time from
+// timestamp queries (after warm-up frames; median and quartiles of the repeats), the
+// ground pass's, the segments it evaluated per pixel (a cost no machine changes), and its
+// coverage error against the CPU reference at the error pass's size.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "bench/views.h"
+#include "reference/coverage_error.h"
+#include "render/method.h"
+
+namespace tarmac {
+
+struct Timing {
+    double median = 0, q1 = 0, q3 = 0, min = 0; // milliseconds
+    int frames = 0;
+};
+Timing summarise(std::vector<double> ms);
+
+struct FrameSettings {
+    VkExtent2D size{1280, 720};
+    int warmup = 2, repeats = 9;
+};
+
+struct PassFigures {
+    Timing marking;
+    double groundMs = 0; // median
+    // The shader's segment evaluations were counted (seed, tarmac; brute force evaluates
+    // every segment by definition, and a second frame of it would double its cost).
+    bool counted = false;
+    double segmentsMean = 0; // per pixel that looked any up
+    uint32_t segmentsMax = 0;
+};
+
+// Times `m` rendering `cam` at settings.size, then counts its evaluations in a frame of
+// their own (the counters' atomics would slow the timed ones).
+PassFigures timePasses(const Device& dev, MethodRenderer& m, const Camera& cam, const FrameSettings& settings);
+
+// `m`'s coverage of `cam` at `size`, row-major, row 0 at the top, in [0, 1].
+std::vector<double> renderCoverage(const Device& dev, MethodRenderer& m, const Camera& cam, VkExtent2D size);
+
+struct MethodRun {
+    std::string method, setting, view;
+    PassFigures passes;
+    CoverageError error;
+    size_t gpuBytes = 0;
+    double preprocessMs = 0; // the scene's preparation plus the method's own
+};
+
+} // namespace tarmac

@@ -1,0 +1,51 @@
+// `tarmac bench`: every method on the same views, frames and device in one run, then
+// the scaling runs (synthetic scenes growing in segments, images growing in pixels).
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bench/measure.h"
+#include "marking/prepared_scene.h"
+#include "reference/reference.h"
+
+namespace tarmac {
+
+struct BenchOptions {
+    FrameSettings frames;                 // the views' timed frames
+    VkExtent2D errorSize{320, 180};       // the error pass (the reference costs per pixel)
+    std::vector<Method> methods{std::begin(kAllMethods), std::end(kAllMethods)};
+    std::vector<double> texels{0.05, 0.1, 0.2}; // one bitmap run per texel size, metres
+    ReferenceOptions reference;
+    // Scaling runs; none when `segmentCounts` and `imageSizes` are empty.
+    std::vector<size_t> segmentCounts;
+    std::vector<VkExtent2D> imageSizes;
+    FrameSettings scalingFrames{{640, 360}, 1, 5};
+    size_t bruteUpTo = 10000; // brute force's cost grows with the scene: only this far
+};
+
+struct ScalingRun {
+    std::string series; // "fixed area", "fixed density", "image size"
+    std::string method;
+    size_t segments = 0;
+    double side = 0; // metres: the synthetic square
+    VkExtent2D size{};
+    PassFigures passes;
+    size_t gpuBytes = 0;
+    double preprocessMs = 0;
+    double peakRssMiB = 0; // the process's peak resident memory so far
+};
+
+struct BenchResults {
+    std::string device;
+    VkExtent2D size{}, errorSize{};
+    std::vector<MethodRun> runs;
+    std::vector<ScalingRun> scaling;
+    double seconds = 0;
+};
+
+// `progress` is told each finished step: (done, total, what).
+BenchResults runBench(const Device& dev, const PreparedScene& scene, const BenchOptions& options,
+                      const std::function<void(int, int, const std::string&)>& progress);
+
+} // namespace tarmac

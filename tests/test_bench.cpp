@@ -1,0 +1,116 @@
+// `tarmac bench --quick`: the instrument works. Its figures are not checked for speed
+// (a loaded machine moves them), only for being complete and sane.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "scene/image_io.h"
+#include "test_support.h"
+
+using namespace tarmac;
+
+namespace {
+
+// Rows of a CSV file with a header, quoted fields allowed (no quotes inside them).
+std::vector<std::map<std::string, std::string>> readCsv(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::vector<std::string> header;
+    std::vector<std::map<std::string, std::string>> rows;
+    auto split = [](const std::string& l) {
+        std::vector<std::string> fields(1);
+        bool quoted = false;
+        for (char c : l) {
+            if (c == '"') quoted = !quoted;
+            else if (c == ',' && !quoted) fields.emplace_back();
+            else fields.back() += c;
+        }
+        return fields;
+    };
+    if (std::getline(in, line)) header = split(line);
+    while (std::getline(in, line)) {
+        std::vector<std::string> f = split(line);
+        EXPECT_EQ(f.size(), header.size()) << path << ": " << line;
+        std::map<std::string, std::string> row;
+        for (size_t i = 0; i < header.size() && i < f.size(); ++i) row[header[i]] = f[i];
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+double number(const std::map<std::string, std::string>& row, const std::string& column) {
+    auto it = row.find(column);
+    if (it == row.end() || it->second.empty()) return NAN;
+    return std::stod(it->second);
+}
+
+} // namespace
+
+TEST(Bench, QuickRunIsCompleteAndSane) {
+    std::string dir = test::outputDir("bench-quick");
+    test::RunResult r = test::runTarmac({"bench", "--quick", "--out-dir", dir}, "timeout 600");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    for (const char* part : {"targets:", "tarmac", "x empty", "faster than brute", "written: "})
+        EXPECT_NE(r.out.find(part), std::string::npos) << part << " missing from:\n" << r.out;
+
+    auto runs = readCsv(dir + "/bench.csv");
+    const std::set<std::string> methods = {"seed", "tarmac", "brute", "bitmap", "empty"};
+    std::map<std::string, std::set<std::string>> methodsPerView;
+    std::map<std::string, std::map<std::string, double>> timePerView;
+    for (const auto& row : runs) {
+        std::string view = row.at("view"), method = row.at("method");
+        methodsPerView[view].insert(method);
+        timePerView[view][method] = number(row, "marking_median_ms");
+        for (const char* c : {"marking_median_ms", "error_mean", "error_p99", "ink", "gpu_bytes", "preprocess_ms"})
+            EXPECT_TRUE(std::isfinite(number(row, c))) << view << " " << method << " " << c;
+        EXPECT_GE(number(row, "error_mean"), 0);
+        EXPECT_LE(number(row, "error_p99"), 1.0);
+        EXPECT_GT(number(row, "gpu_bytes"), 0);
+        if (method == "seed" || method == "tarmac") EXPECT_TRUE(std::isfinite(number(row, "segments_mean")));
+        // The methods that paint markings paint about the reference's ink; empty none.
+        if (method == "tarmac" || method == "brute") EXPECT_NEAR(number(row, "ink"), 1.0, 0.1) << view << " " << method;
+        if (method == "empty") EXPECT_EQ(number(row, "ink"), 0.0) << view;
+    }
+    EXPECT_EQ(methodsPerView.size(), 7u) << "touchdown, four approach views, taxi, top";
+    for (const auto& [view, present] : methodsPerView) {
+        EXPECT_EQ(present, methods) << view;
+        // The constant pass is the floor: every method costs more.
+        for (const auto& [method, ms] : timePerView[view])
+            if (method != "empty") EXPECT_GT(ms, timePerView[view]["empty"]) << view << " " << method;
+    }
+
+    auto scaling = readCsv(dir + "/scaling.csv");
+    std::set<std::string> series;
+    for (const auto& row : scaling) {
+        series.insert(row.at("series"));
+        EXPECT_TRUE(std::isfinite(number(row, "marking_median_ms")));
+        EXPECT_GT(number(row, "segments"), 0);
+    }
+    EXPECT_EQ(series, (std::set<std::string>{"fixed area", "fixed density", "image size"}));
+
+    for (const char* plot : {"speed_error.png", "scaling_segments.png", "scaling_size.png"}) {
+        PngImage png = readPng(dir + "/" + plot);
+        EXPECT_GT(png.width, 500) << plot;
+        EXPECT_FALSE(std::filesystem::exists(dir + "/" + plot + ".tmp")) << plot;
+    }
+}
+
+TEST(Bench, BadInputIsOneLineWithExit2) {
+    for (std::vector<std::string> args : {std::vector<std::string>{"bench", "--methods", "fast"},
+                                          {"bench", "--texels", "0"},
+                                          {"bench", "--size", "0x5"},
+                                          {"bench", "--frobnicate"}}) {
+        test::RunResult r = test::runTarmac(args);
+        EXPECT_EQ(r.exitCode, 2) << args[1];
+        EXPECT_EQ(test::messageLines(r.err).size(), 1u) << r.err;
+    }
+    test::RunResult help = test::runTarmac({"bench", "--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_NE(help.out.find("--quick"), std::string::npos);
+}
