@@ -35,7 +35,8 @@ add_dependencies(tarmac_accuracy tarmac)
 # Unit tests link the layers below the GPU only: math, grid, loaders, paths, flight model,
 # airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
-  test_camera_path.cpp test_pyramid.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp)
+  test_camera_path.cpp test_pyramid.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
+  test_seed_grid.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_unit_tests tarmac)
@@ -49,7 +50,7 @@ target_compile_options(tarmac_vulkan_probe PRIVATE ${TARMAC_WARNINGS})
 
 add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp
   test_validation.cpp test_hard_cases.cpp test_hard_cameras.cpp test_hard_offsets.cpp hard_case_support.cpp
-  test_apt_cli.cpp)
+  test_apt_cli.cpp test_seed.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
 target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TARGET_FILE:tarmac_vulkan_probe>")
 add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe)

@@ -66,7 +66,7 @@ std::string cameraArgument(glm::dvec3 v) {
 }
 
 Rendered renderHardCase(const std::string& name, const std::string& gltf, const Camera& cam, int width, int height,
-                        const std::string& prefix) {
+                        const std::string& prefix, const std::vector<std::string>& extraArgs) {
     Rendered r;
     // Per test as well: two tests of one case run as two processes, perhaps at once (ctest -j).
     const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -76,6 +76,7 @@ Rendered renderHardCase(const std::string& name, const std::string& gltf, const 
     std::vector<std::string> common = {"render", file, "--eye", cameraArgument(cam.eye), "--target",
                                        cameraArgument(cam.target), "--fov", std::to_string(cam.fovDeg), "--size",
                                        std::to_string(width) + "x" + std::to_string(height)};
+    common.insert(common.end(), extraArgs.begin(), extraArgs.end());
     std::vector<std::string> coverage = common, colour = common;
     coverage.insert(coverage.end(), {"--coverage", "--out", dir + "/coverage.png"});
     colour.insert(colour.end(), {"--out", dir + "/colour.png"});

@@ -25,9 +25,10 @@ struct Rendered {
 // Writes `gltf` (JSON text) as NAME.gltf, renders it (coverage, then colour) and computes
 // the reference. Fails the test on a non-zero exit, a validation error, or a colour pixel
 // outside every mix of sky, ground and the marking colours (a NaN or Inf coverage ends up
-// there: black, or a channel past the markings'). `prefix` goes before the program.
+// there: black, or a channel past the markings'). `prefix` goes before the program,
+// `extraArgs` after its own arguments (--method seed).
 Rendered renderHardCase(const std::string& name, const std::string& gltf, const Camera& cam, int width, int height,
-                        const std::string& prefix = "");
+                        const std::string& prefix = "", const std::vector<std::string>& extraArgs = {});
 
 struct CoverageFigures {
     size_t active = 0;

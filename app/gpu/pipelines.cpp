@@ -103,6 +103,7 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkF
                    nullptr, false};
     switch (shader) {
     case MarkingShader::Tarmac: break;
+    case MarkingShader::Seed: d.frag = spv_seed_frag, d.fragBytes = sizeof spv_seed_frag; break;
     case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;
     }
     return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);

@@ -8,9 +8,10 @@ namespace tarmac {
 
 enum class GroundKind { Flat, Raised };
 
-// The fragment shaders a marking pass can run: tarmac's own and a constant (the floor
-// any marking pass pays). All read the frame's set 0; a shader may also read set 2.
-enum class MarkingShader { Tarmac, Empty };
+// The fragment shaders a marking pass can run: tarmac's own, the published method as
+// written (seed.frag) and a constant (the floor any marking pass pays). All read the
+// frame's set 0; a shader may also read set 2.
+enum class MarkingShader { Tarmac, Seed, Empty };
 
 // The marking pass: a full-screen triangle into one colour attachment.
 VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format,

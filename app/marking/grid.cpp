@@ -148,6 +148,40 @@ CurveHull curveHull(const CurveSegment& s) {
     return h;
 }
 
+void fillCells(Grid& g, std::vector<uint64_t> entries) {
+    g.lists.clear();
+    g.maxProbe = 0;
+    g.maxSegmentsPerCell = 0;
+    std::sort(entries.begin(), entries.end());
+    entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+
+    size_t cells = 0;
+    for (size_t i = 0; i < entries.size(); ++i)
+        if (i == 0 || (entries[i] >> 32) != (entries[i - 1] >> 32)) ++cells;
+    size_t tableSize = 2;
+    while (tableSize < 2 * cells) tableSize *= 2;
+    g.table.assign(tableSize, glm::uvec2(gpu::kEmptyCellKey, 0));
+    uint32_t mask = uint32_t(tableSize - 1);
+    for (size_t i = 0; i < entries.size();) {
+        uint32_t key = uint32_t(entries[i] >> 32);
+        size_t j = i;
+        while (j < entries.size() && uint32_t(entries[j] >> 32) == key) ++j;
+        uint32_t slot = gpu::tm_cellHash(key) & mask, probe = 0;
+        while (g.table[slot].x != gpu::kEmptyCellKey) {
+            slot = (slot + 1) & mask;
+            ++probe;
+        }
+        g.maxProbe = std::max(g.maxProbe, probe);
+        g.table[slot] = glm::uvec2(key, uint32_t(g.lists.size()));
+        g.lists.push_back(uint32_t(j - i));
+        for (size_t k = i; k < j; ++k) g.lists.push_back(uint32_t(entries[k] & 0xFFFFFFFFu));
+        g.maxSegmentsPerCell = std::max(g.maxSegmentsPerCell, uint32_t(j - i));
+        i = j;
+    }
+    g.occupiedCells = uint32_t(cells);
+    g.meanSegmentsPerCell = cells ? double(entries.size()) / double(cells) : 0;
+}
+
 Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     Grid g;
     g.filterMargin = opt.filterMargin;
@@ -200,34 +234,7 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
         appendCells(hulls[i], segs[i].reach + opt.filterMargin, f, keys);
         for (uint32_t k : keys) entries.push_back((uint64_t(k) << 32) | i);
     }
-    std::sort(entries.begin(), entries.end());
-    entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
-
-    size_t cells = 0;
-    for (size_t i = 0; i < entries.size(); ++i)
-        if (i == 0 || (entries[i] >> 32) != (entries[i - 1] >> 32)) ++cells;
-    size_t tableSize = 2;
-    while (tableSize < 2 * cells) tableSize *= 2;
-    g.table.assign(tableSize, glm::uvec2(gpu::kEmptyCellKey, 0));
-    uint32_t mask = uint32_t(tableSize - 1);
-    for (size_t i = 0; i < entries.size();) {
-        uint32_t key = uint32_t(entries[i] >> 32);
-        size_t j = i;
-        while (j < entries.size() && uint32_t(entries[j] >> 32) == key) ++j;
-        uint32_t slot = gpu::tm_cellHash(key) & mask, probe = 0;
-        while (g.table[slot].x != gpu::kEmptyCellKey) {
-            slot = (slot + 1) & mask;
-            ++probe;
-        }
-        g.maxProbe = std::max(g.maxProbe, probe);
-        g.table[slot] = glm::uvec2(key, uint32_t(g.lists.size()));
-        g.lists.push_back(uint32_t(j - i));
-        for (size_t k = i; k < j; ++k) g.lists.push_back(uint32_t(entries[k] & 0xFFFFFFFFu));
-        g.maxSegmentsPerCell = std::max(g.maxSegmentsPerCell, uint32_t(j - i));
-        i = j;
-    }
-    g.occupiedCells = uint32_t(cells);
-    g.meanSegmentsPerCell = cells ? double(entries.size()) / double(cells) : 0;
+    fillCells(g, std::move(entries));
     return g;
 }
 

@@ -37,6 +37,11 @@ struct Grid {
 
 Grid buildGrid(const std::vector<CurveSegment>& segments, const GridOptions& options);
 
+// Fills a grid's hash table (list1) and cell lists (list2) from (cell key << 32 | segment)
+// entries, in any order with duplicates; the grid's frame (origin, size, cells) is the
+// caller's. buildGrid and other membership rules (the seed's chords) share it.
+void fillCells(Grid& g, std::vector<uint64_t> entries);
+
 // The segments listed for the cell holding a world point (empty outside every cell).
 std::span<const uint32_t> cellSegments(const Grid& grid, glm::dvec2 world);
 

@@ -1,7 +1,10 @@
 #include "render/method.h"
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
+
+#include "marking/seed_grid.h"
 
 namespace tarmac {
 
@@ -33,7 +36,15 @@ void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method 
     case Method::Tarmac: break;
     case Method::Brute: m.variant = gpu::kVariantBruteForce; break;
     case Method::Empty: ro.shader = MarkingShader::Empty; break;
-    case Method::Seed:
+    case Method::Seed: {
+        m.ownScene = std::make_unique<PreparedScene>(prepareSeedScene(scene));
+        m.scene = m.ownScene.get();
+        ro.shader = MarkingShader::Seed;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "chord-only cells of %g m", m.scene->grid.levels[0].cellSize);
+        m.setting = buf;
+        break;
+    }
     case Method::Bitmap: throw std::runtime_error(std::string("method ") + methodName(method) + " is not built yet");
     }
     m.preprocessMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
