@@ -23,9 +23,10 @@ layout(binding = kBindingGround) uniform sampler2D groundImage;
 
 layout(location = 0) out vec4 outColor;
 
-// With end angles below 80 degrees the curve stays within 1.35 half lengths of the chord
-// midpoint: a cheap reject before the full evaluation.
-const float kBulgeReach = 1.35;
+// Past the end of a segment its stroke runs on to the join's cut, at most 30 degrees from
+// the end's normal (sharper joins are not cut): within 1.155 reach of the chord's frame
+// box on either axis (reach (tan 30 sin + cos) <= reach sqrt(4/3)).
+const float kPastEndReach = 1.2;
 // Footprints shorter than this (metres) along their long axis are not sliced: the
 // straight-edge model is exact enough there, and slicing costs a lookup per slice.
 const float kMinSliceLength = 0.5;
@@ -69,8 +70,15 @@ void flushMarking(inout Accum a) {
 void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) {
     Segment s = segments[id];
     vec2 rel = p0 - s.mid;
-    float r = kBulgeReach * s.halfLength + s.reach + reach;
-    if (dot(rel, rel) > r * r) return;
+    vec2 n = vec2(-s.dir.y, s.dir.x);
+    vec2 p = vec2(dot(rel, s.dir), dot(rel, n));
+    // A cell lists every segment whose widened stroke reaches any of it, but a pixel's
+    // footprint is far smaller than a cell: reject, before the full evaluation, the
+    // segments whose stroke lies beyond the footprint. The curve stays within the larger
+    // of its support arcs' sagittas, (L/2) |s| / (1 + c), of the chord.
+    float bulge = s.halfLength * max(abs(s.s1) / max(1.0 + s.c1, 1e-6), abs(s.s2) / max(1.0 + s.c2, 1e-6));
+    float pad = kPastEndReach * s.reach + reach;
+    if (abs(p.x) > s.halfLength + pad || abs(p.y) > bulge + pad) return;
     if (s.marking != a.marking) {
         flushMarking(a);
         a.marking = s.marking;
@@ -82,7 +90,6 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
         a.style.dashOff = m.dashOff;
     }
     ++a.evaluated;
-    vec2 n = vec2(-s.dir.y, s.dir.x);
     TM_Shape sh;
     sh.halfLength = s.halfLength;
     sh.c1 = s.c1;
@@ -93,7 +100,6 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     a.style.arcStart = s.arcStart;
     a.style.joinTurn1 = s.joinTurn1;
     a.style.joinTurn2 = s.joinTurn2;
-    vec2 p = vec2(dot(rel, s.dir), dot(rel, n));
     vec2 fx = vec2(dot(jx, s.dir), dot(jx, n)), fy = vec2(dot(jy, s.dir), dot(jy, n));
     uint caps = s.flags & 0xFu;
     float scale = (s.flags >> kSegDensityShift) != 0u ? unpackHalf2x16(s.flags >> kSegDensityShift).x : 1.0;
