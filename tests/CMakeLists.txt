@@ -41,6 +41,11 @@ target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_l
 add_dependencies(tarmac_unit_tests tarmac)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
 
+# Issue 10's preprocessing timings: phases, peak memory and a hash of the output.
+add_executable(tarmac_prepare_timing prepare_timing.cpp)
+target_link_libraries(tarmac_prepare_timing PRIVATE tarmac_airport tarmac_marking tarmac_test_support)
+target_compile_options(tarmac_prepare_timing PRIVATE ${TARMAC_WARNINGS})
+
 # A Vulkan program with deliberate faults, which Validation.* runs to prove the layer
 # settings the render tests use really report them.
 add_executable(tarmac_vulkan_probe vulkan_probe.cpp)

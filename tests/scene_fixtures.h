@@ -14,6 +14,11 @@ Scene styledScene();    // dashes and parallel copies, straight and curved
 // A concrete pad on grass, a marking across it, and a 6 m block standing on part of it.
 Scene buildingScene();
 
+// Issue 10's synthetic scenes: random smoothed polylines of 5 m segments (ten to a
+// polyline, 15 cm wide), about `segments` of them in a square of `side` metres centred on
+// the origin; the same seed gives the same scene. (The generator of the scaling runs.)
+Scene syntheticScene(size_t segments, double side, unsigned seed = 1);
+
 // A box of triangles (for raised geometry) and a flat quad.
 GroundMesh boxMesh(glm::dvec3 lo, glm::dvec3 hi, int material);
 GroundMesh quadMesh(glm::dvec2 lo, glm::dvec2 hi, int material);

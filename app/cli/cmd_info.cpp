@@ -1,4 +1,6 @@
 #include <cstdio>
+#include <cstring>
+#include <string>
 
 #include "cli/command_setup.h"
 #include "cli/commands.h"
@@ -6,6 +8,22 @@
 namespace tarmac {
 
 namespace {
+// The process's peak resident set so far, as /proc/self/status gives it.
+std::string peakMemory() {
+    std::FILE* f = std::fopen("/proc/self/status", "r");
+    if (!f) return "unknown";
+    char line[256];
+    std::string out = "unknown";
+    while (std::fgets(line, sizeof line, f))
+        if (std::strncmp(line, "VmHWM:", 6) == 0) {
+            out = line + 6;
+            out.erase(0, out.find_first_not_of(" \t"));
+            out.erase(out.find_last_not_of(" \t\n") + 1);
+        }
+    std::fclose(f);
+    return out;
+}
+
 const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--airport ICAO] [--cell-size M] [--filter-margin M]
 
 Prints the scene's segment count, extent, ground geometry, domain grid (cell size, cells,
@@ -60,6 +78,8 @@ int runInfo(const std::vector<std::string>& args) {
                 segBytes + markBytes + tableBytes + listBytes + levelBytes + sizeof(gpu::FrameUniforms) + vertexBytes +
                     indexBytes + textureBytes);
     std::printf("preprocessing: %.2f ms\n", s.prepareMs);
+    for (const PhaseTime& t : s.phases) std::printf("  %s: %.2f ms\n", t.name.c_str(), t.ms);
+    std::printf("peak memory (VmHWM): %s\n", peakMemory().c_str());
     return 0;
 }
 

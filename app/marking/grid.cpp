@@ -150,6 +150,7 @@ CurveHull curveHull(const CurveSegment& s) {
 
 Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     Grid g;
+    PhaseClock clock(g.phases);
     g.filterMargin = opt.filterMargin;
     std::vector<CurveHull> hulls;
     Extent ext;
@@ -161,6 +162,7 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
             ext.hi = glm::max(ext.hi, v + reach);
         }
     }
+    clock.mark("hulls");
     Frame f{};
     if (segs.empty()) {
         g.table.assign(2, glm::uvec2(gpu::kEmptyCellKey, 0));
@@ -188,6 +190,7 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
             while (!makeFrame(ext, cell, f)) cell *= 2;
         }
     }
+    clock.mark("cell size");
     g.cellSize = f.cell;
     g.origin = f.origin;
     g.columns = f.columns;
@@ -200,8 +203,10 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
         appendCells(hulls[i], segs[i].reach + opt.filterMargin, f, keys);
         for (uint32_t k : keys) entries.push_back((uint64_t(k) << 32) | i);
     }
+    clock.mark("cells");
     std::sort(entries.begin(), entries.end());
     entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+    clock.mark("sort");
 
     size_t cells = 0;
     for (size_t i = 0; i < entries.size(); ++i)
@@ -228,6 +233,7 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     }
     g.occupiedCells = uint32_t(cells);
     g.meanSegmentsPerCell = cells ? double(entries.size()) / double(cells) : 0;
+    clock.mark("hash");
     return g;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "marking/curve.h"
+#include "marking/phase_times.h"
 
 namespace tarmac {
 
@@ -33,6 +34,7 @@ struct Grid {
     uint32_t occupiedCells = 0;
     uint32_t maxSegmentsPerCell = 0;
     double meanSegmentsPerCell = 0;
+    std::vector<PhaseTime> phases; // where buildGrid spent its time
 };
 
 Grid buildGrid(const std::vector<CurveSegment>& segments, const GridOptions& options);

@@ -198,8 +198,16 @@ void appendList(std::vector<uint32_t>& lists, const std::vector<uint32_t>& ids) 
 
 GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     GridPyramid p;
+    PhaseClock clock(p.phases);
+    auto gridPhases = [&](size_t k, const Grid& g) {
+        for (const PhaseTime& t : g.phases) p.phases.push_back({"level " + std::to_string(k) + " " + t.name, t.ms});
+    };
     p.levels.push_back(buildGrid(segs, opt));
+    clock.mark("level 0 grid");
+    p.phases.pop_back();
+    gridPhases(0, p.levels[0]);
     replaceOverfullCells(p.levels[0], scene, segs, p);
+    clock.mark("level 0 overfull cells");
     std::vector<uint32_t> levelIds(segs.size()); // the coarsest level built so far
     for (uint32_t i = 0; i < segs.size(); ++i) levelIds[i] = i;
     double span = sceneSpan(segs);
@@ -208,6 +216,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
     for (int k = 1; k < kMaxLevels && margin < span; ++k) {
         margin *= 2;
         LevelSegments content = levelSegments(scene, segs, margin);
+        const std::string level = "level " + std::to_string(k);
         std::vector<CurveSegment> levelSegs;
         levelIds.clear();
         for (uint32_t i : content.kept) levelSegs.push_back(segs[i]), levelIds.push_back(i);
@@ -217,10 +226,14 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
             levelSegs.push_back(s);
             p.standIns.push_back(s);
         }
-        GridOptions level = opt;
-        level.filterMargin = margin;
-        level.cellSize = std::max(p.levels[0].cellSize, std::exp2(std::ceil(std::log2(margin))));
-        Grid g = buildGrid(levelSegs, level);
+        clock.mark(level + " stand-ins");
+        GridOptions levelOptions = opt;
+        levelOptions.filterMargin = margin;
+        levelOptions.cellSize = std::max(p.levels[0].cellSize, std::exp2(std::ceil(std::log2(margin))));
+        Grid g = buildGrid(levelSegs, levelOptions);
+        clock.mark("");
+        p.phases.pop_back();
+        gridPhases(size_t(k), g);
         // Local ids to global ones; ascending ids keep each marking's segments together.
         for (uint32_t at = 0; at < g.lists.size();) {
             uint32_t n = g.lists[at];
@@ -228,7 +241,9 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
             std::sort(g.lists.begin() + at + 1, g.lists.begin() + at + 1 + n);
             at += n + 1;
         }
+        clock.mark(level + " global ids");
         replaceOverfullCells(g, scene, segs, p);
+        clock.mark(level + " overfull cells");
         p.levels.push_back(std::move(g));
     }
     for (const Grid& g : p.levels) {
@@ -237,6 +252,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         for (glm::uvec2 e : g.table) p.table.push_back(e.x == gpu::kEmptyCellKey ? e : glm::uvec2(e.x, e.y + listBase));
         p.lists.insert(p.lists.end(), g.lists.begin(), g.lists.end());
     }
+    clock.mark("flatten levels");
     std::sort(levelIds.begin(), levelIds.end());
     if (levelIds.size() > kMaxListed) {
         // Footprints beyond the coarsest margin see the whole scene as its mean ink.
@@ -256,6 +272,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
     for (uint32_t i = 0; i < segs.size(); ++i) all[i] = i;
     p.sceneList = uint32_t(p.lists.size());
     appendList(p.lists, all);
+    clock.mark("coarsest and scene lists");
     return p;
 }
 

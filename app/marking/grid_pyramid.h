@@ -24,6 +24,7 @@ struct GridPyramid {
     std::vector<uint32_t> tableOffsets;
     uint32_t coarsestList = 0; // offset in lists of the coarsest level's whole set (count, ids)
     uint32_t sceneList = 0;    // offset in lists of every scene segment (brute force)
+    std::vector<PhaseTime> phases; // per level: stand-ins, the grid's phases, overfull cells
 };
 
 GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& segments, const GridOptions& options);

@@ -58,9 +58,14 @@ void prepareGround(PreparedScene& p) {
 PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     auto start = std::chrono::steady_clock::now();
     PreparedScene p;
+    PhaseClock clock(p.phases);
     p.scene = std::move(scene);
     p.segments = buildSegments(p.scene);
+    clock.mark("curves");
     p.grid = buildPyramid(p.scene, p.segments, gridOptions);
+    clock.mark("");
+    p.phases.pop_back();
+    p.phases.insert(p.phases.end(), p.grid.phases.begin(), p.grid.phases.end());
     if (!p.segments.empty()) {
         const Grid& g = p.grid.levels[0];
         p.localOrigin = glm::floor(g.origin + 0.5 * g.cellSize * glm::dvec2(g.columns, g.rows));
@@ -109,7 +114,9 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     for (const Marking& m : p.scene.markings)
         p.gpuMarkings.push_back({m.color, float(m.dashOn), float(m.dashOff), float(m.spacing), uint32_t(m.lines)});
     for (glm::vec4 colour : p.grid.paints) p.gpuMarkings.push_back({colour, 0.0f, 0.0f, 0.0f, 1u});
+    clock.mark("GPU images");
     prepareGround(p);
+    clock.mark("ground");
     p.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return p;
 }

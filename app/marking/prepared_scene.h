@@ -31,6 +31,7 @@ struct PreparedScene {
     std::vector<GroundDraw> raisedDraws; // standing above it: depth-tested, hide markings
     size_t groundTriangles = 0, droppedTriangles = 0; // dropped: wholly below the ground
     double prepareMs = 0;
+    std::vector<PhaseTime> phases; // curves, the pyramid's phases, GPU images, ground
 };
 
 // Builds segments and grid; positions go to the GPU relative to localOrigin (the scene's
