@@ -9,6 +9,7 @@
 #include "airport/builtin_scene.h"
 #include "marking/grid_pyramid.h"
 #include "reference/reference.h"
+#include "scene_fixtures.h"
 
 using namespace tarmac;
 
@@ -122,5 +123,76 @@ TEST(Pyramid, CellsWithThousandsOfStrokesBecomeTheirMeanInk) {
     for (const CurveSegment& s : p.standIns) {
         EXPECT_GT(s.density, 0.0);
         EXPECT_LE(s.density, 1.0);
+    }
+}
+
+namespace {
+
+// Every segment of a level's set within the level's margin of a point is in its cell's list.
+void expectCompleteLevels(const GridPyramid& p, const std::vector<CurveSegment>& segs, double side, int points) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-0.5 * side - 10, 0.5 * side + 10);
+    for (size_t k = 0; k < p.levels.size(); ++k) {
+        const Grid& g = p.levels[k];
+        std::vector<uint32_t> set = levelSet(g);
+        int checked = 0;
+        for (int i = 0; i < points; ++i) {
+            glm::dvec2 q(u(rng), u(rng));
+            std::span<const uint32_t> listed = cellSegments(g, q);
+            ASSERT_TRUE(std::is_sorted(listed.begin(), listed.end()));
+            for (uint32_t id : set) {
+                const CurveSegment& s = globalSegment(p, segs, id);
+                if (glm::length(q - s.mid) > s.halfLength * 1.5 + s.reach + g.filterMargin) continue;
+                if (exactCurveDistance(s, q) > s.reach + g.filterMargin) continue;
+                ++checked;
+                // An overfull cell lists its boxes instead, which cover what it held.
+                if (!listed.empty() && std::all_of(listed.begin(), listed.end(), [&](uint32_t l) { return l >= segs.size(); }))
+                    continue;
+                ASSERT_TRUE(std::find(listed.begin(), listed.end(), id) != listed.end())
+                    << "level " << k << ": segment " << id << " within the margin of (" << q.x << ", " << q.y
+                    << ") is not listed";
+            }
+        }
+        EXPECT_GT(checked, 0) << "level " << k;
+    }
+}
+
+} // namespace
+
+TEST(Pyramid, DenseSyntheticSceneListsEverySegmentWhereverItReaches) {
+    // Issue 10's kind of scene, packed: 6000 segments of 5 m in 200 m x 200 m.
+    Scene scene = test::syntheticScene(6000, 200);
+    std::vector<CurveSegment> segs = buildSegments(scene);
+    GridPyramid p = buildPyramid(scene, segs, {});
+    ASSERT_GE(p.levels.size(), 5u);
+    expectCompleteLevels(p, segs, 200, 600);
+}
+
+TEST(Pyramid, SameListsWhateverTheThreadCount) {
+    Scene scene = test::syntheticScene(20000, 400);
+    std::vector<CurveSegment> segs = buildSegments(scene);
+    GridOptions one, two, three;
+    one.threads = 1, two.threads = 2, three.threads = 3;
+    GridPyramid a = buildPyramid(scene, segs, one);
+    for (const GridOptions& opt : {two, three}) {
+        GridPyramid b = buildPyramid(scene, segs, opt);
+        ASSERT_EQ(a.levels.size(), b.levels.size());
+        for (size_t k = 0; k < a.levels.size(); ++k) {
+            EXPECT_EQ(a.levels[k].cellSize, b.levels[k].cellSize) << "level " << k;
+            EXPECT_TRUE(a.levels[k].table == b.levels[k].table) << "level " << k;
+            EXPECT_TRUE(a.levels[k].lists == b.levels[k].lists) << "level " << k;
+        }
+        EXPECT_TRUE(a.table == b.table);
+        EXPECT_TRUE(a.lists == b.lists);
+        EXPECT_TRUE(a.paints == b.paints);
+        ASSERT_EQ(a.standIns.size(), b.standIns.size());
+        for (size_t i = 0; i < a.standIns.size(); ++i) {
+            const CurveSegment &x = a.standIns[i], &y = b.standIns[i];
+            EXPECT_TRUE(x.p1 == y.p1 && x.p2 == y.p2 && x.c1 == y.c1 && x.s1 == y.s1 && x.c2 == y.c2 && x.s2 == y.s2 &&
+                        x.halfWidth == y.halfWidth && x.reach == y.reach && x.marking == y.marking &&
+                        x.flags == y.flags && x.density == y.density && x.joinTurn1 == y.joinTurn1 &&
+                        x.joinTurn2 == y.joinTurn2)
+                << "stand-in " << i;
+        }
     }
 }

@@ -27,7 +27,8 @@ std::string peakMemory() {
 const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--airport ICAO] [--cell-size M] [--filter-margin M]
 
 Prints the scene's segment count, extent, ground geometry, domain grid (cell size, cells,
-segments per cell), the bytes of every GPU buffer and the preprocessing time. SCENE
+segments per cell), the bytes of every GPU buffer, the preprocessing time per phase and the
+peak memory (VmHWM). SCENE
 defaults to the built-in default airport; an X-Plane apt.dat file (FILE.dat) needs
 --airport ICAO, and info then also prints the airport's datum (the origin of its x east,
 y north frame) and what the import drew and skipped.

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "layout.h"
+#include "marking/parallel.h"
 
 namespace tarmac {
 
@@ -48,9 +49,10 @@ struct Frame {
     uint32_t columns, rows;
 };
 
-// Appends the keys of every cell within `reach` of the segment's curve.
-void appendCells(const CurveHull& hull, double reach, const Frame& f, std::vector<uint32_t>& keys) {
-    double r = reach + hull.slack;
+// Appends the keys of every cell within `reach` of the segment's curve (its hull: the
+// kHullVertices vertices at `v`, and the slack).
+void appendCells(const glm::dvec2* v, double slack, double reach, const Frame& f, std::vector<uint32_t>& keys) {
+    double r = reach + slack;
     // A hair over half the diagonal, so that rounding never rejects a cell the exact test
     // would keep.
     const double halfDiagonal = f.cell * (0.5 * std::sqrt(2.0) + 1e-9);
@@ -58,18 +60,19 @@ void appendCells(const CurveHull& hull, double reach, const Frame& f, std::vecto
     // widened by the deviation: every sub-chord lies within it, so no cell is lost, the
     // few extra cells are harmless, and each cell is tested once instead of once per
     // overlapping sub-chord.
-    glm::dvec2 first = hull.vertices.front(), last = hull.vertices.back();
+    glm::dvec2 first = v[0], last = v[kHullVertices - 1];
     double deviation = 0;
-    for (glm::dvec2 v : hull.vertices) deviation = std::max(deviation, pointSegmentDistance(v, first, last));
-    std::vector<glm::dvec2> chord;
-    const std::vector<glm::dvec2>* pieces = &hull.vertices;
+    for (int i = 0; i < kHullVertices; ++i) deviation = std::max(deviation, pointSegmentDistance(v[i], first, last));
+    glm::dvec2 chord[2] = {first, last};
+    const glm::dvec2* pieces = v;
+    int count = kHullVertices;
     if (deviation <= 0.05 * f.cell) {
-        chord = {first, last};
-        pieces = &chord;
+        pieces = chord;
+        count = 2;
         r += deviation;
     }
-    for (size_t i = 0; i + 1 < pieces->size(); ++i) {
-        glm::dvec2 a = (*pieces)[i], b = (*pieces)[i + 1];
+    for (int i = 0; i + 1 < count; ++i) {
+        glm::dvec2 a = pieces[i], b = pieces[i + 1];
         glm::dvec2 lo = (glm::min(a, b) - r - f.origin) / f.cell;
         glm::dvec2 hi = (glm::max(a, b) + r - f.origin) / f.cell;
         int c0 = std::max(0, int(std::floor(lo.x))), c1 = std::min(int(f.columns) - 1, int(std::floor(hi.x)));
@@ -115,74 +118,174 @@ bool makeFrame(const Extent& e, double cell, Frame& f) {
     return true;
 }
 
-// List entries (segment, cell) for one cell size, or SIZE_MAX once over `budget`.
-size_t countEntries(const std::vector<CurveHull>& hulls, const std::vector<CurveSegment>& segs,
-                    double margin, const Frame& f, size_t budget) {
+// The cells of each segment for one cell size, without repeats, in segment order: per
+// chunk of segments (one per thread) the keys and where each segment's end.
+struct Cells {
+    struct Chunk {
+        size_t first = 0;
+        std::vector<uint32_t> keys, ends;
+    };
+    std::vector<Chunk> chunks;
     size_t total = 0;
-    std::vector<uint32_t> keys;
-    for (size_t i = 0; i < segs.size(); ++i) {
-        keys.clear();
-        appendCells(hulls[i], segs[i].reach + margin, f, keys);
-        std::sort(keys.begin(), keys.end());
-        total += size_t(std::unique(keys.begin(), keys.end()) - keys.begin());
-        if (total > budget) return SIZE_MAX;
+};
+
+// SIZE_MAX once over `budget` entries (the chunks are then incomplete).
+size_t collectCells(const std::vector<CurveSegment>& segs, const HullRefs& hulls, double margin, const Frame& f,
+                    size_t budget, unsigned threads, Cells& out) {
+    out.chunks.assign(threads, {});
+    size_t used = parallelChunks(segs.size(), threads, 2048, [&](size_t c, size_t begin, size_t end) {
+        Cells::Chunk& chunk = out.chunks[c];
+        chunk.first = begin;
+        chunk.ends.reserve(end - begin);
+        std::vector<uint32_t> keys;
+        for (size_t i = begin; i < end; ++i) {
+            keys.clear();
+            appendCells(hulls.vertices[i], hulls.slack[i], segs[i].reach + margin, f, keys);
+            std::sort(keys.begin(), keys.end());
+            keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+            chunk.keys.insert(chunk.keys.end(), keys.begin(), keys.end());
+            chunk.ends.push_back(uint32_t(chunk.keys.size()));
+            if (chunk.keys.size() > budget) return;
+        }
+    });
+    out.chunks.resize(used);
+    out.total = 0;
+    for (size_t c = 0; c < used; ++c) {
+        if (out.chunks[c].ends.size() != (c + 1 == used ? segs.size() : out.chunks[c + 1].first) - out.chunks[c].first)
+            return SIZE_MAX; // stopped over the budget
+        out.total += out.chunks[c].keys.size();
     }
-    return total;
+    return out.total > budget ? SIZE_MAX : out.total;
+}
+
+// (cell key << 32 | segment), ascending: the cells' keys in segment order, sorted stably by
+// key in two 16-bit counting passes, so each cell's segments stay ascending.
+std::vector<uint64_t> sortedEntries(const Cells& cells) {
+    std::vector<uint64_t> a(cells.total), b(cells.total);
+    size_t at = 0;
+    for (const Cells::Chunk& chunk : cells.chunks) {
+        uint32_t begin = 0;
+        for (size_t k = 0; k < chunk.ends.size(); ++k) {
+            uint64_t seg = chunk.first + k;
+            for (uint32_t e = begin; e < chunk.ends[k]; ++e) a[at++] = (uint64_t(chunk.keys[e]) << 32) | seg;
+            begin = chunk.ends[k];
+        }
+    }
+    std::vector<size_t> count(65537);
+    for (int shift : {32, 48}) {
+        std::fill(count.begin(), count.end(), 0);
+        for (uint64_t e : a) ++count[((e >> shift) & 0xFFFFu) + 1];
+        for (size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+        for (uint64_t e : a) b[count[(e >> shift) & 0xFFFFu]++] = e;
+        a.swap(b);
+    }
+    return a;
+}
+
+double hullInto(const CurveSegment& s, glm::dvec2* v) {
+    for (int i = 0; i <= kHullPieces; ++i) v[i] = curvePoint(s, s.halfLength * (-1.0 + 2.0 * i / kHullPieces));
+    // The curve is smooth between sample points; measure its deviation from each sub-chord
+    // densely and keep a 50% safety factor on top.
+    double slack = 0;
+    for (int i = 0; i < kHullPieces; ++i)
+        for (int k = 1; k < 8; ++k) {
+            double x = s.halfLength * (-1.0 + 2.0 * (i + k / 8.0) / kHullPieces);
+            slack = std::max(slack, pointSegmentDistance(curvePoint(s, x), v[i], v[i + 1]));
+        }
+    return 1.5 * slack + 1e-9 * s.halfLength + 1e-6;
 }
 
 } // namespace
 
 CurveHull curveHull(const CurveSegment& s) {
     CurveHull h;
-    h.slack = 0;
-    for (int i = 0; i <= kHullPieces; ++i)
-        h.vertices.push_back(curvePoint(s, s.halfLength * (-1.0 + 2.0 * i / kHullPieces)));
-    // The curve is smooth between sample points; measure its deviation from each sub-chord
-    // densely and keep a 50% safety factor on top.
-    for (int i = 0; i < kHullPieces; ++i)
-        for (int k = 1; k < 8; ++k) {
-            double x = s.halfLength * (-1.0 + 2.0 * (i + k / 8.0) / kHullPieces);
-            h.slack = std::max(h.slack, pointSegmentDistance(curvePoint(s, x), h.vertices[i], h.vertices[i + 1]));
-        }
-    h.slack = 1.5 * h.slack + 1e-9 * s.halfLength + 1e-6;
+    h.vertices.resize(kHullVertices);
+    h.slack = hullInto(s, h.vertices.data());
     return h;
 }
 
+HullTable curveHulls(const std::vector<CurveSegment>& segs, unsigned threads) {
+    HullTable t;
+    t.vertices.resize(segs.size() * kHullVertices);
+    t.slack.resize(segs.size());
+    parallelChunks(segs.size(), threadCount(threads), 1024, [&](size_t, size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) t.slack[i] = hullInto(segs[i], t.vertices.data() + i * kHullVertices);
+    });
+    return t;
+}
+
 Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
+    HullTable table = curveHulls(segs, opt.threads);
+    HullRefs refs;
+    refs.slack = table.slack;
+    for (size_t i = 0; i < segs.size(); ++i) refs.vertices.push_back(table.of(i));
+    return buildGrid(segs, refs, opt);
+}
+
+Grid buildGrid(const std::vector<CurveSegment>& segs, const HullRefs& hulls, const GridOptions& opt) {
     Grid g;
     PhaseClock clock(g.phases);
+    const unsigned threads = threadCount(opt.threads);
     g.filterMargin = opt.filterMargin;
-    std::vector<CurveHull> hulls;
     Extent ext;
-    for (const CurveSegment& s : segs) {
-        hulls.push_back(curveHull(s));
-        double reach = s.reach + opt.filterMargin + hulls.back().slack;
-        for (glm::dvec2 v : hulls.back().vertices) {
-            ext.lo = glm::min(ext.lo, v - reach);
-            ext.hi = glm::max(ext.hi, v + reach);
+    // Per segment, its hull's box grown by everything appendCells may add to it: a bound
+    // on the cells it lists, which settles most cell-size candidates without listing them.
+    std::vector<glm::dvec4> bounds(segs.size());
+    for (size_t i = 0; i < segs.size(); ++i) {
+        double reach = segs[i].reach + opt.filterMargin + hulls.slack[i];
+        const glm::dvec2* v = hulls.vertices[i];
+        glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+        double deviation = 0;
+        for (int k = 0; k < kHullVertices; ++k) {
+            ext.lo = glm::min(ext.lo, v[k] - reach);
+            ext.hi = glm::max(ext.hi, v[k] + reach);
+            lo = glm::min(lo, v[k]), hi = glm::max(hi, v[k]);
+            deviation = std::max(deviation, pointSegmentDistance(v[k], v[0], v[kHullVertices - 1]));
         }
+        bounds[i] = glm::dvec4(lo - (reach + deviation), hi + (reach + deviation));
     }
-    clock.mark("hulls");
+    // At most this many entries for the frame: the cells of every segment's bound.
+    auto entryBound = [&](const Frame& fr) {
+        size_t total = 0;
+        for (const glm::dvec4& b : bounds) {
+            glm::dvec2 lo = (glm::dvec2(b.x, b.y) - fr.origin) / fr.cell, hi = (glm::dvec2(b.z, b.w) - fr.origin) / fr.cell;
+            int c0 = std::max(0, int(std::floor(lo.x))), c1 = std::min(int(fr.columns) - 1, int(std::floor(hi.x)));
+            int r0 = std::max(0, int(std::floor(lo.y))), r1 = std::min(int(fr.rows) - 1, int(std::floor(hi.y)));
+            if (c1 >= c0 && r1 >= r0) total += size_t(c1 - c0 + 1) * size_t(r1 - r0 + 1);
+        }
+        return total;
+    };
+    clock.mark("extent");
     Frame f{};
     if (segs.empty()) {
         g.table.assign(2, glm::uvec2(gpu::kEmptyCellKey, 0));
         return g;
     }
+    Cells cells; // of frame f once `have`: the last candidate that fitted is f
+    bool have = false;
     if (opt.cellSize > 0) {
         if (!makeFrame(ext, opt.cellSize, f))
             throw InputError("cell size " + std::to_string(opt.cellSize) + " m gives more than 65535 cells per axis");
     } else {
         size_t budget = std::max(opt.minEntries, size_t(opt.entriesPerSegment * double(segs.size())));
         bool found = false;
+        Cells trial;
         for (int k = 10; k >= -2; --k) {
             Frame candidate{};
             if (!makeFrame(ext, std::ldexp(1.0, k), candidate)) break;
-            if (countEntries(hulls, segs, opt.filterMargin, candidate, budget) == SIZE_MAX) {
+            if (entryBound(candidate) <= budget) { // fits without listing its cells
+                f = candidate;
+                found = true;
+                have = false;
+                continue;
+            }
+            if (collectCells(segs, hulls, opt.filterMargin, candidate, budget, threads, trial) == SIZE_MAX) {
                 if (!found) f = candidate; // nothing fits the budget: the coarsest frame
                 break;
             }
             f = candidate;
-            found = true;
+            found = have = true;
+            std::swap(cells, trial);
         }
         if (f.cell == 0) {
             // Even the coarsest power of two has too many cells: widen to fit.
@@ -195,25 +298,19 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     g.origin = f.origin;
     g.columns = f.columns;
     g.rows = f.rows;
-
-    std::vector<uint64_t> entries; // cell key << 32 | segment
-    std::vector<uint32_t> keys;
-    for (size_t i = 0; i < segs.size(); ++i) {
-        keys.clear();
-        appendCells(hulls[i], segs[i].reach + opt.filterMargin, f, keys);
-        for (uint32_t k : keys) entries.push_back((uint64_t(k) << 32) | i);
-    }
+    if (!have) collectCells(segs, hulls, opt.filterMargin, f, SIZE_MAX, threads, cells);
     clock.mark("cells");
-    std::sort(entries.begin(), entries.end());
-    entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+    std::vector<uint64_t> entries = sortedEntries(cells); // cell key << 32 | segment, ascending
+    cells = {};
     clock.mark("sort");
 
-    size_t cells = 0;
+    size_t occupied = 0;
     for (size_t i = 0; i < entries.size(); ++i)
-        if (i == 0 || (entries[i] >> 32) != (entries[i - 1] >> 32)) ++cells;
+        if (i == 0 || (entries[i] >> 32) != (entries[i - 1] >> 32)) ++occupied;
     size_t tableSize = 2;
-    while (tableSize < 2 * cells) tableSize *= 2;
+    while (tableSize < 2 * occupied) tableSize *= 2;
     g.table.assign(tableSize, glm::uvec2(gpu::kEmptyCellKey, 0));
+    g.lists.reserve(entries.size() + occupied);
     uint32_t mask = uint32_t(tableSize - 1);
     for (size_t i = 0; i < entries.size();) {
         uint32_t key = uint32_t(entries[i] >> 32);
@@ -231,8 +328,8 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
         g.maxSegmentsPerCell = std::max(g.maxSegmentsPerCell, uint32_t(j - i));
         i = j;
     }
-    g.occupiedCells = uint32_t(cells);
-    g.meanSegmentsPerCell = cells ? double(entries.size()) / double(cells) : 0;
+    g.occupiedCells = uint32_t(occupied);
+    g.meanSegmentsPerCell = occupied ? double(entries.size()) / double(occupied) : 0;
     clock.mark("hash");
     return g;
 }

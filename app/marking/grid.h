@@ -21,6 +21,8 @@ struct GridOptions {
     // minEntries, whichever is more: a small scene can afford fine cells.
     double entriesPerSegment = 4.0;
     size_t minEntries = 16384;
+    // Threads for preprocessing (0: the machine's, at most 8). The lists do not depend on it.
+    unsigned threads = 0;
 };
 
 struct Grid {
@@ -49,5 +51,22 @@ struct CurveHull {
     double slack;                     // bound on the curve's distance from those chords
 };
 CurveHull curveHull(const CurveSegment& s);
+
+// Every segment's hull, computed once and shared by the levels of the pyramid: the same
+// vertices and slack as curveHull, kHullVertices per segment in one array.
+constexpr int kHullVertices = 17;
+struct HullTable {
+    std::vector<glm::dvec2> vertices;
+    std::vector<double> slack;
+    const glm::dvec2* of(size_t i) const { return vertices.data() + i * kHullVertices; }
+};
+HullTable curveHulls(const std::vector<CurveSegment>& segments, unsigned threads);
+
+// One level's hulls, segment by segment, pointing into HullTables that outlive the build.
+struct HullRefs {
+    std::vector<const glm::dvec2*> vertices;
+    std::vector<double> slack;
+};
+Grid buildGrid(const std::vector<CurveSegment>& segments, const HullRefs& hulls, const GridOptions& options);
 
 } // namespace tarmac

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <unordered_map>
 #include <span>
 
 #include "layout.h"
+#include "marking/parallel.h"
 
 namespace tarmac {
 
@@ -50,7 +51,7 @@ const Marking* styleOf(const CurveSegment& s, const Scene& scene) {
 
 // Fraction of the polyline's length inside the box [lo, hi] (Liang-Barsky clipping); the
 // inside parts' extent grows [extentLo, extentHi].
-double insideFraction(const std::vector<glm::dvec2>& line, glm::dvec2 lo, glm::dvec2 hi, glm::dvec2& extentLo,
+double insideFraction(std::span<const glm::dvec2> line, glm::dvec2 lo, glm::dvec2 hi, glm::dvec2& extentLo,
                       glm::dvec2& extentHi) {
     double total = 0, inside = 0;
     for (size_t i = 0; i + 1 < line.size(); ++i) {
@@ -76,14 +77,23 @@ double insideFraction(const std::vector<glm::dvec2>& line, glm::dvec2 lo, glm::d
     return total > 0 ? inside / total : 0;
 }
 
-// The curves as 16 chords each, computed once per segment on demand.
+// The curves as 16 chords each: the scene segments' hull vertices (the same points),
+// stand-ins' computed once on demand.
 struct Polylines {
-    std::vector<std::vector<glm::dvec2>> byId;
-    const std::vector<glm::dvec2>& of(uint32_t id, const CurveSegment& s) {
-        if (id >= byId.size()) byId.resize(id + 1);
-        if (byId[id].empty())
-            for (int k = 0; k <= 16; ++k) byId[id].push_back(curvePoint(s, s.halfLength * (-1.0 + k / 8.0)));
-        return byId[id];
+    const HullTable* scene = nullptr;
+    size_t sceneCount = 0;
+    const std::vector<double>* sceneArcs = nullptr; // the scene segments' arc lengths
+    double ink(uint32_t id, const CurveSegment& s, const Marking* m) const {
+        return id < sceneCount ? segmentInk(s, m, (*sceneArcs)[id]) : segmentInk(s, m);
+    }
+    std::vector<std::vector<glm::dvec2>> byId; // stand-ins, by id - sceneCount
+    std::span<const glm::dvec2> of(uint32_t id, const CurveSegment& s) {
+        if (id < sceneCount) return {scene->of(id), size_t(kHullVertices)};
+        size_t at = id - sceneCount;
+        if (at >= byId.size()) byId.resize(at + 1);
+        if (byId[at].empty())
+            for (int k = 0; k <= 16; ++k) byId[at].push_back(curvePoint(s, s.halfLength * (-1.0 + k / 8.0)));
+        return byId[at];
     }
 };
 
@@ -113,7 +123,7 @@ InkByColour inkInBox(std::span<const uint32_t> list, glm::dvec2 lo, glm::dvec2 h
         glm::dvec2 extentLo(1e300), extentHi(-1e300);
         double inside = insideFraction(lines.of(id, s), lo, hi, extentLo, extentHi);
         if (inside > 0)
-            addInk(out, colourOf(s, scene, p), segmentInk(s, styleOf(s, scene)) * inside,
+            addInk(out, colourOf(s, scene, p), lines.ink(id, s, styleOf(s, scene)) * inside,
                    glm::max(lo, extentLo - s.reach), glm::min(hi, extentHi + s.reach));
     }
     return out;
@@ -137,11 +147,12 @@ CurveSegment inkBox(glm::dvec2 lo, glm::dvec2 hi, uint32_t paint, double ink) {
 // box over the cell whose density is the ink of that cell's strokes clipped to it over its
 // area (overlapping strokes saturate). The picture is then resolved to the cell size, and
 // the work bounded; where even the boxes are too many, one box per colour over them all.
-void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSegment>& segs, GridPyramid& p) {
+void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSegment>& segs, GridPyramid& p,
+                          const HullTable& hulls, const std::vector<double>& arcs) {
     const int ring = int(std::ceil(g.filterMargin / g.cellSize));
     std::vector<std::pair<size_t, std::vector<CurveSegment>>> replaced; // table slot, its boxes
-    std::map<uint32_t, InkByColour> cellInk;
-    Polylines lines;
+    std::unordered_map<uint32_t, InkByColour> cellInk;
+    Polylines lines{&hulls, segs.size(), &arcs};
     for (size_t slot = 0; slot < g.table.size(); ++slot) {
         glm::uvec2 e = g.table[slot];
         if (e.x == gpu::kEmptyCellKey || g.lists[e.y] <= kMaxListed) continue;
@@ -202,11 +213,21 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
     auto gridPhases = [&](size_t k, const Grid& g) {
         for (const PhaseTime& t : g.phases) p.phases.push_back({"level " + std::to_string(k) + " " + t.name, t.ms});
     };
-    p.levels.push_back(buildGrid(segs, opt));
+    const unsigned threads = threadCount(opt.threads);
+    // The scene segments' hulls and arc-length samples, once for every level.
+    HullTable sceneHulls = curveHulls(segs, threads);
+    CurveSamples samples = curveSamples(segs, sceneHulls, threads);
+    clock.mark("hulls");
+    HullRefs sceneRefs;
+    sceneRefs.slack = sceneHulls.slack;
+    sceneRefs.vertices.resize(segs.size());
+    for (size_t i = 0; i < segs.size(); ++i) sceneRefs.vertices[i] = sceneHulls.of(i);
+    p.levels.push_back(buildGrid(segs, sceneRefs, opt));
+    sceneRefs = {};
     clock.mark("level 0 grid");
     p.phases.pop_back();
     gridPhases(0, p.levels[0]);
-    replaceOverfullCells(p.levels[0], scene, segs, p);
+    replaceOverfullCells(p.levels[0], scene, segs, p, sceneHulls, samples.arc);
     clock.mark("level 0 overfull cells");
     std::vector<uint32_t> levelIds(segs.size()); // the coarsest level built so far
     for (uint32_t i = 0; i < segs.size(); ++i) levelIds[i] = i;
@@ -215,22 +236,29 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
     const uint32_t sceneMarkings = uint32_t(scene.markings.size());
     for (int k = 1; k < kMaxLevels && margin < span; ++k) {
         margin *= 2;
-        LevelSegments content = levelSegments(scene, segs, margin);
+        LevelSegments content = levelSegments(scene, segs, margin, &samples, threads);
         const std::string level = "level " + std::to_string(k);
         std::vector<CurveSegment> levelSegs;
+        levelSegs.reserve(content.kept.size() + content.standIns.size());
         levelIds.clear();
-        for (uint32_t i : content.kept) levelSegs.push_back(segs[i]), levelIds.push_back(i);
+        HullRefs hulls;
+        for (uint32_t i : content.kept)
+            levelSegs.push_back(segs[i]), levelIds.push_back(i), hulls.vertices.push_back(sceneHulls.of(i)),
+                hulls.slack.push_back(sceneHulls.slack[i]);
         for (CurveSegment s : content.standIns) {
             if (s.marking >= sceneMarkings) s.marking = paintFor(p, scene, content.paints[s.marking - sceneMarkings]);
             levelIds.push_back(uint32_t(segs.size() + p.standIns.size()));
             levelSegs.push_back(s);
             p.standIns.push_back(s);
         }
+        HullTable standInHulls = curveHulls(content.standIns, threads);
+        for (size_t i = 0; i < content.standIns.size(); ++i)
+            hulls.vertices.push_back(standInHulls.of(i)), hulls.slack.push_back(standInHulls.slack[i]);
         clock.mark(level + " stand-ins");
         GridOptions levelOptions = opt;
         levelOptions.filterMargin = margin;
         levelOptions.cellSize = std::max(p.levels[0].cellSize, std::exp2(std::ceil(std::log2(margin))));
-        Grid g = buildGrid(levelSegs, levelOptions);
+        Grid g = buildGrid(levelSegs, hulls, levelOptions);
         clock.mark("");
         p.phases.pop_back();
         gridPhases(size_t(k), g);
@@ -242,7 +270,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
             at += n + 1;
         }
         clock.mark(level + " global ids");
-        replaceOverfullCells(g, scene, segs, p);
+        replaceOverfullCells(g, scene, segs, p, sceneHulls, samples.arc);
         clock.mark(level + " overfull cells");
         p.levels.push_back(std::move(g));
     }
@@ -258,7 +286,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         // Footprints beyond the coarsest margin see the whole scene as its mean ink.
         glm::dvec2 lo(1e300), hi(-1e300);
         for (const CurveSegment& s : segs) lo = glm::min(lo, s.mid - s.halfLength - s.reach), hi = glm::max(hi, s.mid + s.halfLength + s.reach);
-        Polylines lines;
+        Polylines lines{&sceneHulls, segs.size(), &samples.arc};
         std::vector<uint32_t> boxes;
         for (const Ink& i : inkInBox(levelIds, lo, hi, scene, segs, p, lines)) {
             boxes.push_back(uint32_t(segs.size() + p.standIns.size()));

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "layout.h"
+#include "marking/parallel.h"
 
 namespace tarmac {
 
@@ -22,28 +23,43 @@ constexpr size_t kMaxMergedSegments = 256;
 
 glm::dvec2 perp(glm::dvec2 v) { return {-v.y, v.x}; }
 
-double arcLength(const CurveSegment& s) {
+static_assert(kHullVertices == 2 * kArcSamples + 1, "arc samples are every second hull vertex");
+
+// Sample q of kArcSamples of scene segment k (from the shared samples when given).
+glm::dvec2 sampleOf(const std::vector<CurveSegment>& segs, const CurveSamples* cs, size_t k, int q) {
+    return cs ? cs->hulls->of(k)[2 * q] : curvePoint(segs[k], segs[k].halfLength * (-1.0 + 2.0 * q / kArcSamples));
+}
+
+template <class Sample> double arcFrom(Sample&& sample) {
     double len = 0;
-    glm::dvec2 prev = curvePoint(s, -s.halfLength);
+    glm::dvec2 prev = sample(0);
     for (int i = 1; i <= kArcSamples; ++i) {
-        glm::dvec2 q = curvePoint(s, s.halfLength * (-1.0 + 2.0 * i / kArcSamples));
+        glm::dvec2 q = sample(i);
         len += glm::length(q - prev);
         prev = q;
     }
     return len;
 }
 
+double arcLength(const CurveSegment& s) {
+    return arcFrom([&](int i) { return i == 0 ? curvePoint(s, -s.halfLength) : curvePoint(s, s.halfLength * (-1.0 + 2.0 * i / kArcSamples)); });
+}
+
+double arcOf(const std::vector<CurveSegment>& segs, const CurveSamples* cs, size_t k) {
+    return cs ? cs->arc[k] : arcLength(segs[k]);
+}
+
 // The longest run segs[i, j) (j > i) whose curve stays within tol of the chord from
 // segs[i].p1 to segs[j-1].p2, by a sleeve: each curve sample q at distance d from the start
 // confines the chord's direction to within asin(tol / d) of q's, so one pass suffices.
-size_t mergeableEnd(const std::vector<CurveSegment>& segs, size_t i, size_t end, double tol) {
+size_t mergeableEnd(const std::vector<CurveSegment>& segs, const CurveSamples* cs, size_t i, size_t end, double tol) {
     glm::dvec2 a = segs[i].p1, base = segs[i].dir;
     auto angleOf = [&](glm::dvec2 v) { return std::atan2(base.x * v.y - base.y * v.x, glm::dot(base, v)); };
     double lo = -0.5 * M_PI, hi = 0.5 * M_PI;
     size_t best = i + 1;
     for (size_t k = i; k < end && k - i < kMaxMergedSegments; ++k) {
         for (int q = 1; q <= kArcSamples; ++q) {
-            glm::dvec2 v = curvePoint(segs[k], segs[k].halfLength * (-1.0 + 2.0 * q / kArcSamples)) - a;
+            glm::dvec2 v = sampleOf(segs, cs, k, q) - a;
             double d = glm::length(v);
             if (d <= tol) continue;
             double phi = angleOf(v), spread = std::asin(tol / d);
@@ -60,12 +76,12 @@ size_t mergeableEnd(const std::vector<CurveSegment>& segs, size_t i, size_t end,
 
 // The run [first, end) of one marking as fewer straight pieces, or empty when no two
 // segments merge. A segment that merges with none stays as it is, curve and all.
-std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, size_t first, size_t end, double tol,
-                                     bool closed) {
+std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, const CurveSamples* cs, size_t first,
+                                     size_t end, double tol, bool closed) {
     std::vector<CurveSegment> pieces;
     bool merged = false;
     for (size_t i = first; i < end;) {
-        size_t j = mergeableEnd(segs, i, end, tol);
+        size_t j = mergeableEnd(segs, cs, i, end, tol);
         if (j == i + 1) {
             pieces.push_back(segs[i]);
             pieces.back().flags &= ~gpu::kSegSharpJoin; // setJoinCut below decides again
@@ -75,7 +91,7 @@ std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, size
         merged = true;
         glm::dvec2 a = segs[i].p1, b = segs[j - 1].p2;
         double arc = 0;
-        for (size_t k = i; k < j; ++k) arc += arcLength(segs[k]);
+        for (size_t k = i; k < j; ++k) arc += arcOf(segs, cs, k);
         glm::dvec2 dir = glm::normalize(b - a);
         CurveSegment p = makeSegment(a, dir, b, dir);
         // Keeps the ink; the sleeve bounds how much shorter the chord can be.
@@ -104,12 +120,29 @@ struct Compact {
 
 } // namespace
 
-double segmentInk(const CurveSegment& s, const Marking* m) {
+double segmentInk(const CurveSegment& s, const Marking* m) { return segmentInk(s, m, arcLength(s)); }
+
+double segmentInk(const CurveSegment& s, const Marking* m, double arc) {
     double duty = m && m->dashOn > 0 ? m->dashOn / (m->dashOn + m->dashOff) : 1.0;
-    return arcLength(s) * 2 * s.halfWidth * (m ? m->lines : 1) * duty * s.density;
+    return arc * 2 * s.halfWidth * (m ? m->lines : 1) * duty * s.density;
 }
 
-LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segs, double margin) {
+glm::dvec2 CurveSamples::point(const std::vector<CurveSegment>& segs, size_t k, int q) const {
+    return sampleOf(segs, this, k, q);
+}
+
+CurveSamples curveSamples(const std::vector<CurveSegment>& segs, const HullTable& hulls, unsigned threads) {
+    CurveSamples cs;
+    cs.hulls = &hulls;
+    cs.arc.resize(segs.size());
+    parallelChunks(segs.size(), threadCount(threads), 4096, [&](size_t, size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k) cs.arc[k] = arcFrom([&](int q) { return hulls.of(k)[2 * q]; });
+    });
+    return cs;
+}
+
+LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segs, double margin,
+                            const CurveSamples* cs, unsigned threads) {
     LevelSegments out;
     if (margin < kMinReducedMargin) {
         for (uint32_t i = 0; i < segs.size(); ++i) out.kept.push_back(i);
@@ -117,39 +150,62 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
     }
     // Buckets of compact markings: colour and margin-sized cell of their centroid.
     using BucketKey = std::tuple<float, float, float, float, int64_t, int64_t>;
-    std::map<BucketKey, std::vector<Compact>> buckets;
-    for (size_t first = 0; first < segs.size();) {
-        size_t end = first + 1;
-        while (end < segs.size() && segs[end].marking == segs[first].marking) ++end;
-        const Marking& m = scene.markings[segs[first].marking];
-        glm::dvec2 lo(1e300), hi(-1e300);
-        for (size_t k = first; k < end; ++k) {
-            lo = glm::min(lo, glm::min(segs[k].p1, segs[k].p2) - segs[k].reach - segs[k].halfLength);
-            hi = glm::max(hi, glm::max(segs[k].p1, segs[k].p2) + segs[k].reach + segs[k].halfLength);
-        }
-        if (glm::length(hi - lo) < kCompactSize * margin) {
-            Compact c;
-            c.first = first, c.end = end;
+    using Buckets = std::map<BucketKey, std::vector<Compact>>;
+    std::vector<size_t> starts; // each marking's first segment
+    for (size_t first = 0; first < segs.size(); ++first)
+        if (first == 0 || segs[first].marking != segs[first - 1].marking) starts.push_back(first);
+    starts.push_back(segs.size());
+    // Markings in contiguous chunks, joined in order: the same as one pass over them all.
+    struct Part {
+        std::vector<uint32_t> kept;
+        std::vector<CurveSegment> standIns;
+        Buckets buckets;
+    };
+    std::vector<Part> parts(threadCount(threads));
+    size_t used = parallelChunks(starts.size() - 1, threadCount(threads), 512, [&](size_t c, size_t mBegin, size_t mEnd) {
+        Part& part = parts[c];
+        for (size_t r = mBegin; r < mEnd; ++r) {
+            size_t first = starts[r], end = starts[r + 1];
+            const Marking& m = scene.markings[segs[first].marking];
+            glm::dvec2 lo(1e300), hi(-1e300);
             for (size_t k = first; k < end; ++k) {
-                double ink = segmentInk(segs[k], &m);
-                double a = std::atan2(segs[k].dir.y, segs[k].dir.x);
-                c.ink += ink;
-                c.centroid += ink * segs[k].mid;
-                c.doubledAngle += ink * glm::dvec2(std::cos(2 * a), std::sin(2 * a));
+                lo = glm::min(lo, glm::min(segs[k].p1, segs[k].p2) - segs[k].reach - segs[k].halfLength);
+                hi = glm::max(hi, glm::max(segs[k].p1, segs[k].p2) + segs[k].reach + segs[k].halfLength);
             }
-            if (c.ink > 0) {
-                c.centroid /= c.ink;
-                glm::dvec2 cell = glm::floor(c.centroid / margin);
-                buckets[{m.color.x, m.color.y, m.color.z, m.color.w, int64_t(cell.x), int64_t(cell.y)}].push_back(c);
+            if (glm::length(hi - lo) < kCompactSize * margin) {
+                Compact c0;
+                c0.first = first, c0.end = end;
+                for (size_t k = first; k < end; ++k) {
+                    double ink = segmentInk(segs[k], &m, arcOf(segs, cs, k));
+                    double a = std::atan2(segs[k].dir.y, segs[k].dir.x);
+                    c0.ink += ink;
+                    c0.centroid += ink * segs[k].mid;
+                    c0.doubledAngle += ink * glm::dvec2(std::cos(2 * a), std::sin(2 * a));
+                }
+                if (c0.ink > 0) {
+                    c0.centroid /= c0.ink;
+                    glm::dvec2 cell = glm::floor(c0.centroid / margin);
+                    part.buckets[{m.color.x, m.color.y, m.color.z, m.color.w, int64_t(cell.x), int64_t(cell.y)}].push_back(c0);
+                }
+            } else {
+                std::vector<CurveSegment> pieces = mergeChain(segs, cs, first, end, kChainTolerance * margin, m.closed);
+                if (pieces.empty())
+                    for (size_t k = first; k < end; ++k) part.kept.push_back(uint32_t(k));
+                else
+                    part.standIns.insert(part.standIns.end(), pieces.begin(), pieces.end());
             }
-        } else {
-            std::vector<CurveSegment> pieces = mergeChain(segs, first, end, kChainTolerance * margin, m.closed);
-            if (pieces.empty())
-                for (size_t k = first; k < end; ++k) out.kept.push_back(uint32_t(k));
-            else
-                out.standIns.insert(out.standIns.end(), pieces.begin(), pieces.end());
         }
-        first = end;
+    });
+    Buckets buckets = std::move(parts[0].buckets);
+    out.kept = std::move(parts[0].kept);
+    out.standIns = std::move(parts[0].standIns);
+    for (size_t c = 1; c < used; ++c) {
+        out.kept.insert(out.kept.end(), parts[c].kept.begin(), parts[c].kept.end());
+        out.standIns.insert(out.standIns.end(), parts[c].standIns.begin(), parts[c].standIns.end());
+        for (auto& [key, members] : parts[c].buckets) {
+            std::vector<Compact>& into = buckets[key];
+            into.insert(into.end(), members.begin(), members.end());
+        }
     }
     for (const auto& [key, members] : buckets) {
         double ink = 0;
@@ -161,7 +217,7 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
         for (const Compact& c : members)
             for (size_t k = c.first; k < c.end; ++k)
                 for (int q = 0; q <= kArcSamples; ++q) {
-                    glm::dvec2 p = curvePoint(segs[k], segs[k].halfLength * (-1.0 + 2.0 * q / kArcSamples));
+                    glm::dvec2 p = sampleOf(segs, cs, k, q);
                     glm::dvec2 uv(glm::dot(p, u), glm::dot(p, v));
                     lo = glm::min(lo, uv - segs[k].reach);
                     hi = glm::max(hi, uv + segs[k].reach);

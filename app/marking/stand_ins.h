@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "marking/curve.h"
+#include "marking/grid.h"
 
 namespace tarmac {
 
@@ -23,11 +24,23 @@ struct LevelSegments {
     std::vector<glm::vec4> paints;         // boxes' colours, index = marking - scene markings
 };
 
-// What a level of this margin evaluates instead of the scene's segments.
-LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segments, double margin);
+// The scene segments' curves sampled once for every level: their hulls (every second
+// vertex is one of the kArcSamples + 1 arc-length samples, the same points) and arc lengths.
+struct CurveSamples {
+    const HullTable* hulls = nullptr;
+    std::vector<double> arc;
+    glm::dvec2 point(const std::vector<CurveSegment>& segs, size_t k, int q) const; // q of 8
+};
+CurveSamples curveSamples(const std::vector<CurveSegment>& segments, const HullTable& hulls, unsigned threads);
+
+// What a level of this margin evaluates instead of the scene's segments; with samples,
+// the same from the shared samples, over `threads` threads.
+LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segments, double margin,
+                            const CurveSamples* samples = nullptr, unsigned threads = 1);
 
 // Ink (covered area, square metres) of a segment's strokes, dashes counted by duty cycle,
 // scaled by its density. `m` is its marking (unused for boxes, which have no style).
 double segmentInk(const CurveSegment& s, const Marking* m);
+double segmentInk(const CurveSegment& s, const Marking* m, double arcLength);
 
 } // namespace tarmac
