@@ -1,6 +1,8 @@
 #include "scene_fixtures.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "scene/gltf_writer.h"
 #include "test_support.h"

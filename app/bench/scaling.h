@@ -1,21 +1,15 @@
-// Synthetic scenes for the scaling runs: random smoothed polylines of 5 m segments (ten
-// to a polyline, 15 cm wide), packed into a square. At a fixed area the density grows
-// with the count; at a fixed density the square grows with it.
+// The scaling runs' scenes (airport/synthetic_scene.h) and camera: a fixed area with
+// growing density, and a fixed density over a growing area.
 #pragma once
 #include <cstddef>
 
 #include "camera/camera.h"
-#include "scene/scene.h"
+#include "airport/synthetic_scene.h"
 
 namespace tarmac {
 
-constexpr double kScalingSegmentLength = 5.0;     // metres
 constexpr double kFixedAreaSide = 1000.0;        // metres: issue 10's packed square kilometre
 constexpr double kFixedDensityPerKm2 = 10000.0;  // segments per square kilometre
-
-// About `segments` segments (a multiple of ten) in a square of `side` metres centred on
-// the origin; the same seed gives the same scene.
-Scene syntheticScene(size_t segments, double side, unsigned seed = 1);
 
 // The side of the square that holds `segments` at kFixedDensityPerKm2.
 double fixedDensitySide(size_t segments);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "marking/curve.h"
+#include "marking/phase_times.h"
 
 namespace tarmac {
 
@@ -20,6 +21,8 @@ struct GridOptions {
     // minEntries, whichever is more: a small scene can afford fine cells.
     double entriesPerSegment = 4.0;
     size_t minEntries = 16384;
+    // Threads for preprocessing (0: the machine's, at most 8). The lists do not depend on it.
+    unsigned threads = 0;
 };
 
 struct Grid {
@@ -33,6 +36,7 @@ struct Grid {
     uint32_t occupiedCells = 0;
     uint32_t maxSegmentsPerCell = 0;
     double meanSegmentsPerCell = 0;
+    std::vector<PhaseTime> phases; // where buildGrid spent its time
 };
 
 Grid buildGrid(const std::vector<CurveSegment>& segments, const GridOptions& options);
@@ -41,6 +45,8 @@ Grid buildGrid(const std::vector<CurveSegment>& segments, const GridOptions& opt
 // entries, in any order with duplicates; the grid's frame (origin, size, cells) is the
 // caller's. buildGrid and other membership rules (the seed's chords) share it.
 void fillCells(Grid& g, std::vector<uint64_t> entries);
+// The same from entries already ascending and without duplicates (buildGrid's sort).
+void fillSortedCells(Grid& g, const std::vector<uint64_t>& entries);
 
 // The segments listed for the cell holding a world point (empty outside every cell).
 std::span<const uint32_t> cellSegments(const Grid& grid, glm::dvec2 world);
@@ -52,5 +58,22 @@ struct CurveHull {
     double slack;                     // bound on the curve's distance from those chords
 };
 CurveHull curveHull(const CurveSegment& s);
+
+// Every segment's hull, computed once and shared by the levels of the pyramid: the same
+// vertices and slack as curveHull, kHullVertices per segment in one array.
+constexpr int kHullVertices = 17;
+struct HullTable {
+    std::vector<glm::dvec2> vertices;
+    std::vector<double> slack;
+    const glm::dvec2* of(size_t i) const { return vertices.data() + i * kHullVertices; }
+};
+HullTable curveHulls(const std::vector<CurveSegment>& segments, unsigned threads);
+
+// One level's hulls, segment by segment, pointing into HullTables that outlive the build.
+struct HullRefs {
+    std::vector<const glm::dvec2*> vertices;
+    std::vector<double> slack;
+};
+Grid buildGrid(const std::vector<CurveSegment>& segments, const HullRefs& hulls, const GridOptions& options);
 
 } // namespace tarmac
