@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -79,7 +80,16 @@ int runInfo(const std::vector<std::string>& args) {
                 segBytes + markBytes + tableBytes + listBytes + levelBytes + sizeof(gpu::FrameUniforms) + vertexBytes +
                     indexBytes + textureBytes);
     std::printf("preprocessing: %.2f ms\n", s.prepareMs);
-    for (const PhaseTime& t : s.phases) std::printf("  %s: %.2f ms\n", t.name.c_str(), t.ms);
+    // Per phase, summed over the pyramid's levels ("level 3 cells" counts as "cells").
+    std::vector<std::pair<std::string, double>> phases;
+    for (const PhaseTime& t : s.phases) {
+        std::string name = t.name;
+        if (name.rfind("level ", 0) == 0 && name.find(' ', 6) != std::string::npos) name = name.substr(name.find(' ', 6) + 1);
+        auto it = std::find_if(phases.begin(), phases.end(), [&](const auto& e) { return e.first == name; });
+        if (it == phases.end()) phases.emplace_back(name, t.ms);
+        else it->second += t.ms;
+    }
+    for (const auto& [name, ms] : phases) std::printf("  %s: %.2f ms\n", name.c_str(), ms);
     std::printf("peak memory (VmHWM): %s\n", peakMemory().c_str());
     return 0;
 }
