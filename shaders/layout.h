@@ -34,6 +34,11 @@ TM_CONST kBindingLevels = 6;    // readonly buffer GridLevel[] (the grid pyramid
 TM_CONST kBindingStats = 7;     // buffer PassStats: segments evaluated, when asked for
 // Set 1, ground pass only: the material's base colour texture.
 TM_CONST kBindingMaterialTexture = 0;
+// Set 2, the bitmap method's marking pass only (shaders/bitmap.frag).
+TM_CONST kBindingBitmapInfo = 0;   // uniform BitmapInfo
+TM_CONST kBindingBitmapTiles = 1;  // sampler2DArray: the fine tiles, one layer each, mipmapped
+TM_CONST kBindingBitmapCoarse = 2; // sampler2D: the whole baked area at a coarser texel
+TM_CONST kBindingBitmapTable = 3;  // readonly buffer uint[]: tile (column, row) -> layer + 1, 0 = empty
 
 // Ground triangles with every vertex within this height of z = 0 lie on the ground; the
 // rest are raised (buildings) and hide the markings behind them.
@@ -156,6 +161,23 @@ struct FrameUniforms {
     uint pad0, pad1, pad2;
 };
 
+// The bitmap's geometry (std140). Fine texel (i, j) covers scene-local
+// origin + [i, i+1) x [j, j+1) * texel; tile (c, r) holds fine texels [c, c+1) x [r, r+1)
+// * tileTexels in layer texels gutter + [0, tileTexels), the gutter around them copied
+// from its neighbours so filtering near a seam reads what lies across it.
+struct BitmapInfo {
+    vec2 origin;       // scene-local corner of fine texel (0, 0)
+    float texel;       // metres per fine texel
+    float coarseTexel; // metres per coarse texel (texel * 2^k)
+    uint columns;      // tiles per axis
+    uint rows;
+    uint tileTexels;   // interior texels per tile side
+    uint layerTexels;  // texels per layer side: tileTexels + 2 * gutter
+    uint gutter;
+    float fineLimit;   // longest footprint axis (fine texels) the fine tiles serve
+    uvec2 coarseSize;  // coarse texels per axis
+};
+
 // Ground pass push constants (std430 push-constant block).
 struct GroundPush {
     vec4 baseColor; // linear
@@ -185,6 +207,8 @@ static_assert(sizeof(PassStats) == 16, "PassStats must match std430");
 static_assert(sizeof(Marking) == 32, "Marking must match std430");
 static_assert(sizeof(FrameUniforms) == 224, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
+static_assert(sizeof(BitmapInfo) == 48, "BitmapInfo must match std140");
+static_assert(offsetof(BitmapInfo, columns) == 16 && offsetof(BitmapInfo, coarseSize) == 40, "BitmapInfo offsets");
 static_assert(sizeof(OverlayPush) == 32, "OverlayPush must match std430");
 // Offsets where a vec2 or a scalar follows a vec4 or a vec2: the places std140/std430
 // would pad if the order were wrong.

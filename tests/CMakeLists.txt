@@ -49,7 +49,7 @@ target_compile_options(tarmac_vulkan_probe PRIVATE ${TARMAC_WARNINGS})
 
 add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp
   test_validation.cpp test_hard_cases.cpp test_hard_cameras.cpp test_hard_offsets.cpp hard_case_support.cpp
-  test_apt_cli.cpp)
+  test_apt_cli.cpp test_bitmap_render.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
 target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TARGET_FILE:tarmac_vulkan_probe>")
 add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe)
@@ -179,3 +179,9 @@ set_tests_properties(Layers.UpwardIncludeIsRefused PROPERTIES LABELS unit TIMEOU
 add_test(NAME Standalone.CopyOfTheRepositoryPassesTheSuite
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/standalone_check.sh ${PROJECT_SOURCE_DIR} /tmp/tarmac-standalone-check)
 set_tests_properties(Standalone.CopyOfTheRepositoryPassesTheSuite PROPERTIES LABELS standalone TIMEOUT 1800)
+
+# The bitmap method's bake, in process on lavapipe (texel alignment of the GPU bake).
+add_executable(tarmac_bitmap_tests test_bitmap_bake.cpp)
+target_link_libraries(tarmac_bitmap_tests PRIVATE tarmac_render GTest::gtest_main)
+target_compile_options(tarmac_bitmap_tests PRIVATE ${TARMAC_WARNINGS})
+gtest_discover_tests(tarmac_bitmap_tests PROPERTIES LABELS render)

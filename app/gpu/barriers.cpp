@@ -17,7 +17,7 @@ void transition(VkCommandBuffer cmd, std::span<const ImageTransition> images) {
         b.newLayout = t.to;
         b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         b.image = t.image;
-        b.subresourceRange = {t.aspect, t.baseMip, t.mipCount, 0, 1};
+        b.subresourceRange = {t.aspect, t.baseMip, t.mipCount, 0, t.layerCount};
     }
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.imageMemoryBarrierCount = uint32_t(barriers.size());

@@ -17,6 +17,7 @@ struct ImageTransition {
     VkImageLayout to;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     uint32_t baseMip = 0, mipCount = 1;
+    uint32_t layerCount = 1; // array layers from 0 (VK_REMAINING_ARRAY_LAYERS: all)
 };
 
 // One vkCmdPipelineBarrier2 for all the image transitions, however many.

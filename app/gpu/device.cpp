@@ -116,6 +116,9 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     vkGetPhysicalDeviceProperties2(dev.physical, &p2);
     dev.properties = p2.properties;
     vkGetPhysicalDeviceMemoryProperties(dev.physical, &dev.memory);
+    VkPhysicalDeviceFeatures features;
+    vkGetPhysicalDeviceFeatures(dev.physical, &features);
+    dev.anisotropy = features.samplerAnisotropy == VK_TRUE;
 
     vkGetPhysicalDeviceQueueFamilyProperties(dev.physical, &n, nullptr);
     std::vector<VkQueueFamilyProperties> families(n);
@@ -148,6 +151,8 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     // The marking pass counts its work with atomics when asked (PassStats).
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
     f2.features.fragmentStoresAndAtomics = VK_TRUE;
+    // The bitmap method samples its texture with anisotropic filtering where the device has it.
+    f2.features.samplerAnisotropy = dev.anisotropy ? VK_TRUE : VK_FALSE;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;

@@ -33,6 +33,7 @@ struct Device {
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceDriverProperties driver{};
     VkPhysicalDeviceMemoryProperties memory{};
+    bool anisotropy = false;       // samplerAnisotropy is enabled (properties.limits.maxSamplerAnisotropy)
     bool validationActive = false; // the Khronos validation layer is loaded
     std::unique_ptr<ValidationStats> validation = std::make_unique<ValidationStats>();
 };

@@ -104,6 +104,7 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkF
     switch (shader) {
     case MarkingShader::Tarmac: break;
     case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;
+    case MarkingShader::Bitmap: d.frag = spv_bitmap_frag, d.fragBytes = sizeof spv_bitmap_frag; break;
     }
     return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
 }

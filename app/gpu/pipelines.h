@@ -8,9 +8,10 @@ namespace tarmac {
 
 enum class GroundKind { Flat, Raised };
 
-// The fragment shaders a marking pass can run: tarmac's own and a constant (the floor
-// any marking pass pays). All read the frame's set 0; a shader may also read set 2.
-enum class MarkingShader { Tarmac, Empty };
+// The fragment shaders a marking pass can run: tarmac's own, a constant (the floor any
+// marking pass pays) and the baked bitmap's lookup. All read the frame's set 0; a shader
+// may also read set 2 (the bitmap's textures).
+enum class MarkingShader { Tarmac, Empty, Bitmap };
 
 // The marking pass: a full-screen triangle into one colour attachment.
 VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format,

@@ -64,6 +64,8 @@ Buffer createDeviceBuffer(const Device& dev, const void* data, size_t size, VkBu
             VkAccessFlags2 access = 0;
             if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)
                 stages |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, access |= VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+            if (usage & VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT)
+                stages |= VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, access |= VK_ACCESS_2_UNIFORM_READ_BIT;
             if (usage & VK_BUFFER_USAGE_VERTEX_BUFFER_BIT)
                 stages |= VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, access |= VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
             if (usage & VK_BUFFER_USAGE_INDEX_BUFFER_BIT)
@@ -86,7 +88,8 @@ void destroyBuffer(const Device& dev, Buffer& b) {
 
 namespace {
 Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, uint32_t mipLevels,
-                VkSampleCountFlagBits samples, VkImageAspectFlags aspect) {
+                VkSampleCountFlagBits samples, VkImageAspectFlags aspect, uint32_t layers = 1,
+                VkImageViewType viewType = VK_IMAGE_VIEW_TYPE_2D) {
     Image img;
     try {
         img.format = format;
@@ -96,7 +99,7 @@ Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUs
         ii.format = format;
         ii.extent = {extent.width, extent.height, 1};
         ii.mipLevels = mipLevels;
-        ii.arrayLayers = 1;
+        ii.arrayLayers = layers;
         ii.samples = samples;
         ii.tiling = VK_IMAGE_TILING_OPTIMAL;
         ii.usage = usage;
@@ -111,9 +114,9 @@ Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUs
         VK_CHECK(vkBindImageMemory(dev.device, img.image, img.memory, 0));
         VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         vi.image = img.image;
-        vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        vi.viewType = viewType;
         vi.format = format;
-        vi.subresourceRange = {aspect, 0, mipLevels, 0, 1};
+        vi.subresourceRange = {aspect, 0, mipLevels, 0, layers};
         VK_CHECK(vkCreateImageView(dev.device, &vi, nullptr, &img.view));
     } catch (...) {
         destroyImage(dev, img); // what was made before the failure
@@ -126,6 +129,12 @@ Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUs
 Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                        uint32_t mipLevels, VkSampleCountFlagBits samples) {
     return makeImage(dev, extent, format, usage, mipLevels, samples, VK_IMAGE_ASPECT_COLOR_BIT);
+}
+
+Image createArrayImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                       uint32_t mipLevels, uint32_t layers) {
+    return makeImage(dev, extent, format, usage, mipLevels, VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, layers,
+                     VK_IMAGE_VIEW_TYPE_2D_ARRAY);
 }
 
 Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples) {

@@ -31,6 +31,9 @@ void destroyBuffer(const Device& dev, Buffer& b);
 
 Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                        uint32_t mipLevels = 1, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+// A 2D array image of `layers` layers, viewed as an array (sampler2DArray).
+Image createArrayImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                       uint32_t mipLevels, uint32_t layers);
 Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples);
 void destroyImage(const Device& dev, Image& img);
 

@@ -1,6 +1,7 @@
 #include "render/method.h"
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 namespace tarmac {
@@ -24,7 +25,6 @@ std::optional<Method> parseMethod(const std::string& name) {
 
 void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method method, const MethodOptions& options,
                           MethodRenderer& m) {
-    (void)options;
     m.method = method;
     m.scene = &scene;
     RendererOptions ro;
@@ -33,16 +33,30 @@ void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method 
     case Method::Tarmac: break;
     case Method::Brute: m.variant = gpu::kVariantBruteForce; break;
     case Method::Empty: ro.shader = MarkingShader::Empty; break;
-    case Method::Seed:
-    case Method::Bitmap: throw std::runtime_error(std::string("method ") + methodName(method) + " is not built yet");
+    case Method::Bitmap: {
+        createBitmap(dev, scene, options.texelSize, m.bitmap);
+        ro.shader = MarkingShader::Bitmap;
+        ro.extraLayout = m.bitmap.layout;
+        ro.extraSet = m.bitmap.set;
+        m.gpuBytes += m.bitmap.bytes;
+        char setting[96];
+        std::snprintf(setting, sizeof setting, "%g cm texels, %u tiles, %.1f MiB", options.texelSize * 100,
+                      m.bitmap.layers, double(m.bitmap.bytes) / (1 << 20));
+        m.setting = setting;
+        break;
     }
-    m.preprocessMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    case Method::Seed: throw std::runtime_error(std::string("method ") + methodName(method) + " is not built yet");
+    }
+    // The bitmap's bake is its preprocessing: planning, GPU bake, mips and upload.
+    m.preprocessMs = m.method == Method::Bitmap ? m.bitmap.bakeMs
+                   : std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     createRenderer(dev, *m.scene, m.renderer, ro);
     m.gpuBytes += sceneBufferBytes(m.renderer);
 }
 
 void destroyMethodRenderer(const Device& dev, MethodRenderer& m) {
     destroyRenderer(dev, m.renderer);
+    destroyBitmap(dev, m.bitmap); // after the renderer, whose pipeline layout names its set layout
     m.ownScene.reset();
 }
 

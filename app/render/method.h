@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "render/bitmap.h"
 #include "render/renderer.h"
 
 namespace tarmac {
@@ -27,6 +28,7 @@ struct MethodRenderer {
     std::unique_ptr<PreparedScene> ownScene;
     const PreparedScene* scene = nullptr;
     Renderer renderer;
+    Bitmap bitmap; // Method::Bitmap only: read by its marking pass, destroyed after the renderer
     uint32_t variant = gpu::kVariantGrid; // FrameUniforms.variant for its frames
     double preprocessMs = 0;  // beyond the shared scene preparation
     size_t gpuBytes = 0;      // scene buffers plus the method's own (the bitmap's textures)

@@ -1,0 +1,64 @@
+#version 460
+// The bitmap method, what most simulators do: the markings' coverage baked into a
+// mipmapped texture over the airport (render/bitmap.h), sampled with trilinear and 16x
+// anisotropic filtering. The footprint comes from the pixel's ray, as in markings.frag,
+// and is handed to textureGrad, so no screen derivatives are involved. Small footprints
+// read the fine tiles, whose gutter holds every texel their filter can reach; larger ones
+// read the coarse whole-airport texture, so no footprint ever filters across a seam.
+#extension GL_GOOGLE_include_directive : require
+#include "layout.h"
+#include "ray.h"
+
+layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
+layout(binding = kBindingGround) uniform sampler2D groundImage;
+layout(std140, set = 2, binding = kBindingBitmapInfo) uniform BitmapBlock { BitmapInfo bitmap; };
+layout(set = 2, binding = kBindingBitmapTiles) uniform sampler2DArray tiles;
+layout(set = 2, binding = kBindingBitmapCoarse) uniform sampler2D coarse;
+layout(std430, set = 2, binding = kBindingBitmapTable) readonly buffer TableBlock { uint tileLayer[]; };
+
+layout(location = 0) out vec4 outColor;
+
+// The bake stores coverage only, one byte per texel, which favours the bitmap's memory
+// (a colour bake would take 4x); every marking is painted in this one colour.
+const vec3 kMarkingColor = vec3(1.0);
+
+// Coverage of the footprint centred at p (scene-local) with axes jx, jy (metres).
+float bitmapCoverage(vec2 p, vec2 jx, vec2 jy) {
+    vec2 g = (p - bitmap.origin) / bitmap.texel; // fine texel units
+    vec2 tx = jx / bitmap.texel, ty = jy / bitmap.texel;
+    vec2 fineSize = vec2(bitmap.columns, bitmap.rows) * float(bitmap.tileTexels);
+    bool inside = all(greaterThanEqual(g, vec2(0.0))) && all(lessThan(g, fineSize));
+    if (inside && max(length(tx), length(ty)) <= bitmap.fineLimit) {
+        uvec2 tile = min(uvec2(g / float(bitmap.tileTexels)), uvec2(bitmap.columns, bitmap.rows) - 1u);
+        uint layer = tileLayer[tile.y * bitmap.columns + tile.x];
+        if (layer == 0u) return 0.0; // no ink within the tile or its gutter
+        float inv = 1.0 / float(bitmap.layerTexels);
+        vec2 uv = (g - vec2(tile) * float(bitmap.tileTexels) + float(bitmap.gutter)) * inv;
+        return textureGrad(tiles, vec3(uv, float(layer - 1u)), tx * inv, ty * inv).r;
+    }
+    // The coarse texture's border is transparent black: out of the baked area is no ink.
+    vec2 scale = 1.0 / (bitmap.coarseTexel * vec2(bitmap.coarseSize));
+    return textureGrad(coarse, (p - bitmap.origin) * scale, jx * scale, jy * scale).r;
+}
+
+void main() {
+    vec4 ground = texelFetch(groundImage, ivec2(gl_FragCoord.xy), 0);
+    GroundHit h = groundHit(frame, gl_FragCoord.xy);
+    float coverage = 0.0;
+    // Raised geometry (ground.a = 1) in front of the ground hides the markings entirely.
+    if (h.hit && ground.a < 1.0) {
+        float k = frame.eye.w;
+        vec3 right = frame.right.xyz * k, up = frame.up.xyz * k;
+        // The pixel's square on the ground, from the ray (as markings.frag computes it).
+        vec2 jx = h.t * (right.xy - h.dir.xy * (right.z / h.dir.z));
+        vec2 jy = h.t * (-up.xy + h.dir.xy * (up.z / h.dir.z));
+        coverage = bitmapCoverage(h.p0, jx, jy);
+    }
+    vec3 base = h.hit ? ground.rgb : ground.rgb + (frame.skyColor.rgb - frame.groundColor.rgb) * (1.0 - ground.a);
+    float visible = 1.0 - ground.a;
+    float c = coverage * visible;
+    if (frame.outputKind == kOutputCoverage)
+        outColor = vec4(c, 0.0, 0.0, 1.0);
+    else
+        outColor = vec4(kMarkingColor * c + base * (1.0 - c), 1.0);
+}
