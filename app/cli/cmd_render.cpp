@@ -158,6 +158,9 @@ int runRender(const std::vector<std::string>& args) {
                         ms[ms.size() / 2], ms.front(), ms.size(), size.x, size.y,
                         methodName(method), scene.segments.size());
             std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], scene.groundTriangles);
+            if (!painter->setting.empty())
+                std::printf("%s: %s, preprocessing %.0f ms, GPU bytes %zu\n", methodName(method), painter->setting.c_str(),
+                            painter->preprocessMs, painter->gpuBytes);
             // Counted in a frame of its own: the counters' atomics would slow the timed ones.
             gpu::FrameUniforms counted = u;
             counted.collectStats = 1;
