@@ -39,9 +39,12 @@ void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method 
         ro.extraLayout = m.bitmap.layout;
         ro.extraSet = m.bitmap.set;
         m.gpuBytes += m.bitmap.bytes;
-        char setting[96];
-        std::snprintf(setting, sizeof setting, "%g cm texels, %u tiles, %.1f MiB", options.texelSize * 100,
-                      m.bitmap.layers, double(m.bitmap.bytes) / (1 << 20));
+        const BitmapPlan& p = m.bitmap.plan;
+        char setting[160];
+        std::snprintf(setting, sizeof setting, "%g cm texels, %u tiles, %.1f MiB (%u-texel layers of %zu candidates, "
+                      "coarse %ux%u at %g cm)", options.texelSize * 100, m.bitmap.layers,
+                      double(m.bitmap.bytes) / (1 << 20), p.layerTexels, p.candidates.size(), p.coarseSize.x,
+                      p.coarseSize.y, options.texelSize * 100 * double(1u << p.coarseShift));
         m.setting = setting;
         break;
     }
