@@ -20,7 +20,7 @@ struct BenchOptions {
     // Scaling runs; none when `segmentCounts` and `imageSizes` are empty.
     std::vector<size_t> segmentCounts;
     std::vector<VkExtent2D> imageSizes;
-    FrameSettings scalingFrames{{640, 360}, 1, 5};
+    FrameSettings scalingFrames{{320, 180}, 1, 5};
     size_t bruteUpTo = 10000; // brute force's cost grows with the scene: only this far
 };
 

@@ -30,7 +30,7 @@ median and quartiles of the repeats), the ground pass's, the coverage error agai
 CPU reference (mean and p99 of |error| over covered pixels, ink ratio), segments
 evaluated per pixel (brute force: all of them), GPU memory and preprocessing time. Then scaling runs: synthetic
 scenes of 5 m segments from 100 to 1,000,000 at a fixed area (1 km^2) and a fixed
-density (10,000 per km^2), and image sizes. Writes a table to stdout, bench.csv,
+density (10,000 per km^2) at 320x180, and image sizes. Writes a table to stdout, bench.csv,
 scaling.csv and the plots speed_error.png, scaling_segments.png, scaling_size.png
 (drawn by gnuplot) into --out-dir.
 

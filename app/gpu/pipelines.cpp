@@ -105,6 +105,7 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkF
     case MarkingShader::Tarmac: break;
     case MarkingShader::Seed: d.frag = spv_seed_frag, d.fragBytes = sizeof spv_seed_frag; break;
     case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;
+    case MarkingShader::Bitmap: d.frag = spv_bitmap_frag, d.fragBytes = sizeof spv_bitmap_frag; break;
     }
     return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
 }

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <stdexcept>
 
 #include "marking/seed_grid.h"
 
@@ -27,7 +26,6 @@ std::optional<Method> parseMethod(const std::string& name) {
 
 void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method method, const MethodOptions& options,
                           MethodRenderer& m) {
-    (void)options;
     m.method = method;
     m.scene = &scene;
     RendererOptions ro;
@@ -45,15 +43,32 @@ void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method 
         m.setting = buf;
         break;
     }
-    case Method::Bitmap: throw std::runtime_error(std::string("method ") + methodName(method) + " is not built yet");
+    case Method::Bitmap: {
+        createBitmap(dev, scene, options.texelSize, m.bitmap);
+        ro.shader = MarkingShader::Bitmap;
+        ro.extraLayout = m.bitmap.layout;
+        ro.extraSet = m.bitmap.set;
+        m.gpuBytes += m.bitmap.bytes;
+        const BitmapPlan& p = m.bitmap.plan;
+        char setting[160];
+        std::snprintf(setting, sizeof setting, "%g cm texels, %u tiles, %.1f MiB (%u-texel layers of %zu candidates, "
+                      "coarse %ux%u at %g cm)", options.texelSize * 100, m.bitmap.layers,
+                      double(m.bitmap.bytes) / (1 << 20), p.layerTexels, p.candidates.size(), p.coarseSize.x,
+                      p.coarseSize.y, options.texelSize * 100 * double(1u << p.coarseShift));
+        m.setting = setting;
+        break;
     }
-    m.preprocessMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    // The bitmap's bake is its preprocessing: planning, GPU bake, mips and upload.
+    m.preprocessMs = m.method == Method::Bitmap ? m.bitmap.bakeMs
+                   : std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     createRenderer(dev, *m.scene, m.renderer, ro);
     m.gpuBytes += sceneBufferBytes(m.renderer);
 }
 
 void destroyMethodRenderer(const Device& dev, MethodRenderer& m) {
     destroyRenderer(dev, m.renderer);
+    destroyBitmap(dev, m.bitmap); // after the renderer, whose pipeline layout names its set layout
     m.ownScene.reset();
 }
 
