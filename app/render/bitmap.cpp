@@ -145,9 +145,9 @@ void createBitmap(const Device& dev, const PreparedScene& scene, double texel, B
         if (baked.layers.empty()) return std::vector<uint8_t>(layerBytes(p), 0);
         return mipChain(baked.layers[layer], p.layerTexels, p.layerTexels, p.layerMips);
     });
-    b.coarse = createColorImage(dev, {p.coarseSize.x, p.coarseSize.y}, kBitmapFormat, usage, kCoarseMips);
-    uploadChains(dev, b.coarse, kCoarseMips, 1,
-                 [&](uint32_t) { return mipChain(baked.coarse, p.coarseSize.x, p.coarseSize.y, kCoarseMips); });
+    b.coarse = createColorImage(dev, {p.coarseSize.x, p.coarseSize.y}, kBitmapFormat, usage, p.coarseMips);
+    uploadChains(dev, b.coarse, p.coarseMips, 1,
+                 [&](uint32_t) { return mipChain(baked.coarse, p.coarseSize.x, p.coarseSize.y, p.coarseMips); });
     gpu::BitmapInfo info = bitmapInfo(p, scene.localOrigin);
     b.info = createDeviceBuffer(dev, &info, sizeof info, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     b.table = createDeviceBuffer(dev, baked.tileLayer.data(), baked.tileLayer.size() * sizeof(uint32_t),

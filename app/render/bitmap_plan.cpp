@@ -39,6 +39,7 @@ BitmapPlan planBitmap(const PreparedScene& scene, double texel, uint32_t maxDime
             break;
     }
     p.layerMips = uint32_t(std::log2(p.layerTexels)) + 1;
+    p.coarseMips = uint32_t(std::floor(std::log2(double(std::max(p.coarseSize.x, p.coarseSize.y))))) + 1;
     // A 16x anisotropic trilinear footprint of major axis m (texels) reaches about
     // m / 2 + 2 * m from its centre (samples along the axis, each a bilinear kernel at
     // the next coarser level); one texel spare.
@@ -68,7 +69,7 @@ size_t mipChainBytes(uint32_t width, uint32_t height, uint32_t levels) {
 
 size_t layerBytes(const BitmapPlan& p) { return mipChainBytes(p.layerTexels, p.layerTexels, p.layerMips); }
 
-size_t coarseBytes(const BitmapPlan& p) { return mipChainBytes(p.coarseSize.x, p.coarseSize.y, kCoarseMips); }
+size_t coarseBytes(const BitmapPlan& p) { return mipChainBytes(p.coarseSize.x, p.coarseSize.y, p.coarseMips); }
 
 size_t plannedBytes(const BitmapPlan& p) {
     return std::max<size_t>(1, p.candidates.size()) * layerBytes(p) + coarseBytes(p) +

@@ -14,10 +14,11 @@
 
 namespace tarmac {
 
-// Every coarse dimension is padded to a multiple of this, so each of its mip levels
-// halves exactly and a coarse mip texel is the exact mean of the texels below it.
+// Every coarse dimension is padded to a multiple of this, so its first 9 mip levels halve
+// exactly and a coarse mip texel there is the exact mean of the texels below it. The
+// chain goes on to 1x1 (odd sides from there on read their last texel twice), so even a
+// horizon footprint has a level as coarse as itself.
 constexpr uint32_t kCoarsePad = 256;
-constexpr uint32_t kCoarseMips = 9; // levels 0..8: the padding halves evenly that often
 
 struct BitmapPlan {
     double texel = 0.1;
@@ -29,6 +30,7 @@ struct BitmapPlan {
     uint32_t columns = 0, rows = 0;
     uint32_t layerMips = 0;     // a full chain
     glm::uvec2 coarseSize{0};
+    uint32_t coarseMips = 0;    // a full chain
     float fineLimit = 0;        // longest footprint axis, fine texels, the tiles serve
     std::vector<uint32_t> candidates; // tiles (row * columns + column) whose layer an ink bbox meets
 };
