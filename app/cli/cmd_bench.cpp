@@ -44,7 +44,7 @@ scaling.csv and the plots speed_error.png, scaling_segments.png, scaling_size.pn
   --no-scaling       only the views
   --out-dir DIR      where the CSV files and plots go (default bench-results)
   --quick            a run of under a minute, to check the instrument, not to quote:
-                     160x90 views and error pass, 3 repeats, texel 0.2, scaling at
+                     160x90 views and error pass, 3 repeats, texel 0.5, scaling at
                      100 and 1000 segments at 160x90
   --cell-size M, --filter-margin M   the grid's options, as for render
 
@@ -73,7 +73,7 @@ int runBench(const std::vector<std::string>& args) {
     if (quick) {
         o.frames = {{160, 90}, 1, 3};
         o.errorSize = {160, 90};
-        o.texels = {0.2};
+        o.texels = {0.5};
         o.segmentCounts = {100, 1000};
         o.bruteUpTo = 1000;
         o.imageSizes = {{160, 90}, {320, 180}};

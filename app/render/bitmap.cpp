@@ -19,7 +19,6 @@ namespace {
 
 constexpr VkFormat kBitmapFormat = VK_FORMAT_R8_UNORM; // coverage only
 constexpr size_t kStagingBytes = size_t(64) << 20;     // uploads go in batches of this much
-constexpr float kMaxAnisotropy = 16.0f;
 
 // Uploads one mip chain per layer (packed as mipChain packs them) into `img`, batching
 // layers through one staging buffer, and leaves the image ready for the fragment shader.
@@ -159,8 +158,7 @@ void createBitmap(const Device& dev, const PreparedScene& scene, double texel, B
     // Beyond the coarse texture is no ink; the fine tiles are never read past their gutter.
     si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
     si.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
-    si.anisotropyEnable = dev.anisotropy ? VK_TRUE : VK_FALSE;
-    si.maxAnisotropy = dev.anisotropy ? std::min(kMaxAnisotropy, dev.properties.limits.maxSamplerAnisotropy) : 1.0f;
+    si.anisotropyEnable = VK_FALSE; // bitmap.frag filters anisotropically itself (16 probes)
     si.maxLod = VK_LOD_CLAMP_NONE;
     VK_CHECK(vkCreateSampler(dev.device, &si, nullptr, &b.sampler));
     createDescriptors(dev, b);
