@@ -90,17 +90,17 @@ void printTargets(FILE* out, const BenchResults& r) {
         std::fprintf(out, "\n");
     }
     for (const char* series : {"fixed area", "fixed density"}) {
+        // Brute force against tarmac at the largest count both ran (the target is at 10,000).
         const ScalingRun *tarmac = nullptr, *brute = nullptr, *smallest = nullptr, *largest = nullptr;
         for (const ScalingRun& s : r.scaling) {
-            if (s.series != series) continue;
-            if (s.method == "tarmac") {
-                if (!smallest) smallest = &s;
-                largest = &s;
-            }
-            if (s.segments >= 9000 && s.segments <= 11000) (s.method == "tarmac" ? tarmac : brute) = &s;
+            if (s.series != series || s.method != "tarmac") continue;
+            if (!smallest) smallest = &s;
+            largest = &s;
+            for (const ScalingRun& b : r.scaling)
+                if (b.series == s.series && b.method == "brute" && b.segments == s.segments) tarmac = &s, brute = &b;
         }
         if (tarmac && brute && tarmac->passes.marking.median > 0)
-            std::fprintf(out, "  %s, %zu segments: tarmac %.0fx faster than brute (target 100x)\n", series,
+            std::fprintf(out, "  %s, %zu segments: tarmac %.0fx faster than brute (target 100x at 10,000)\n", series,
                          tarmac->segments, brute->passes.marking.median / tarmac->passes.marking.median);
         if (smallest && largest && smallest != largest && smallest->passes.marking.median > 0)
             std::fprintf(out, "  %s: marking pass at %zu segments %.2fx that at %zu (target %s)\n", series,
