@@ -203,7 +203,7 @@ std::vector<std::string> writePlots(const std::string& dir, const BenchResults& 
     script += blocks("m", methods);
     script += "set terminal pngcairo size 1000,700 font ',10'\nset key outside right\n"
               "set output '" + dir + "/speed_error.png.tmp'\n"
-              "set title 'Marking pass time against coverage error: one point per method and view\\n" + r.device +
+              "set title 'Marking pass time against coverage error: one point per method and view, " + r.device +
               ", views " + size + "'\n"
               "set xlabel 'marking pass GPU time, ms (median)'\nset ylabel 'mean |coverage error| against the CPU reference'\n";
     script += plotCommand("m", methods, "with points");
