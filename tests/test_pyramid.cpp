@@ -40,21 +40,18 @@ double inkOf(const Scene& scene, const GridPyramid& p, const std::vector<CurveSe
     return ink;
 }
 
-} // namespace
-
-TEST(Pyramid, EveryLevelListsItsSegmentsWithinItsMargin) {
-    Scene scene = builtinScene();
-    std::vector<CurveSegment> segs = buildSegments(scene);
-    GridPyramid p = buildPyramid(scene, segs, {});
-    ASSERT_GE(p.levels.size(), 8u);
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> ux(-1700, 1700), uy(-300, 500);
+// Every segment of a level's set within the level's margin of a point is in its cell's
+// list, at `points` random points in [lo, hi]. An overfull cell lists its boxes instead,
+// which cover what it held.
+void expectCompleteLevels(const GridPyramid& p, const std::vector<CurveSegment>& segs, glm::dvec2 lo, glm::dvec2 hi,
+                          int points, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> ux(lo.x, hi.x), uy(lo.y, hi.y);
     for (size_t k = 0; k < p.levels.size(); ++k) {
         const Grid& g = p.levels[k];
-        EXPECT_DOUBLE_EQ(g.filterMargin, 2.0 * std::exp2(double(k)));
         std::vector<uint32_t> set = levelSet(g);
         int checked = 0;
-        for (int i = 0; i < 1500; ++i) {
+        for (int i = 0; i < points; ++i) {
             glm::dvec2 q(ux(rng), uy(rng));
             std::span<const uint32_t> listed = cellSegments(g, q);
             ASSERT_TRUE(std::is_sorted(listed.begin(), listed.end()));
@@ -63,6 +60,8 @@ TEST(Pyramid, EveryLevelListsItsSegmentsWithinItsMargin) {
                 if (glm::length(q - s.mid) > s.halfLength * 1.5 + s.reach + g.filterMargin) continue;
                 if (exactCurveDistance(s, q) > s.reach + g.filterMargin) continue;
                 ++checked;
+                if (!listed.empty() && std::all_of(listed.begin(), listed.end(), [&](uint32_t l) { return l >= segs.size(); }))
+                    continue;
                 ASSERT_TRUE(std::find(listed.begin(), listed.end(), id) != listed.end())
                     << "level " << k << ": segment " << id << " within the margin of (" << q.x << ", " << q.y
                     << ") is not listed";
@@ -70,6 +69,17 @@ TEST(Pyramid, EveryLevelListsItsSegmentsWithinItsMargin) {
         }
         EXPECT_GT(checked, 0) << "level " << k;
     }
+}
+
+} // namespace
+
+TEST(Pyramid, EveryLevelListsItsSegmentsWithinItsMargin) {
+    Scene scene = builtinScene();
+    std::vector<CurveSegment> segs = buildSegments(scene);
+    GridPyramid p = buildPyramid(scene, segs, {});
+    ASSERT_GE(p.levels.size(), 8u);
+    for (size_t k = 0; k < p.levels.size(); ++k) EXPECT_DOUBLE_EQ(p.levels[k].filterMargin, 2.0 * std::exp2(double(k)));
+    expectCompleteLevels(p, segs, {-1700, -300}, {1700, 500}, 1500, 3);
 }
 
 TEST(Pyramid, StandInsKeepTheInk) {
@@ -127,38 +137,6 @@ TEST(Pyramid, CellsWithThousandsOfStrokesBecomeTheirMeanInk) {
     }
 }
 
-namespace {
-
-// Every segment of a level's set within the level's margin of a point is in its cell's list.
-void expectCompleteLevels(const GridPyramid& p, const std::vector<CurveSegment>& segs, double side, int points) {
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-0.5 * side - 10, 0.5 * side + 10);
-    for (size_t k = 0; k < p.levels.size(); ++k) {
-        const Grid& g = p.levels[k];
-        std::vector<uint32_t> set = levelSet(g);
-        int checked = 0;
-        for (int i = 0; i < points; ++i) {
-            glm::dvec2 q(u(rng), u(rng));
-            std::span<const uint32_t> listed = cellSegments(g, q);
-            ASSERT_TRUE(std::is_sorted(listed.begin(), listed.end()));
-            for (uint32_t id : set) {
-                const CurveSegment& s = globalSegment(p, segs, id);
-                if (glm::length(q - s.mid) > s.halfLength * 1.5 + s.reach + g.filterMargin) continue;
-                if (exactCurveDistance(s, q) > s.reach + g.filterMargin) continue;
-                ++checked;
-                // An overfull cell lists its boxes instead, which cover what it held.
-                if (!listed.empty() && std::all_of(listed.begin(), listed.end(), [&](uint32_t l) { return l >= segs.size(); }))
-                    continue;
-                ASSERT_TRUE(std::find(listed.begin(), listed.end(), id) != listed.end())
-                    << "level " << k << ": segment " << id << " within the margin of (" << q.x << ", " << q.y
-                    << ") is not listed";
-            }
-        }
-        EXPECT_GT(checked, 0) << "level " << k;
-    }
-}
-
-} // namespace
 
 TEST(Pyramid, DenseSyntheticSceneListsEverySegmentWhereverItReaches) {
     // Issue 10's kind of scene, packed: 6000 segments of 5 m in 200 m x 200 m.
@@ -166,7 +144,7 @@ TEST(Pyramid, DenseSyntheticSceneListsEverySegmentWhereverItReaches) {
     std::vector<CurveSegment> segs = buildSegments(scene);
     GridPyramid p = buildPyramid(scene, segs, {});
     ASSERT_GE(p.levels.size(), 5u);
-    expectCompleteLevels(p, segs, 200, 600);
+    expectCompleteLevels(p, segs, glm::dvec2(-110), glm::dvec2(110), 600, 11);
 }
 
 TEST(Pyramid, SameListsWhateverTheThreadCount) {
