@@ -130,6 +130,9 @@ struct PassStats {
     uint maxPerPixel; // the most in one pixel
     uint pixels;      // pixels that looked anything up
     uint slices;      // footprint slices looked up
+    uint listed;      // list entries read, all pixels (each costs a segment load)
+    uint maxListedPerPixel;
+    uint pad0, pad1;
 };
 
 struct Marking {
@@ -203,7 +206,7 @@ static_assert(sizeof(GroundVertex) == 20, "GroundVertex is tightly packed");
 static_assert(sizeof(GroundPush) == 32, "GroundPush must match std430");
 static_assert(sizeof(Segment) == 64, "Segment must match std430");
 static_assert(sizeof(GridLevel) == 48, "GridLevel must match std430");
-static_assert(sizeof(PassStats) == 16, "PassStats must match std430");
+static_assert(sizeof(PassStats) == 32, "PassStats must match std430");
 static_assert(sizeof(Marking) == 32, "Marking must match std430");
 static_assert(sizeof(FrameUniforms) == 224, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");

@@ -158,7 +158,7 @@ void main() {
     GroundHit h = groundHit(frame, gl_FragCoord.xy);
     vec3 color = vec3(0.0); // premultiplied, mean over the slices
     float alpha = 0.0, coverage = 0.0;
-    uint evaluated = 0u, sliceCount = 0u;
+    uint evaluated = 0u, sliceCount = 0u, listed = 0u;
     // Raised geometry (ground.a = 1) in front of the ground hides the markings entirely.
     if (h.hit && ground.a < 1.0) {
         float k = frame.eye.w;
@@ -207,6 +207,7 @@ void main() {
             a.style.dashOff = 0.0;
             a.evaluated = 0u;
             uvec2 range = footprintList(s.p0, sx, sy, reach);
+            listed += range.y;
             for (uint j = 0u; j < range.y; ++j) addSegment(a, cellLists[range.x + j], s.p0, sx, sy, reach);
             flushMarking(a);
             evaluated += a.evaluated;
@@ -226,6 +227,8 @@ void main() {
         atomicMax(stats.maxPerPixel, evaluated);
         atomicAdd(stats.pixels, 1u);
         atomicAdd(stats.slices, sliceCount);
+        atomicAdd(stats.listed, listed);
+        atomicMax(stats.maxListedPerPixel, listed);
     }
     // The ground pass cleared to the ground colour; where the ray sees the sky, whatever
     // raised geometry did not cover (alpha) is sky.

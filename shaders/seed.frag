@@ -137,6 +137,8 @@ void main() {
         atomicMax(stats.maxPerPixel, evaluated);
         atomicAdd(stats.pixels, 1u);
         atomicAdd(stats.slices, 1u);
+        atomicAdd(stats.listed, evaluated);
+        atomicMax(stats.maxListedPerPixel, evaluated);
     }
     // As markings.frag: where the ray sees the sky, whatever raised geometry did not
     // cover (alpha) is sky; raised geometry hides the markings.

@@ -44,6 +44,7 @@ PassFigures timePasses(const Device& dev, MethodRenderer& m, const Camera& cam, 
         gpu::PassStats st = passStats(m.renderer, lastSlot(*loop));
         f.segmentsMean = st.pixels ? double(st.evaluated) / st.pixels : 0.0;
         f.segmentsMax = st.maxPerPixel;
+        f.listedMean = st.pixels ? double(st.listed) / st.pixels : 0.0;
     }
     return f;
 }

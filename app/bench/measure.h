@@ -31,6 +31,7 @@ struct PassFigures {
     bool counted = false;
     double segmentsMean = 0; // per pixel that looked any up
     uint32_t segmentsMax = 0;
+    double listedMean = 0;   // list entries read per such pixel (each a segment load)
 };
 
 // Times `m` rendering `cam` at settings.size, then counts its evaluations in a frame of

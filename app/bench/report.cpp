@@ -35,8 +35,8 @@ std::string csvField(const std::string& s) { return "\"" + s + "\""; }
 void printTable(FILE* out, const BenchResults& r) {
     std::fprintf(out, "device: %s; views at %ux%u, error against the CPU reference at %ux%u\n\n", r.device.c_str(),
                  r.size.width, r.size.height, r.errorSize.width, r.errorSize.height);
-    std::fprintf(out, "%-15s %-20s %22s %7s  %7s %6s %6s  %12s %9s %9s\n", "view", "method", "marking ms [q1-q3]",
-                 "ground", "mean", "p99", "ink", "segs/px max", "GPU MiB", "prep ms");
+    std::fprintf(out, "%-15s %-20s %22s %7s  %7s %6s %6s  %18s %9s %9s\n", "view", "method", "marking ms [q1-q3]",
+                 "ground", "mean", "p99", "ink", "segs/px max listed", "GPU MiB", "prep ms");
     // Grouped by view, in the order the views were measured.
     std::vector<std::string> views;
     for (const MethodRun& m : r.runs)
@@ -47,24 +47,24 @@ void printTable(FILE* out, const BenchResults& r) {
             char timing[64], segs[32];
             std::snprintf(timing, sizeof timing, "%.2f [%.2f-%.2f]", m.passes.marking.median, m.passes.marking.q1,
                           m.passes.marking.q3);
-            if (m.passes.counted) std::snprintf(segs, sizeof segs, "%.2f %u", m.passes.segmentsMean, m.passes.segmentsMax);
+            if (m.passes.counted) std::snprintf(segs, sizeof segs, "%.2f %u %.1f", m.passes.segmentsMean, m.passes.segmentsMax, m.passes.listedMean);
             else std::snprintf(segs, sizeof segs, "-");
-            std::fprintf(out, "%-15s %-20s %22s %7.2f  %7.4f %6.3f %6.3f  %12s %9.2f %9.1f\n", v.c_str(), label(m).c_str(),
+            std::fprintf(out, "%-15s %-20s %22s %7.2f  %7.4f %6.3f %6.3f  %18s %9.2f %9.1f\n", v.c_str(), label(m).c_str(),
                          timing, m.passes.groundMs, m.error.mean, m.error.p99, m.error.ink(), segs, mib(m.gpuBytes),
                          m.preprocessMs);
         }
     }
     if (r.scaling.empty()) return;
-    std::fprintf(out, "\n%-14s %-7s %9s %8s %10s %22s %12s %9s %9s %9s\n", "scaling", "method", "segments", "side m",
-                 "image", "marking ms [q1-q3]", "segs/px max", "GPU MiB", "prep ms", "peak MiB");
+    std::fprintf(out, "\n%-14s %-7s %9s %8s %10s %22s %18s %9s %9s %9s\n", "scaling", "method", "segments", "side m",
+                 "image", "marking ms [q1-q3]", "segs/px max listed", "GPU MiB", "prep ms", "peak MiB");
     for (const ScalingRun& s : r.scaling) {
         char timing[64], image[32], segs[32];
         std::snprintf(timing, sizeof timing, "%.2f [%.2f-%.2f]", s.passes.marking.median, s.passes.marking.q1,
                       s.passes.marking.q3);
         std::snprintf(image, sizeof image, "%ux%u", s.size.width, s.size.height);
-        if (s.passes.counted) std::snprintf(segs, sizeof segs, "%.2f %u", s.passes.segmentsMean, s.passes.segmentsMax);
+        if (s.passes.counted) std::snprintf(segs, sizeof segs, "%.2f %u %.1f", s.passes.segmentsMean, s.passes.segmentsMax, s.passes.listedMean);
         else std::snprintf(segs, sizeof segs, "-");
-        std::fprintf(out, "%-14s %-7s %9zu %8.0f %10s %22s %12s %9.2f %9.1f %9.0f\n", s.series.c_str(), s.method.c_str(),
+        std::fprintf(out, "%-14s %-7s %9zu %8.0f %10s %22s %18s %9.2f %9.1f %9.0f\n", s.series.c_str(), s.method.c_str(),
                      s.segments, s.side, image, timing, segs, mib(s.gpuBytes), s.preprocessMs, s.peakRssMiB);
     }
 }
@@ -112,26 +112,28 @@ void printTargets(FILE* out, const BenchResults& r) {
 std::vector<std::string> writeCsv(const std::string& dir, const BenchResults& r) {
     std::string bench = "view,method,setting,width,height,marking_median_ms,marking_q1_ms,marking_q3_ms,frames,"
                         "ground_median_ms,error_mean,error_p99,error_max,ink,active_pixels,segments_mean,segments_max,"
-                        "gpu_bytes,preprocess_ms,label\n";
+                        "listed_mean,gpu_bytes,preprocess_ms,label\n";
     char line[512];
     for (const MethodRun& m : r.runs) {
-        std::snprintf(line, sizeof line, "%s,%s,%s,%u,%u,%.4f,%.4f,%.4f,%d,%.4f,%.6f,%.6f,%.6f,%.6f,%zu,%s,%s,%zu,%.3f,%s\n",
+        std::snprintf(line, sizeof line, "%s,%s,%s,%u,%u,%.4f,%.4f,%.4f,%d,%.4f,%.6f,%.6f,%.6f,%.6f,%zu,%s,%s,%s,%zu,%.3f,%s\n",
                       csvField(m.view).c_str(), m.method.c_str(), csvField(m.setting).c_str(), r.size.width,
                       r.size.height, m.passes.marking.median, m.passes.marking.q1, m.passes.marking.q3,
                       m.passes.marking.frames, m.passes.groundMs, m.error.mean, m.error.p99, m.error.max, m.error.ink(),
                       m.error.active, m.passes.counted ? std::to_string(m.passes.segmentsMean).c_str() : "",
-                      m.passes.counted ? std::to_string(m.passes.segmentsMax).c_str() : "", m.gpuBytes,
+                      m.passes.counted ? std::to_string(m.passes.segmentsMax).c_str() : "",
+                      m.passes.counted ? std::to_string(m.passes.listedMean).c_str() : "", m.gpuBytes,
                       m.preprocessMs, csvField(label(m)).c_str());
         bench += line;
     }
     std::string scaling = "series,method,segments,side_m,width,height,pixels,marking_median_ms,marking_q1_ms,"
-                          "marking_q3_ms,segments_mean,segments_max,gpu_bytes,preprocess_ms,peak_rss_mib\n";
+                          "marking_q3_ms,segments_mean,segments_max,listed_mean,gpu_bytes,preprocess_ms,peak_rss_mib\n";
     for (const ScalingRun& s : r.scaling) {
-        std::snprintf(line, sizeof line, "%s,%s,%zu,%.1f,%u,%u,%u,%.4f,%.4f,%.4f,%s,%s,%zu,%.3f,%.1f\n",
+        std::snprintf(line, sizeof line, "%s,%s,%zu,%.1f,%u,%u,%u,%.4f,%.4f,%.4f,%s,%s,%s,%zu,%.3f,%.1f\n",
                       csvField(s.series).c_str(), s.method.c_str(), s.segments, s.side, s.size.width, s.size.height,
                       s.size.width * s.size.height, s.passes.marking.median, s.passes.marking.q1, s.passes.marking.q3,
                       s.passes.counted ? std::to_string(s.passes.segmentsMean).c_str() : "",
-                      s.passes.counted ? std::to_string(s.passes.segmentsMax).c_str() : "", s.gpuBytes, s.preprocessMs,
+                      s.passes.counted ? std::to_string(s.passes.segmentsMax).c_str() : "",
+                      s.passes.counted ? std::to_string(s.passes.listedMean).c_str() : "", s.gpuBytes, s.preprocessMs,
                       s.peakRssMiB);
         scaling += line;
     }

@@ -150,6 +150,9 @@ int runRender(const std::vector<std::string>& args) {
                         "%.2f footprint slices each)\n",
                         st.pixels ? double(st.evaluated) / st.pixels : 0.0, st.maxPerPixel, st.pixels,
                         st.pixels ? double(st.slices) / st.pixels : 0.0);
+            std::printf("segments listed per pixel: mean %.2f, max %u (each listed one is loaded; most are rejected "
+                        "before evaluation)\n",
+                        st.pixels ? double(st.listed) / st.pixels : 0.0, st.maxListedPerPixel);
         }
         code = session.finish(0);
         if (code == 0) writePng(*out, toPng(std::move(last), coverage)); // nothing from a faulted run
