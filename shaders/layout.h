@@ -65,6 +65,12 @@ TM_CONST kMaxSlices = 8u;
 // A cell key no real cell can have (cells are 16-bit per axis).
 TM_CONST kEmptyCellKey = 0xFFFFFFFFu;
 TM_CONST kMaxCellsPerAxis = 65535u;
+// A cell's list head (list2) at or above kCellSplit is not a count: the cell is split into
+// n x n children, n = 2^(head & 0xF) at most kMaxSplit, and the next n^2 words say where
+// each child's list is, child (x, y) at n y + x, counted from the split's own head (so
+// levels are concatenated without rewriting). A two-level grid: children are not split.
+TM_CONST kCellSplit = 0x80000000u;
+TM_CONST kMaxSplitLog2 = 4u;
 
 // Cell key: the cell's column and row (its lower-left corner in cell units) packed 16:16.
 TM_INLINE uint tm_cellKey(uint column, uint row) { return column | (row << 16u); }

@@ -127,7 +127,16 @@ uvec2 cellRange(uint level, vec2 p0) {
     uint slot = tm_cellHash(key) & l.hashMask;
     for (uint probe = 0u; probe <= l.maxProbe; ++probe) {
         uvec2 e = cellTable[l.tableOffset + slot];
-        if (e.x == key) return uvec2(e.y + 1u, cellLists[e.y]);
+        if (e.x == key) {
+            // A dense cell is split into n x n children: the one holding p0.
+            uint at = e.y, head = cellLists[at];
+            if (head >= kCellSplit) {
+                uint n = 1u << (head & 0xFu);
+                uvec2 c = min(uvec2((g - floor(g)) * float(n)), uvec2(n - 1u));
+                at += cellLists[at + 1u + c.y * n + c.x];
+            }
+            return uvec2(at + 1u, cellLists[at]);
+        }
         if (e.x == kEmptyCellKey) break;
         slot = (slot + 1u) & l.hashMask;
     }

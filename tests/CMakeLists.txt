@@ -29,7 +29,7 @@ add_dependencies(tarmac_accuracy tarmac)
 # Unit tests link the layers below the GPU only: math, grid, loaders, paths, flight model,
 # airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
-  test_camera_path.cpp test_pyramid.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
+  test_camera_path.cpp test_pyramid.cpp test_cell_split.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
   test_coverage_error.cpp test_seed_grid.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
@@ -37,6 +37,9 @@ add_dependencies(tarmac_unit_tests tarmac)
 gtest_discover_tests(tarmac_unit_tests PROPERTIES LABELS unit)
 
 # Issue 10's preprocessing timings: phases, peak memory and a hash of the output.
+add_executable(tarmac_write_synthetic write_synthetic.cpp)
+target_link_libraries(tarmac_write_synthetic PRIVATE tarmac_airport tarmac_scene)
+target_compile_options(tarmac_write_synthetic PRIVATE ${TARMAC_WARNINGS})
 add_executable(tarmac_prepare_timing prepare_timing.cpp)
 target_link_libraries(tarmac_prepare_timing PRIVATE tarmac_airport tarmac_marking tarmac_test_support)
 target_compile_options(tarmac_prepare_timing PRIVATE ${TARMAC_WARNINGS})

@@ -84,7 +84,7 @@ TEST(Cli, HelpAndInfo) {
     EXPECT_NE(r.out.find("Limits:"), std::string::npos);
     test::RunResult info = test::runTarmac({"info"});
     ASSERT_EQ(info.exitCode, 0) << info.err;
-    for (const char* field : {"segments: ", "grid: ", "segments per occupied cell: mean", "GPU buffers: segments",
+    for (const char* field : {"segments: ", "grid: ", "segments per list: mean", "per scene segment: ", "GPU buffers: segments",
                               "cell table (list1)", "cell lists (list2)", "preprocessing: "})
         EXPECT_NE(info.out.find(field), std::string::npos) << field << "\n" << info.out;
 }

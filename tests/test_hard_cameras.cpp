@@ -7,7 +7,9 @@
 #include <random>
 #include <sstream>
 
+#include "airport/synthetic_scene.h"
 #include "hard_case_support.h"
+#include "scene/gltf_writer.h"
 #include "test_support.h"
 
 using namespace tarmac;
@@ -144,4 +146,29 @@ TEST(HardCamera, ThousandsOfSegmentsInOneCellInBoundedTime) {
 TEST(HardCamera, ThousandsOfSegmentsInOneCellKeepTheirInk) {
     CoverageFigures f = compareWithReference(crowdedCell(), "crowded-cell");
     EXPECT_NEAR(f.ink, 1.0, 0.10);
+}
+
+// Dense cells split into children on the GPU too (marking/cell_split.h): the shader's
+// child lookup must find the lists the CPU built, so a dense scene renders as it does
+// with whole cells (a wrong child would drop strokes). The children only leave out
+// strokes that cannot reach the pixel, so the images agree to the last bit or nearly.
+TEST(HardCamera, SplitCellsRenderAsWholeCells) {
+    std::string path = outputDir("split-cells-scene") + "/scene.gltf";
+    writeGltf(path, syntheticScene(6000, 200));
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    Camera cam{{-60, -70, 45}, {10, 5, 0}, 45};
+    Rendered split = renderHardCase("split-cells", text.str(), cam, 160, 90, "timeout 300");
+    Rendered whole = renderHardCase("whole-cells", text.str(), cam, 160, 90, "timeout 300", {"--no-cell-split"});
+    ASSERT_EQ(split.coverage.samples.size(), whole.coverage.samples.size());
+    int maxDiff = 0;
+    double inkSplit = 0, inkWhole = 0;
+    for (size_t i = 0; i < split.coverage.samples.size(); ++i) {
+        maxDiff = std::max(maxDiff, std::abs(int(split.coverage.samples[i]) - int(whole.coverage.samples[i])));
+        inkSplit += split.coverage.samples[i], inkWhole += whole.coverage.samples[i];
+    }
+    EXPECT_GT(inkWhole, 0.05 * 65535 * double(split.coverage.samples.size())); // the view is full of markings
+    EXPECT_LE(maxDiff, 2) << "of 65535";
+    EXPECT_NEAR(inkSplit / inkWhole, 1.0, 1e-4);
 }

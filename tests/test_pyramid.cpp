@@ -8,6 +8,7 @@
 
 #include "airport/builtin_scene.h"
 #include "airport/synthetic_scene.h"
+#include "layout.h"
 #include "marking/grid_pyramid.h"
 #include "reference/reference.h"
 #include "scene_fixtures.h"
@@ -23,8 +24,14 @@ const CurveSegment& globalSegment(const GridPyramid& p, const std::vector<CurveS
 // The ids a level evaluates: the union of its lists is its whole set.
 std::vector<uint32_t> levelSet(const Grid& g) {
     std::vector<uint32_t> ids;
-    for (uint32_t at = 0; at < g.lists.size(); at += g.lists[at] + 1)
+    for (uint32_t at = 0; at < g.lists.size();) {
+        if (g.lists[at] >= gpu::kCellSplit) { // a split: its children's lists follow the offsets
+            at += 1 + (1u << (2 * (g.lists[at] & 0xFu)));
+            continue;
+        }
         ids.insert(ids.end(), g.lists.begin() + at + 1, g.lists.begin() + at + 1 + g.lists[at]);
+        at += g.lists[at] + 1;
+    }
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     return ids;

@@ -90,7 +90,7 @@ BenchResults runBench(const Device& dev, const PreparedScene& scene, const Bench
         for (size_t n : o.segmentCounts) {
             double side = std::string(series) == "fixed area" ? kFixedAreaSide : fixedDensitySide(n);
             auto prepStart = std::chrono::steady_clock::now();
-            PreparedScene synthetic = prepareScene(syntheticScene(n, side));
+            PreparedScene synthetic = prepareScene(syntheticScene(n, side), o.grid);
             double prepMs = msSince(prepStart);
             for (Method method : {Method::Tarmac, Method::Brute}) {
                 if (method == Method::Brute && n > o.bruteUpTo) continue;

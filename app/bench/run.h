@@ -22,6 +22,7 @@ struct BenchOptions {
     std::vector<VkExtent2D> imageSizes;
     FrameSettings scalingFrames{{320, 180}, 1, 5};
     size_t bruteUpTo = 10000; // brute force's cost grows with the scene: only this far
+    GridOptions grid;         // the synthetic scenes' grids
 };
 
 struct ScalingRun {

@@ -46,7 +46,7 @@ scaling.csv and the plots speed_error.png, scaling_segments.png, scaling_size.pn
   --quick            a run of under a minute, to check the instrument, not to quote:
                      160x90 views and error pass, 3 repeats, texel 0.5, scaling at
                      100 and 1000 segments at 160x90
-  --cell-size M, --filter-margin M   the grid's options, as for render
+  --cell-size M, --filter-margin M, --no-cell-split   the grid's options, as for render
 
 Figures, not tests: the machine's load moves the times; compare within one run.
 Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
@@ -66,10 +66,12 @@ int runBench(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kBenchHelp), 0;
     OptionSpec spec{{"--airport", "--size", "--error-size", "--repeats", "--methods", "--texels", "--segments",
                      "--out-dir", "--cell-size", "--filter-margin"},
-                    {"--quick", "--no-scaling"}};
+                    {"--quick", "--no-scaling", "--no-cell-split"}};
     ParsedArgs p = parseArgs(args, spec);
     bool quick = p.has("--quick");
     BenchOptions o;
+    o.grid = gridOptions(p);
+    o.grid.cellSize = 0; // the synthetic squares span 100 m to 10 km: each its own size
     if (quick) {
         o.frames = {{160, 90}, 1, 3};
         o.errorSize = {160, 90};

@@ -26,6 +26,7 @@ std::string peakMemory() {
 }
 
 const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--airport ICAO] [--cell-size M] [--filter-margin M]
+                   [--no-cell-split]
 
 Prints the scene's segment count, extent, ground geometry, domain grid (cell size, cells,
 segments per cell), the bytes of every GPU buffer, the preprocessing time per phase and the
@@ -38,7 +39,7 @@ y north frame) and what the import drew and skipped.
 
 int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kInfoHelp), 0;
-    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin", "--airport"}, {}});
+    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin", "--airport"}, {"--no-cell-split"}});
     std::vector<std::string> details;
     PreparedScene s = prepareScene(loadScene(p, &details), gridOptions(p));
     const Grid& g = s.grid.levels[0];
@@ -66,12 +67,15 @@ int runInfo(const std::vector<std::string>& args) {
     std::printf("grid: %u x %u cells of %g m, origin (%.3f, %.3f); filter margin %g m\n", g.columns, g.rows, g.cellSize,
                 g.origin.x, g.origin.y, g.filterMargin);
     std::printf("occupied cells: %u; cell table: %zu slots, longest probe %u\n", g.occupiedCells, g.table.size(), g.maxProbe);
-    std::printf("segments per occupied cell: mean %.2f, max %u\n", g.meanSegmentsPerCell, g.maxSegmentsPerCell);
+    std::printf("segments per list: mean %.2f, max %u (%u dense cells split into %u lists)\n", g.meanSegmentsPerCell,
+                g.maxSegmentsPerCell, g.splitCells, g.leafLists);
     std::printf("pyramid: %zu levels\n", s.grid.levels.size());
     for (size_t k = 0; k < s.grid.levels.size(); ++k) {
         const Grid& l = s.grid.levels[k];
-        std::printf("  level %zu: margin %g m, %g m cells, %u occupied, segments per cell mean %.2f, max %u\n", k,
-                    l.filterMargin, l.cellSize, l.occupiedCells, l.meanSegmentsPerCell, l.maxSegmentsPerCell);
+        std::printf("  level %zu: margin %g m, %g m cells, %u occupied, %u split (%u lists), segments per list mean %.2f, "
+                    "max %u\n",
+                    k, l.filterMargin, l.cellSize, l.occupiedCells, l.splitCells, l.leafLists, l.meanSegmentsPerCell,
+                    l.maxSegmentsPerCell);
     }
     std::printf("GPU buffers: segments %zu B, markings %zu B, cell table (list1) %zu B, cell lists (list2) %zu B, "
                 "levels %zu B, frame uniforms %zu B, ground vertices %zu B, ground indices %zu B, textures %zu B; total %zu B\n",
@@ -79,6 +83,10 @@ int runInfo(const std::vector<std::string>& args) {
                 indexBytes, textureBytes,
                 segBytes + markBytes + tableBytes + listBytes + levelBytes + sizeof(gpu::FrameUniforms) + vertexBytes +
                     indexBytes + textureBytes);
+    if (!s.segments.empty())
+        std::printf("per scene segment: %.1f B of segment data (%zu stand-ins beside the %zu segments), %.1f B of cells\n",
+                    double(segBytes) / double(s.segments.size()), s.grid.standIns.size(), s.segments.size(),
+                    double(tableBytes + listBytes + levelBytes) / double(s.segments.size()));
     std::printf("preprocessing: %.2f ms\n", s.prepareMs);
     // Per phase, summed over the pyramid's levels ("level 3 cells" counts as "cells").
     std::vector<std::pair<std::string, double>> phases;

@@ -46,6 +46,8 @@ default airport when omitted) headless.
   --brute-force     the same as --method brute
   --cell-size M     grid cell size in metres (default: chosen from the scene)
   --filter-margin M largest footprint half-extent the grid serves, metres (default 2)
+  --no-cell-split   keep dense cells whole (they are split into up to 16 x 16 children
+                    where that shortens their lists), to compare
 
 Limits: files up to 256 MiB, and 4194304 line points and triangle indices.
 Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
@@ -61,7 +63,7 @@ int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
                      "--path", "--frames", "--out-dir", "--airport", "--method", "--texel"},
-                    {"--coverage", "--time", "--brute-force"}};
+                    {"--coverage", "--time", "--brute-force", "--no-cell-split"}};
     ParsedArgs p = parseArgs(args, spec);
     bool sequence = p.has("--path");
     auto out = p.value("--out");

@@ -47,7 +47,7 @@ int runView(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kViewHelp), 0;
     OptionSpec spec{{"--size", "--eye", "--target", "--fov", "--path", "--frames", "--screenshot", "--resize-to",
                      "--cell-size", "--filter-margin", "--airport"},
-                    {"--fullscreen", "--no-vsync"}};
+                    {"--fullscreen", "--no-vsync", "--no-cell-split"}};
     ParsedArgs p = parseArgs(args, spec);
     std::string why;
     if (!displayAvailable(why)) throw InputError("view: " + why + "; render headless with `tarmac render` instead");

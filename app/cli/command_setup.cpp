@@ -51,6 +51,7 @@ GridOptions gridOptions(const ParsedArgs& p) {
         g.filterMargin = parseNumber("--filter-margin", *v);
         if (g.filterMargin < 0 || g.filterMargin > 1000) throw InputError("--filter-margin: must be 0 to 1000 m");
     }
+    g.splitDenseCells = !p.has("--no-cell-split");
     return g;
 }
 

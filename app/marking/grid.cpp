@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "layout.h"
+#include "marking/box_distance.h"
+#include "marking/cell_split.h"
 #include "marking/parallel.h"
 
 namespace tarmac {
@@ -12,36 +14,6 @@ namespace tarmac {
 namespace {
 
 constexpr int kHullPieces = 16;
-
-double pointSegmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-    glm::dvec2 ab = b - a;
-    double len2 = glm::dot(ab, ab);
-    double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    return glm::length(p - (a + t * ab));
-}
-
-double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
-
-bool segmentsIntersect(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
-    double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-    double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
-}
-
-// Distance from the segment ab to the axis-aligned box [lo, hi].
-double segmentBoxDistance(glm::dvec2 a, glm::dvec2 b, glm::dvec2 lo, glm::dvec2 hi) {
-    auto inside = [&](glm::dvec2 p) { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; };
-    if (inside(a) || inside(b)) return 0;
-    glm::dvec2 corners[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-    double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 4; ++i) {
-        glm::dvec2 c = corners[i], d = corners[(i + 1) % 4];
-        if (segmentsIntersect(a, b, c, d)) return 0;
-        best = std::min({best, pointSegmentDistance(c, a, b), pointSegmentDistance(a, c, d),
-                         pointSegmentDistance(b, c, d)});
-    }
-    return best;
-}
 
 struct Frame {
     glm::dvec2 origin;
@@ -355,7 +327,10 @@ std::span<const uint32_t> cellSegments(const Grid& g, glm::dvec2 world) {
     uint32_t slot = gpu::tm_cellHash(key) & mask;
     for (uint32_t probe = 0; probe <= g.maxProbe; ++probe) {
         glm::uvec2 e = g.table[slot];
-        if (e.x == key) return {g.lists.data() + e.y + 1, g.lists[e.y]};
+        if (e.x == key) {
+            uint32_t at = leafAt(g, e.y, g.origin + c * g.cellSize, world);
+            return {g.lists.data() + at + 1, g.lists[at]};
+        }
         if (e.x == gpu::kEmptyCellKey) break;
         slot = (slot + 1) & mask;
     }

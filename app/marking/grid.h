@@ -23,6 +23,8 @@ struct GridOptions {
     size_t minEntries = 16384;
     // Threads for preprocessing (0: the machine's, at most 8). The lists do not depend on it.
     unsigned threads = 0;
+    // Split dense cells into finer children (marking/cell_split.h); off only to compare.
+    bool splitDenseCells = true;
 };
 
 struct Grid {
@@ -31,11 +33,13 @@ struct Grid {
     glm::dvec2 origin{0};          // world corner of cell (0, 0)
     uint32_t columns = 0, rows = 0;
     std::vector<glm::uvec2> table; // list1: {key, offset into lists} or {kEmptyCellKey, 0}
-    std::vector<uint32_t> lists;   // list2: per cell: count, then segment indices ascending
+    std::vector<uint32_t> lists;   // list2: per cell: count, then segment indices ascending (or a split)
     uint32_t maxProbe = 0;
     uint32_t occupiedCells = 0;
-    uint32_t maxSegmentsPerCell = 0;
+    uint32_t maxSegmentsPerCell = 0; // over the lists a point finds (split cells' leaves)
     double meanSegmentsPerCell = 0;
+    uint32_t splitCells = 0;         // hashed cells split into smaller ones (cell_split.h)
+    uint32_t leafLists = 0;          // the lists a point can find: unsplit cells and leaves
     std::vector<PhaseTime> phases; // where buildGrid spent its time
 };
 

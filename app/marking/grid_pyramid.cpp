@@ -6,6 +6,7 @@
 #include <span>
 
 #include "layout.h"
+#include "marking/cell_split.h"
 #include "marking/parallel.h"
 
 namespace tarmac {
@@ -273,6 +274,21 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         replaceOverfullCells(g, scene, segs, p, sceneHulls, samples.arc);
         clock.mark(level + " overfull cells");
         p.levels.push_back(std::move(g));
+    }
+    // Dense cells split where their lists are long, at every level, once every id they
+    // may hold (overfull cells' boxes too) exists.
+    std::vector<SplitShape> shapes = splitShapes(segs, p.standIns);
+    SplitOptions split;
+    split.threads = threads;
+    clock.mark("split shapes");
+    for (Grid& g : p.levels) {
+        if (!opt.splitDenseCells) break;
+        SplitStats st = splitDenseCells(g, shapes, split);
+        clock.mark("level " + std::to_string(&g - p.levels.data()) + " split cells");
+        g.splitCells = st.splitCells;
+        g.leafLists = st.leaves;
+        g.maxSegmentsPerCell = st.maxLeaf;
+        g.meanSegmentsPerCell = st.meanLeaf;
     }
     for (const Grid& g : p.levels) {
         p.tableOffsets.push_back(uint32_t(p.table.size()));
