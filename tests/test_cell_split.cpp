@@ -75,7 +75,9 @@ TEST(CellSplit, DenseCellsGiveShorterListsForBoundedMemory) {
     const Built& b = dense();
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(-100, 100);
-    for (size_t k = 0; k < 3; ++k) {
+    // Levels 0 and 1, whose cells are larger than their margins (above, cells are as
+    // large as the margin and are left whole: halving them shortened lists by 10%).
+    for (size_t k = 0; k < 2; ++k) {
         const Grid &s = b.split.levels[k], &w = b.whole.levels[k];
         EXPECT_GT(s.splitCells, 0u) << "level " << k;
         double listedSplit = 0, listedWhole = 0;
@@ -84,9 +86,8 @@ TEST(CellSplit, DenseCellsGiveShorterListsForBoundedMemory) {
             listedSplit += double(cellSegments(s, q).size());
             listedWhole += double(cellSegments(w, q).size());
         }
-        // A random point's list, the work of a pixel there. Where cells are as large as
-        // the margin (level 2 here) halving them shortens lists by a few per cent only.
-        EXPECT_LT(listedSplit, (k < 2 ? 0.7 : 1.0) * listedWhole) << "level " << k;
+        // A random point's list, the work of a pixel there.
+        EXPECT_LT(listedSplit, 0.7 * listedWhole) << "level " << k;
         std::printf("level %zu: a point's list %.2f split, %.2f whole; list words %zu, %zu\n", k, listedSplit / 4000,
                     listedWhole / 4000, s.lists.size(), w.lists.size());
         // Each split may use at most 8 words per entry of its cell (SplitOptions).

@@ -79,16 +79,18 @@ std::vector<uint32_t> splitWords(const Children& c) {
 
 } // namespace
 
-std::vector<SplitShape> splitShapes(const std::vector<CurveSegment>& segs, const std::vector<CurveSegment>& standIns) {
-    std::vector<SplitShape> shapes;
-    shapes.reserve(segs.size() + standIns.size());
-    for (const auto* list : {&segs, &standIns})
-        for (const CurveSegment& c : *list) {
+std::vector<SplitShape> splitShapes(const std::vector<CurveSegment>& segs, const std::vector<CurveSegment>& standIns,
+                                    unsigned threads) {
+    std::vector<SplitShape> shapes(segs.size() + standIns.size());
+    parallelChunks(shapes.size(), threadCount(threads), 8192, [&](size_t, size_t begin, size_t end) {
+        for (size_t id = begin; id < end; ++id) {
+            const CurveSegment& c = id < segs.size() ? segs[id] : standIns[id - segs.size()];
             // Each support arc stays within its sagitta (L/2) |s| / (1 + c) of the chord, and
             // the curve blends the two; a hair more for rounding.
             double sagitta = c.halfLength * std::max(std::abs(c.s1) / (1 + c.c1), std::abs(c.s2) / (1 + c.c2));
-            shapes.push_back({c.p1, c.p2, glm::min(c.p1, c.p2), glm::max(c.p1, c.p2), sagitta * 1.001 + 1e-6, c.reach});
+            shapes[id] = {c.p1, c.p2, glm::min(c.p1, c.p2), glm::max(c.p1, c.p2), sagitta * 1.001 + 1e-6, c.reach};
         }
+    });
     return shapes;
 }
 

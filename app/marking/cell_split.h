@@ -18,7 +18,7 @@ struct SplitOptions {
     // most this fraction: below a cell size of about the margin, halving it helps little.
     double gain = 0.7;
     double targetMean = 2;   // no finer than needed for this mean
-    double minChildOfMargin = 0.5; // children no smaller than this fraction of the margin
+    double minChildOfMargin = 1.0; // children no smaller than this fraction of the margin
     // Memory bound: a split may use at most this many words per entry of the cell's list.
     double wordsPerEntry = 8;
     unsigned threads = 0;
@@ -31,7 +31,8 @@ struct SplitShape {
     double deviation, reach;
 };
 // Of the scene segments, then the stand-ins: global ids, once for every level.
-std::vector<SplitShape> splitShapes(const std::vector<CurveSegment>& segments, const std::vector<CurveSegment>& standIns);
+std::vector<SplitShape> splitShapes(const std::vector<CurveSegment>& segments, const std::vector<CurveSegment>& standIns,
+                                    unsigned threads);
 
 struct SplitStats {
     uint32_t splitCells = 0; // hashed cells split

@@ -277,7 +277,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
     }
     // Dense cells split where their lists are long, at every level, once every id they
     // may hold (overfull cells' boxes too) exists.
-    std::vector<SplitShape> shapes = splitShapes(segs, p.standIns);
+    std::vector<SplitShape> shapes = splitShapes(segs, p.standIns, threads);
     SplitOptions split;
     split.threads = threads;
     clock.mark("split shapes");

@@ -1,0 +1,28 @@
+// Issue 10's big scenes: a glTF file of 1,000,000 marking segments (random smoothed
+// polylines over 10 km x 10 km, 55 MB as .glb) loads, preprocesses and renders under
+// validation within the CLI's limits. Over the limits a file is refused with exit 2
+// before anything is allocated for it (test_hostile.cpp).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "airport/synthetic_scene.h"
+#include "scene/gltf_writer.h"
+#include "scene/image_io.h"
+#include "test_support.h"
+
+using namespace tarmac;
+using namespace tarmac::test;
+
+TEST(BigScene, MillionSegmentGltfRenders) {
+    std::string dir = outputDir("big-scene");
+    writeGltf(dir + "/million.glb", syntheticScene(1000000, 10000));
+    RunResult r = runTarmac({"render", dir + "/million.glb", "--size", "160x90", "--coverage", "--time", "--repeat",
+                             "1", "--out", dir + "/million.png"},
+                            "timeout 600");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("(tarmac, 1000000 segments)"), std::string::npos) << r.out;
+    PngImage img = readPng(dir + "/million.png");
+    size_t inked = size_t(std::count_if(img.samples.begin(), img.samples.end(), [](uint16_t v) { return v > 0; }));
+    EXPECT_GT(inked, img.samples.size() / 4) << "the square fills much of the view";
+}
