@@ -49,16 +49,22 @@ struct Accum {
     float markingCoverage;
     TM_Style style;      // its style
     uint evaluated;      // segment evaluations, for PassStats
+    bool stopWhenOpaque; // the slice is near (layers alone): stop under an opaque layer
 };
 
+// Alpha at which what lies under a layer no longer shows in 16 bits.
+const float kOpaque = 1.0 - 1.0 / 131072.0;
+
 // Within one marking the segments partition the stroke (joins are cuts), so their
-// coverages add.
+// coverages add. Lists ascend in file order and are walked from their end, so each
+// marking goes under those already met (front to back): once they are opaque, nothing
+// further down shows, and a pixel close up stops there.
 void flushMarking(inout Accum a) {
     if (a.marking == kEmptyCellKey) return;
     Marking m = markings[a.marking];
     float c = min(a.markingCoverage, 1.0);
     float ca = c * m.color.a;
-    a.overColor = m.color.rgb * ca + a.overColor * (1.0 - ca);
+    a.overColor += m.color.rgb * ca * (1.0 - a.overAlpha);
     a.overAlpha = 1.0 - (1.0 - a.overAlpha) * (1.0 - ca);
     a.overCoverage = 1.0 - (1.0 - a.overCoverage) * (1.0 - c);
     a.sumColor += m.color.rgb * ca;
@@ -81,6 +87,7 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     if (abs(p.x) > s.halfLength + pad || abs(p.y) > bulge + pad) return;
     if (s.marking != a.marking) {
         flushMarking(a);
+        if (a.stopWhenOpaque && a.overAlpha >= kOpaque) return;
         a.marking = s.marking;
         a.markingCoverage = 0.0;
         Marking m = markings[s.marking];
@@ -217,7 +224,11 @@ void main() {
             a.evaluated = 0u;
             uvec2 range = footprintList(s.p0, sx, sy, reach);
             listed += range.y;
-            for (uint j = 0u; j < range.y; ++j) addSegment(a, cellLists[range.x + j], s.p0, sx, sy, reach);
+            a.stopWhenOpaque = reach <= kNearReach;
+            for (uint j = range.y; j > 0u; --j) {
+                addSegment(a, cellLists[range.x + j - 1u], s.p0, sx, sy, reach);
+                if (a.stopWhenOpaque && a.marking == kEmptyCellKey && a.overAlpha >= kOpaque) break;
+            }
             flushMarking(a);
             evaluated += a.evaluated;
             float far = smoothstep(kNearReach, kFarReach, reach);

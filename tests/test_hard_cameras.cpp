@@ -172,3 +172,26 @@ TEST(HardCamera, SplitCellsRenderAsWholeCells) {
     EXPECT_LE(maxDiff, 2) << "of 65535";
     EXPECT_NEAR(inkSplit / inkWhole, 1.0, 1e-4);
 }
+
+// Lists are walked from the last-painted marking down, each going under those met
+// (front to back), and a slice close up stops under an opaque layer: 20 opaque markings
+// stacked on one another cost about one evaluation, not 20, and look the same.
+TEST(HardCamera, StackedOpaqueMarkingsStopAtTheTopOne) {
+    std::vector<glm::dvec2> pts;
+    for (int i = 0; i < 20; ++i) pts.insert(pts.end(), {{-30, 0}, {30, 0}});
+    std::string dir = outputDir("stacked-markings");
+    {
+        std::ofstream out(dir + "/stacked.gltf");
+        out << lineGltf(gltfGround(pts), 1, R"({"width": 10})");
+    }
+    RunResult r = runTarmac({"render", dir + "/stacked.gltf", "--eye", "0,-0.5,3", "--target", "0,0,0", "--size",
+                             "64x48", "--coverage", "--time", "--repeat", "1", "--out", dir + "/stacked.png"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectValidated(r);
+    size_t at = r.out.find("segments evaluated per pixel: mean ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    double mean = std::stod(r.out.substr(at + 35));
+    EXPECT_LT(mean, 2.0) << r.out;
+    PngImage img = readPng(dir + "/stacked.png");
+    EXPECT_EQ(*std::min_element(img.samples.begin(), img.samples.end()), 65535) << "the band fills the view";
+}
