@@ -110,19 +110,23 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     vec2 fx = vec2(dot(jx, s.dir), dot(jx, n)), fy = vec2(dot(jy, s.dir), dot(jy, n));
     uint caps = s.flags & 0xFu;
     float scale = (s.flags >> kSegDensityShift) != 0u ? unpackHalf2x16(s.flags >> kSegDensityShift).x : 1.0;
-    if ((s.flags & kSegSharpJoin) == 0u) {
-        a.markingCoverage += scale * tm_segmentCoverage(sh, a.style, caps, p, fx, fy);
-        return;
-    }
     // Beside a sharp corner the two strokes overlap and are not cut (segment_eval.h):
     // close up, where the overlap is resolved, the larger coverage wins; far away, where
     // ink must add up, each stroke is cut flush at its own end, as a butt end would be.
-    float far = smoothstep(kNearReach, kFarReach, reach);
-    float near = far < 1.0 ? tm_segmentCoverage(sh, a.style, caps, p, fx, fy) : 0.0;
+    // Both are the one evaluation below, run once or twice: pixels run in lockstep, and
+    // one call site costs a group its longest loop, not every branch any pixel takes.
+    bool sharp = (s.flags & kSegSharpJoin) != 0u;
+    float far = sharp ? smoothstep(kNearReach, kFarReach, reach) : 0.0;
     uint flush = caps | (abs(s.joinTurn1) > TM_SHARP_HALF_TURN ? kSegButtStart : 0u) |
                  (abs(s.joinTurn2) > TM_SHARP_HALF_TURN ? kSegButtEnd : 0u);
-    float cut = far > 0.0 ? tm_segmentCoverage(sh, a.style, flush, p, fx, fy) : 0.0;
-    a.markingCoverage = mix(max(a.markingCoverage, scale * near), a.markingCoverage + scale * cut, far);
+    float near = 0.0, cut = 0.0;
+    for (uint pass = far < 1.0 ? 0u : 1u; pass < (far > 0.0 ? 2u : 1u); ++pass) {
+        float c = tm_segmentCoverage(sh, a.style, pass == 0u ? caps : flush, p, fx, fy);
+        if (pass == 0u) near = c;
+        else cut = c;
+    }
+    a.markingCoverage = sharp ? mix(max(a.markingCoverage, scale * near), a.markingCoverage + scale * cut, far)
+                              : a.markingCoverage + scale * near;
 }
 
 // The list of the level's cell holding p0: (first id's offset, count), or an empty one.
