@@ -103,17 +103,27 @@ struct Segment {
     vec2 dir;        // unit chord direction e
     float halfLength;
     float halfWidth;
-    float c1, s1;    // support circle at p1
-    float c2, s2;    // support circle at p2
+    // The support circles at p1 and p2 as the tangent of half their end angle,
+    // t = s / (1 + c) (tm_supportCircle gives c and s back): the arc's sagitta is (L/2) |t|,
+    // and two floats hold what four did.
+    float halfTan1, halfTan2;
     uint marking;    // index into Marking[]
     uint flags;      // kSegButt*, kSegRound*, density above kSegDensityShift
     float arcStart;  // running chord length of the polyline at p1 (dash phase)
     float reach;     // half width plus the offset of the outermost parallel copy
     // At a join, the angle (radians, left positive) from the end's outward tangent to the
     // cut that splits the stroke with the neighbour segment: half the turn between the
-    // two tangents, 0 at a smooth (C1) join. Unused at open ends.
-    float joinTurn1, joinTurn2;
+    // two tangents, 0 at a smooth (C1) join; unused at open ends. Both ends as half floats
+    // (packHalf2x16: end 1 low): 0.05% of the angle moves a cut 0.3 mm a metre out.
+    uint joinTurns;
+    uint pad0;
 };
+
+// (c, s) of a support circle from t = s / (1 + c), the tangent of half its angle.
+TM_INLINE vec2 tm_supportCircle(float t) {
+    float q = 1.0f + t * t;
+    return vec2((1.0f - t * t) / q, 2.0f * t / q);
+}
 
 // One level of the grid pyramid: square cells that list every segment whose stroke,
 // widened by `margin`, reaches them. A footprint slice whose reach is at most `margin`
@@ -210,7 +220,7 @@ struct GroundVertex {
 };
 static_assert(sizeof(GroundVertex) == 20, "GroundVertex is tightly packed");
 static_assert(sizeof(GroundPush) == 32, "GroundPush must match std430");
-static_assert(sizeof(Segment) == 64, "Segment must match std430");
+static_assert(sizeof(Segment) == 56, "Segment must match std430");
 static_assert(sizeof(GridLevel) == 48, "GridLevel must match std430");
 static_assert(sizeof(PassStats) == 32, "PassStats must match std430");
 static_assert(sizeof(Marking) == 32, "Marking must match std430");
@@ -221,7 +231,7 @@ static_assert(offsetof(BitmapInfo, columns) == 16 && offsetof(BitmapInfo, coarse
 static_assert(sizeof(OverlayPush) == 32, "OverlayPush must match std430");
 // Offsets where a vec2 or a scalar follows a vec4 or a vec2: the places std140/std430
 // would pad if the order were wrong.
-static_assert(offsetof(Segment, halfLength) == 16 && offsetof(Segment, joinTurn1) == 56, "Segment offsets");
+static_assert(offsetof(Segment, halfLength) == 16 && offsetof(Segment, joinTurns) == 48, "Segment offsets");
 static_assert(offsetof(GridLevel, cellSize) == 8 && offsetof(GridLevel, columns) == 16, "GridLevel offsets");
 static_assert(offsetof(Marking, dashOn) == 16 && offsetof(Marking, lines) == 28, "Marking offsets");
 static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, sceneLo) == 160 &&

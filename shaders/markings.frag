@@ -82,7 +82,7 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     // footprint is far smaller than a cell: reject, before the full evaluation, the
     // segments whose stroke lies beyond the footprint. The curve stays within the larger
     // of its support arcs' sagittas, (L/2) |s| / (1 + c), of the chord.
-    float bulge = s.halfLength * max(abs(s.s1) / max(1.0 + s.c1, 1e-6), abs(s.s2) / max(1.0 + s.c2, 1e-6));
+    float bulge = s.halfLength * max(abs(s.halfTan1), abs(s.halfTan2));
     float pad = kPastEndReach * s.reach + reach;
     if (abs(p.x) > s.halfLength + pad || abs(p.y) > bulge + pad) return;
     if (s.marking != a.marking) {
@@ -99,14 +99,16 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     ++a.evaluated;
     TM_Shape sh;
     sh.halfLength = s.halfLength;
-    sh.c1 = s.c1;
-    sh.s1 = s.s1;
-    sh.c2 = s.c2;
-    sh.s2 = s.s2;
+    vec2 circle1 = tm_supportCircle(s.halfTan1), circle2 = tm_supportCircle(s.halfTan2);
+    sh.c1 = circle1.x;
+    sh.s1 = circle1.y;
+    sh.c2 = circle2.x;
+    sh.s2 = circle2.y;
+    vec2 joinTurns = unpackHalf2x16(s.joinTurns);
     a.style.halfWidth = s.halfWidth;
     a.style.arcStart = s.arcStart;
-    a.style.joinTurn1 = s.joinTurn1;
-    a.style.joinTurn2 = s.joinTurn2;
+    a.style.joinTurn1 = joinTurns.x;
+    a.style.joinTurn2 = joinTurns.y;
     vec2 fx = vec2(dot(jx, s.dir), dot(jx, n)), fy = vec2(dot(jy, s.dir), dot(jy, n));
     uint caps = s.flags & 0xFu;
     float scale = (s.flags >> kSegDensityShift) != 0u ? unpackHalf2x16(s.flags >> kSegDensityShift).x : 1.0;
@@ -117,8 +119,8 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     // one call site costs a group its longest loop, not every branch any pixel takes.
     bool sharp = (s.flags & kSegSharpJoin) != 0u;
     float far = sharp ? smoothstep(kNearReach, kFarReach, reach) : 0.0;
-    uint flush = caps | (abs(s.joinTurn1) > TM_SHARP_HALF_TURN ? kSegButtStart : 0u) |
-                 (abs(s.joinTurn2) > TM_SHARP_HALF_TURN ? kSegButtEnd : 0u);
+    uint flush = caps | (abs(joinTurns.x) > TM_SHARP_HALF_TURN ? kSegButtStart : 0u) |
+                 (abs(joinTurns.y) > TM_SHARP_HALF_TURN ? kSegButtEnd : 0u);
     float near = 0.0, cut = 0.0;
     for (uint pass = far < 1.0 ? 0u : 1u; pass < (far > 0.0 ? 2u : 1u); ++pass) {
         float c = tm_segmentCoverage(sh, a.style, pass == 0u ? caps : flush, p, fx, fy);

@@ -78,14 +78,16 @@ bool insideSegment(Segment s, Marking m, vec2 p) {
     // The slab: the point's signs on the two end perpendiculars equal the midpoint's.
     bool slab = sign(dot(p - p1, s.dir)) == sign(dot(s.mid - p1, s.dir)) &&
                 sign(dot(p - p2, s.dir)) == sign(dot(s.mid - p2, s.dir));
+    vec2 circle1 = tm_supportCircle(s.halfTan1), circle2 = tm_supportCircle(s.halfTan2);
+    float c1 = circle1.x, s1 = circle1.y, c2 = circle2.x, s2 = circle2.y;
     float yCurve = 0.0;
     if (slab) {
         float t = (x / h + 1.0) * 0.5;
-        yCurve = (1.0 - t) * arcOffset(h, s.c1, s.s1, x) + t * arcOffset(h, s.c2, s.s2, x);
+        yCurve = (1.0 - t) * arcOffset(h, c1, s1, x) + t * arcOffset(h, c2, s2, x);
     }
     // End normals of the curve (left of the tangents (c1, -s1) and (c2, s2)), for copies'
     // discs.
-    vec2 n1 = s.s1 * s.dir + s.c1 * n, n2 = -s.s2 * s.dir + s.c2 * n;
+    vec2 n1 = s1 * s.dir + c1 * n, n2 = -s2 * s.dir + c2 * n;
     bool disc1 = (s.flags & kSegButtStart) == 0u, disc2 = (s.flags & kSegButtEnd) == 0u;
     float first = -0.5 * float(m.lines - 1u) * m.spacing;
     bool inside = false;

@@ -80,14 +80,13 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
         g.dir = glm::vec2(s.dir);
         g.halfLength = float(s.halfLength);
         g.halfWidth = float(s.halfWidth);
-        g.c1 = float(s.c1), g.s1 = float(s.s1), g.c2 = float(s.c2), g.s2 = float(s.s2);
+        g.halfTan1 = float(s.s1 / (1 + s.c1)), g.halfTan2 = float(s.s2 / (1 + s.c2)); // c > 0 (end angles <= 80 degrees)
         g.marking = s.marking;
         g.flags = s.flags;
         if (s.density < 1.0) g.flags |= uint32_t(glm::packHalf1x16(float(std::max(s.density, 1e-7)))) << gpu::kSegDensityShift;
         g.arcStart = float(s.arcStart);
         g.reach = float(s.reach);
-        g.joinTurn1 = float(s.joinTurn1);
-        g.joinTurn2 = float(s.joinTurn2);
+        g.joinTurns = glm::packHalf2x16(glm::vec2(float(s.joinTurn1), float(s.joinTurn2)));
         p.gpuSegments.push_back(g);
     }
     for (size_t k = 0; k < p.grid.levels.size(); ++k) {
