@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "layout.h"
 #include "scene/atomic_file.h"
 
 namespace tarmac {
@@ -91,17 +92,28 @@ void printTargets(FILE* out, const BenchResults& r) {
     }
     for (const char* series : {"fixed area", "fixed density"}) {
         // Brute force against tarmac at the largest count both ran (the target is at 10,000).
+        // Issue 10's targets compare 100,000 segments with 1,000 (else the extremes run).
         const ScalingRun *tarmac = nullptr, *brute = nullptr, *smallest = nullptr, *largest = nullptr;
+        const ScalingRun *thousand = nullptr, *hundredThousand = nullptr;
         for (const ScalingRun& s : r.scaling) {
             if (s.series != series || s.method != "tarmac") continue;
             if (!smallest) smallest = &s;
             largest = &s;
+            if (s.segments == 1000) thousand = &s;
+            if (s.segments == 100000) hundredThousand = &s;
             for (const ScalingRun& b : r.scaling)
                 if (b.series == s.series && b.method == "brute" && b.segments == s.segments) tarmac = &s, brute = &b;
         }
         if (tarmac && brute && tarmac->passes.marking.median > 0)
             std::fprintf(out, "  %s, %zu segments: tarmac %.0fx faster than brute (target 100x at 10,000)\n", series,
                          tarmac->segments, brute->passes.marking.median / tarmac->passes.marking.median);
+        const ScalingRun* prep = hundredThousand ? hundredThousand : largest;
+        if (prep && std::string(series) == "fixed area")
+            std::fprintf(out, "  %s: preprocessing %zu segments %.0f ms (target 200 ms at 100,000); GPU memory %.0f B per "
+                         "segment, cells and stand-ins included (records %zu B)\n",
+                         series, prep->segments, prep->preprocessMs, double(prep->gpuBytes) / double(prep->segments),
+                         sizeof(gpu::Segment));
+        if (thousand && hundredThousand) smallest = thousand, largest = hundredThousand;
         if (smallest && largest && smallest != largest && smallest->passes.marking.median > 0)
             std::fprintf(out, "  %s: marking pass at %zu segments %.2fx that at %zu (target %s)\n", series,
                          largest->segments, largest->passes.marking.median / smallest->passes.marking.median,
