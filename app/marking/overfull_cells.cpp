@@ -1,0 +1,215 @@
+#include "marking/overfull_cells.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "layout.h"
+#include "marking/parallel.h"
+
+namespace tarmac {
+
+namespace {
+
+const CurveSegment& globalSegment(const GridPyramid& p, const std::vector<CurveSegment>& segs, uint32_t id) {
+    return id < segs.size() ? segs[id] : p.standIns[id - segs.size()];
+}
+
+glm::vec4 colourOf(const CurveSegment& s, const Scene& scene, const GridPyramid& p) {
+    return s.marking < scene.markings.size() ? scene.markings[s.marking].color
+                                             : p.paints[s.marking - scene.markings.size()];
+}
+
+const Marking* styleOf(const CurveSegment& s, const Scene& scene) {
+    return s.marking < scene.markings.size() ? &scene.markings[s.marking] : nullptr;
+}
+
+// Fraction of the polyline's length inside the box [lo, hi] (Liang-Barsky clipping); the
+// inside parts' extent grows [extentLo, extentHi].
+double insideFraction(std::span<const glm::dvec2> line, glm::dvec2 lo, glm::dvec2 hi, glm::dvec2& extentLo,
+                      glm::dvec2& extentHi) {
+    double total = 0, inside = 0;
+    for (size_t i = 0; i + 1 < line.size(); ++i) {
+        glm::dvec2 a = line[i], d = line[i + 1] - a;
+        double t0 = 0, t1 = 1;
+        for (int axis = 0; axis < 2; ++axis) {
+            if (std::abs(d[axis]) < 1e-15) {
+                if (a[axis] < lo[axis] || a[axis] > hi[axis]) t1 = -1;
+                continue;
+            }
+            double ta = (lo[axis] - a[axis]) / d[axis], tb = (hi[axis] - a[axis]) / d[axis];
+            t0 = std::max(t0, std::min(ta, tb));
+            t1 = std::min(t1, std::max(ta, tb));
+        }
+        double len = glm::length(d);
+        total += len;
+        if (t1 > t0) {
+            inside += (t1 - t0) * len;
+            extentLo = glm::min(extentLo, glm::min(a + t0 * d, a + t1 * d));
+            extentHi = glm::max(extentHi, glm::max(a + t0 * d, a + t1 * d));
+        }
+    }
+    return total > 0 ? inside / total : 0;
+}
+
+void addInk(InkByColour& ink, glm::vec4 colour, double amount, glm::dvec2 lo, glm::dvec2 hi) {
+    auto it = std::find_if(ink.begin(), ink.end(), [&](auto& e) { return e.colour == colour; });
+    if (it == ink.end()) ink.push_back({colour}), it = ink.end() - 1;
+    it->amount += amount;
+    it->lo = glm::min(it->lo, lo), it->hi = glm::max(it->hi, hi);
+}
+
+} // namespace
+
+void Polylines::prepare(const Scene& scene, const GridPyramid& p, const std::vector<char>& used, unsigned threads) {
+    if (row.size() < used.size()) row.resize(used.size(), kNone);
+    std::vector<uint32_t> fresh; // stand-in indices, each given the next row
+    for (size_t i = 0; i < used.size(); ++i)
+        if (used[i] && row[i] == kNone) row[i] = uint32_t(inks.size() + fresh.size()), fresh.push_back(uint32_t(i));
+    size_t base = inks.size();
+    inks.resize(base + fresh.size());
+    points.resize(inks.size() * kHullVertices);
+    parallelChunks(fresh.size(), threadCount(threads), 1024, [&](size_t, size_t begin, size_t end) {
+        for (size_t f = begin; f < end; ++f) {
+            const CurveSegment& s = p.standIns[fresh[f]];
+            glm::dvec2* v = points.data() + (base + f) * kHullVertices;
+            for (int k = 0; k <= 16; ++k) v[k] = curvePoint(s, s.halfLength * (-1.0 + k / 8.0));
+            inks[base + f] = segmentInk(s, styleOf(s, scene));
+        }
+    });
+}
+
+std::span<const glm::dvec2> Polylines::of(uint32_t id) const {
+    if (id < sceneCount) return {hulls->of(id), size_t(kHullVertices)};
+    return {points.data() + size_t(row[id - sceneCount]) * kHullVertices, size_t(kHullVertices)};
+}
+
+double Polylines::ink(uint32_t id, const CurveSegment& s, const Scene& scene) const {
+    return id < sceneCount ? segmentInk(s, styleOf(s, scene), (*sceneArcs)[id]) : inks[row[id - sceneCount]];
+}
+
+InkByColour inkInBox(std::span<const uint32_t> list, glm::dvec2 lo, glm::dvec2 hi, const Scene& scene,
+                     const std::vector<CurveSegment>& segs, const GridPyramid& p, const Polylines& lines) {
+    InkByColour out;
+    for (uint32_t id : list) {
+        const CurveSegment& s = globalSegment(p, segs, id);
+        glm::dvec2 extentLo(1e300), extentHi(-1e300);
+        double inside = insideFraction(lines.of(id), lo, hi, extentLo, extentHi);
+        if (inside > 0)
+            addInk(out, colourOf(s, scene, p), lines.ink(id, s, scene) * inside, glm::max(lo, extentLo - s.reach),
+                   glm::min(hi, extentHi + s.reach));
+    }
+    return out;
+}
+
+// Strokes piled up this densely overlap: their union covers 1 - exp(-ink / area) of the
+// box if they lie at random (and ink / area, to first order, when they are sparse and
+// disjoint).
+CurveSegment inkBox(glm::dvec2 lo, glm::dvec2 hi, uint32_t paint, double ink) {
+    glm::dvec2 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    CurveSegment box = makeSegment(centre - glm::dvec2(half.x, 0), {1, 0}, centre + glm::dvec2(half.x, 0), {1, 0});
+    box.halfWidth = box.reach = half.y;
+    box.flags = gpu::kSegButtStart | gpu::kSegButtEnd;
+    box.marking = paint;
+    box.density = std::clamp(1.0 - std::exp(-ink / (4 * half.x * half.y)), 1e-6, 1.0);
+    return box;
+}
+
+// Shared by all boxes of a colour so the boxes tiling an area add up seamlessly, as the
+// segments of one marking do.
+uint32_t paintFor(GridPyramid& p, const Scene& scene, glm::vec4 colour) {
+    auto it = std::find(p.paints.begin(), p.paints.end(), colour);
+    if (it == p.paints.end()) p.paints.push_back(colour), it = p.paints.end() - 1;
+    return uint32_t(scene.markings.size() + size_t(it - p.paints.begin()));
+}
+
+// Per cell and colour, a box over the cell whose density is the ink of that cell's
+// strokes clipped to it over its area (overlapping strokes saturate). The picture is then
+// resolved to the cell size, and the work bounded; where even the boxes are too many, one
+// box per colour over them all. Every cell's ink is measured first, on all threads, each
+// from its own list alone; the boxes are then made in slot order, which gives the paints.
+void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSegment>& segs, GridPyramid& p,
+                          const HullTable& hulls, const std::vector<double>& arcs, unsigned threads) {
+    const int ring = int(std::ceil(g.filterMargin / g.cellSize));
+    std::vector<size_t> overfull; // table slots, ascending
+    for (size_t slot = 0; slot < g.table.size(); ++slot) {
+        glm::uvec2 e = g.table[slot];
+        if (e.x != gpu::kEmptyCellKey && g.lists[e.y] > kMaxListed) overfull.push_back(slot);
+    }
+    auto inRange = [&](int col, int row) { return col >= 0 && row >= 0 && col < int(g.columns) && row < int(g.rows); };
+    // The cells the boxes measure: each overfull cell's neighbours within the ring.
+    std::vector<uint32_t> keys;
+    for (size_t slot : overfull) {
+        int col = int(g.table[slot].x & 0xFFFFu), row = int(g.table[slot].x >> 16);
+        for (int dy = -ring; dy <= ring; ++dy)
+            for (int dx = -ring; dx <= ring; ++dx)
+                if (inRange(col + dx, row + dy)) keys.push_back(gpu::tm_cellKey(uint32_t(col + dx), uint32_t(row + dy)));
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    auto cellBox = [&](uint32_t key, glm::dvec2& lo, glm::dvec2& hi) {
+        lo = g.origin + glm::dvec2(key & 0xFFFFu, key >> 16) * g.cellSize, hi = lo + g.cellSize;
+    };
+    std::vector<std::span<const uint32_t>> cellLists(keys.size());
+    std::vector<char> used(keys.empty() ? 0 : p.standIns.size());
+    for (size_t i = 0; i < keys.size(); ++i) {
+        glm::dvec2 lo, hi;
+        cellBox(keys[i], lo, hi);
+        cellLists[i] = cellSegments(g, 0.5 * (lo + hi));
+        for (uint32_t id : cellLists[i])
+            if (id >= segs.size()) used[id - segs.size()] = 1;
+    }
+    Polylines lines{&hulls, segs.size(), &arcs};
+    lines.prepare(scene, p, used, threads);
+    std::vector<InkByColour> cellInk(keys.size());
+    parallelChunks(keys.size(), threadCount(threads), 64, [&](size_t, size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            glm::dvec2 lo, hi;
+            cellBox(keys[i], lo, hi);
+            cellInk[i] = inkInBox(cellLists[i], lo, hi, scene, segs, p, lines);
+        }
+    });
+    auto inkOf = [&](uint32_t key) -> const InkByColour& {
+        return cellInk[size_t(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin())];
+    };
+    std::vector<std::pair<size_t, std::vector<CurveSegment>>> replaced; // table slot, its boxes
+    for (size_t slot : overfull) {
+        // Blocks of cells, as small as keep the boxes within the bound.
+        int col = int(g.table[slot].x & 0xFFFFu), row = int(g.table[slot].x >> 16);
+        std::vector<CurveSegment> boxes;
+        for (int block = 1;; block *= 2) {
+            boxes.clear();
+            for (int by = -ring; by <= ring; by += block)
+                for (int bx = -ring; bx <= ring; bx += block) {
+                    InkByColour ink;
+                    for (int dy = by; dy < std::min(by + block, ring + 1); ++dy)
+                        for (int dx = bx; dx < std::min(bx + block, ring + 1); ++dx) {
+                            if (!inRange(col + dx, row + dy)) continue;
+                            for (const Ink& i : inkOf(gpu::tm_cellKey(uint32_t(col + dx), uint32_t(row + dy))))
+                                addInk(ink, i.colour, i.amount, i.lo, i.hi);
+                        }
+                    for (const Ink& i : ink) boxes.push_back(inkBox(i.lo, i.hi, paintFor(p, scene, i.colour), i.amount));
+                }
+            if (boxes.size() <= kMaxListed || block > 2 * ring + 1) break;
+        }
+        // One colour's boxes together: they add up like one marking's segments.
+        std::stable_sort(boxes.begin(), boxes.end(), [](auto& a, auto& b) { return a.marking < b.marking; });
+        replaced.push_back({slot, std::move(boxes)});
+    }
+    // New lists go at the end, once every cell is measured: a neighbour's own list must
+    // still be its strokes while it is measured.
+    for (auto& [slot, boxes] : replaced) {
+        g.table[slot].y = uint32_t(g.lists.size());
+        g.lists.push_back(uint32_t(boxes.size()));
+        for (const CurveSegment& b : boxes) {
+            g.lists.push_back(uint32_t(segs.size() + p.standIns.size()));
+            p.standIns.push_back(b);
+        }
+    }
+    g.maxSegmentsPerCell = 0;
+    double entries = 0;
+    for (const glm::uvec2& e : g.table)
+        if (e.x != gpu::kEmptyCellKey) g.maxSegmentsPerCell = std::max(g.maxSegmentsPerCell, g.lists[e.y]), entries += g.lists[e.y];
+    g.meanSegmentsPerCell = g.occupiedCells ? entries / g.occupiedCells : 0;
+}
+
+} // namespace tarmac
