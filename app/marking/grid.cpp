@@ -6,13 +6,10 @@
 
 #include "layout.h"
 #include "marking/parallel.h"
-#include "marking/segment_math.h"
 
 namespace tarmac {
 
 namespace {
-
-constexpr int kHullPieces = 16;
 
 double pointSegmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
     glm::dvec2 ab = b - a;
@@ -183,44 +180,7 @@ std::vector<uint64_t> sortedEntries(const Cells& cells) {
     return a;
 }
 
-// curvePoint, inlined here where a segment's hull evaluates it 129 times (the same
-// arithmetic, so the same points).
-glm::dvec2 hullPoint(const CurveSegment& s, const eval64::TM_Shape& sh, double x) {
-    return s.mid + x * s.dir + eval64::tm_curveAt(sh, x).y * glm::dvec2(-s.dir.y, s.dir.x);
-}
-
-// pointSegmentDistance squared: the largest of these, square-rooted once, is exactly the
-// largest distance (the square root is monotone and correctly rounded).
-double pointSegmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-    glm::dvec2 ab = b - a;
-    double len2 = glm::dot(ab, ab);
-    double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    glm::dvec2 d = p - (a + t * ab);
-    return glm::dot(d, d);
-}
-
-double hullInto(const CurveSegment& s, glm::dvec2* v) {
-    const eval64::TM_Shape sh{s.halfLength, s.c1, s.s1, s.c2, s.s2};
-    for (int i = 0; i <= kHullPieces; ++i) v[i] = hullPoint(s, sh, s.halfLength * (-1.0 + 2.0 * i / kHullPieces));
-    // The curve is smooth between sample points; measure its deviation from each sub-chord
-    // densely and keep a 50% safety factor on top.
-    double slack2 = 0;
-    for (int i = 0; i < kHullPieces; ++i)
-        for (int k = 1; k < 8; ++k) {
-            double x = s.halfLength * (-1.0 + 2.0 * (i + k / 8.0) / kHullPieces);
-            slack2 = std::max(slack2, pointSegmentDistance2(hullPoint(s, sh, x), v[i], v[i + 1]));
-        }
-    return 1.5 * std::sqrt(slack2) + 1e-9 * s.halfLength + 1e-6;
-}
-
 } // namespace
-
-CurveHull curveHull(const CurveSegment& s) {
-    CurveHull h;
-    h.vertices.resize(kHullVertices);
-    h.slack = hullInto(s, h.vertices.data());
-    return h;
-}
 
 void fillSortedCells(Grid& g, const std::vector<uint64_t>& entries) {
     g.lists.clear();
@@ -258,16 +218,6 @@ void fillCells(Grid& g, std::vector<uint64_t> entries) {
     std::sort(entries.begin(), entries.end());
     entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
     fillSortedCells(g, entries);
-}
-
-HullTable curveHulls(const std::vector<CurveSegment>& segs, unsigned threads) {
-    HullTable t;
-    t.vertices.resize(segs.size() * kHullVertices);
-    t.slack.resize(segs.size());
-    parallelChunks(segs.size(), threadCount(threads), 1024, [&](size_t, size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) t.slack[i] = hullInto(segs[i], t.vertices.data() + i * kHullVertices);
-    });
-    return t;
 }
 
 Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
