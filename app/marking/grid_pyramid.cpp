@@ -111,9 +111,8 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         glm::dvec2 lo(1e300), hi(-1e300);
         for (const CurveSegment& s : segs) lo = glm::min(lo, s.mid - s.halfLength - s.reach), hi = glm::max(hi, s.mid + s.halfLength + s.reach);
         Polylines lines{&sceneHulls, segs.size(), &samples.arc};
-        std::vector<char> used(p.standIns.size());
-        for (uint32_t id : levelIds)
-            if (id >= segs.size()) used[id - segs.size()] = 1;
+        std::vector<char> used(segs.size() + p.standIns.size());
+        for (uint32_t id : levelIds) used[id] = 1;
         lines.prepare(scene, p, used, threads);
         std::vector<uint32_t> boxes;
         for (const Ink& i : inkInBox(levelIds, lo, hi, scene, segs, p, lines)) {

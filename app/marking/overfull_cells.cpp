@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "layout.h"
 #include "marking/parallel.h"
@@ -23,15 +24,31 @@ const Marking* styleOf(const CurveSegment& s, const Scene& scene) {
     return s.marking < scene.markings.size() ? &scene.markings[s.marking] : nullptr;
 }
 
-// Fraction of the polyline's length inside the box [lo, hi] (Liang-Barsky clipping); the
-// inside parts' extent grows [extentLo, extentHi].
-double insideFraction(std::span<const glm::dvec2> line, glm::dvec2 lo, glm::dvec2 hi, glm::dvec2& extentLo,
-                      glm::dvec2& extentHi) {
-    double total = 0, inside = 0;
+// Total length of a polyline's chords, summed as insideFraction always did.
+double chordLength(std::span<const glm::dvec2> line) {
+    double total = 0;
+    for (size_t i = 0; i + 1 < line.size(); ++i) total += glm::length(line[i + 1] - line[i]);
+    return total;
+}
+
+// Fraction of the polyline's length (`total`, chordLength's) inside the box [lo, hi]
+// (Liang-Barsky clipping); the inside parts' extent grows [extentLo, extentHi]. A chord
+// with both ends beyond one side cannot reach the box, and one with both ends in it is
+// clipped to [0, 1]: the clipping's divisions give exactly that (rounding is monotone),
+// so both skip them.
+double insideFraction(std::span<const glm::dvec2> line, double total, glm::dvec2 lo, glm::dvec2 hi,
+                      glm::dvec2& extentLo, glm::dvec2& extentHi) {
+    double inside = 0;
     for (size_t i = 0; i + 1 < line.size(); ++i) {
-        glm::dvec2 a = line[i], d = line[i + 1] - a;
+        glm::dvec2 a = line[i], b = line[i + 1];
+        if ((a.x < lo.x && b.x < lo.x) || (a.x > hi.x && b.x > hi.x) || (a.y < lo.y && b.y < lo.y) ||
+            (a.y > hi.y && b.y > hi.y))
+            continue;
+        glm::dvec2 d = b - a;
         double t0 = 0, t1 = 1;
-        for (int axis = 0; axis < 2; ++axis) {
+        bool within = a.x >= lo.x && a.x <= hi.x && b.x >= lo.x && b.x <= hi.x && a.y >= lo.y && a.y <= hi.y &&
+                      b.y >= lo.y && b.y <= hi.y;
+        for (int axis = 0; axis < 2 && !within; ++axis) {
             if (std::abs(d[axis]) < 1e-15) {
                 if (a[axis] < lo[axis] || a[axis] > hi[axis]) t1 = -1;
                 continue;
@@ -40,10 +57,8 @@ double insideFraction(std::span<const glm::dvec2> line, glm::dvec2 lo, glm::dvec
             t0 = std::max(t0, std::min(ta, tb));
             t1 = std::min(t1, std::max(ta, tb));
         }
-        double len = glm::length(d);
-        total += len;
         if (t1 > t0) {
-            inside += (t1 - t0) * len;
+            inside += (t1 - t0) * glm::length(d);
             extentLo = glm::min(extentLo, glm::min(a + t0 * d, a + t1 * d));
             extentHi = glm::max(extentHi, glm::max(a + t0 * d, a + t1 * d));
         }
@@ -61,26 +76,40 @@ void addInk(InkByColour& ink, glm::vec4 colour, double amount, glm::dvec2 lo, gl
 } // namespace
 
 void Polylines::prepare(const Scene& scene, const GridPyramid& p, const std::vector<char>& used, unsigned threads) {
-    if (row.size() < used.size()) row.resize(used.size(), kNone);
+    threads = threadCount(threads);
+    size_t standIns = used.size() > sceneCount ? used.size() - sceneCount : 0;
+    if (row.size() < standIns) row.resize(standIns, kNone);
     std::vector<uint32_t> fresh; // stand-in indices, each given the next row
-    for (size_t i = 0; i < used.size(); ++i)
-        if (used[i] && row[i] == kNone) row[i] = uint32_t(inks.size() + fresh.size()), fresh.push_back(uint32_t(i));
+    for (size_t i = 0; i < standIns; ++i)
+        if (used[sceneCount + i] && row[i] == kNone) row[i] = uint32_t(inks.size() + fresh.size()), fresh.push_back(uint32_t(i));
     size_t base = inks.size();
     inks.resize(base + fresh.size());
+    lengths.resize(inks.size());
     points.resize(inks.size() * kHullVertices);
-    parallelChunks(fresh.size(), threadCount(threads), 1024, [&](size_t, size_t begin, size_t end) {
+    parallelChunks(fresh.size(), threads, 1024, [&](size_t, size_t begin, size_t end) {
         for (size_t f = begin; f < end; ++f) {
             const CurveSegment& s = p.standIns[fresh[f]];
             glm::dvec2* v = points.data() + (base + f) * kHullVertices;
             for (int k = 0; k <= 16; ++k) v[k] = curvePoint(s, s.halfLength * (-1.0 + k / 8.0));
+            lengths[base + f] = chordLength({v, size_t(kHullVertices)});
             inks[base + f] = segmentInk(s, styleOf(s, scene));
         }
+    });
+    // Scene segments: NaN until measured.
+    if (sceneLengths.empty()) sceneLengths.assign(sceneCount, std::numeric_limits<double>::quiet_NaN());
+    parallelChunks(std::min(sceneCount, used.size()), threads, 4096, [&](size_t, size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i)
+            if (used[i] && std::isnan(sceneLengths[i])) sceneLengths[i] = chordLength(of(uint32_t(i)));
     });
 }
 
 std::span<const glm::dvec2> Polylines::of(uint32_t id) const {
     if (id < sceneCount) return {hulls->of(id), size_t(kHullVertices)};
     return {points.data() + size_t(row[id - sceneCount]) * kHullVertices, size_t(kHullVertices)};
+}
+
+double Polylines::length(uint32_t id) const {
+    return id < sceneCount ? sceneLengths[id] : lengths[row[id - sceneCount]];
 }
 
 double Polylines::ink(uint32_t id, const CurveSegment& s, const Scene& scene) const {
@@ -93,7 +122,7 @@ InkByColour inkInBox(std::span<const uint32_t> list, glm::dvec2 lo, glm::dvec2 h
     for (uint32_t id : list) {
         const CurveSegment& s = globalSegment(p, segs, id);
         glm::dvec2 extentLo(1e300), extentHi(-1e300);
-        double inside = insideFraction(lines.of(id), lo, hi, extentLo, extentHi);
+        double inside = insideFraction(lines.of(id), lines.length(id), lo, hi, extentLo, extentHi);
         if (inside > 0)
             addInk(out, colourOf(s, scene, p), lines.ink(id, s, scene) * inside, glm::max(lo, extentLo - s.reach),
                    glm::min(hi, extentHi + s.reach));
@@ -150,13 +179,12 @@ void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSe
         lo = g.origin + glm::dvec2(key & 0xFFFFu, key >> 16) * g.cellSize, hi = lo + g.cellSize;
     };
     std::vector<std::span<const uint32_t>> cellLists(keys.size());
-    std::vector<char> used(keys.empty() ? 0 : p.standIns.size());
+    std::vector<char> used(keys.empty() ? 0 : segs.size() + p.standIns.size()); // by global id
     for (size_t i = 0; i < keys.size(); ++i) {
         glm::dvec2 lo, hi;
         cellBox(keys[i], lo, hi);
         cellLists[i] = cellSegments(g, 0.5 * (lo + hi));
-        for (uint32_t id : cellLists[i])
-            if (id >= segs.size()) used[id - segs.size()] = 1;
+        for (uint32_t id : cellLists[i]) used[id] = 1;
     }
     Polylines lines{&hulls, segs.size(), &arcs};
     lines.prepare(scene, p, used, threads);

@@ -14,20 +14,22 @@ namespace tarmac {
 // Beyond this many segments in one cell, the cell is drawn as its mean ink.
 constexpr uint32_t kMaxListed = 128;
 
-// The curves as 16 chords each, and their ink: the scene segments' hull vertices (the same
-// points), stand-ins' computed by prepare for the ids a measure will read, so that the
-// measures can run on several threads.
+// The curves as 16 chords each, their lengths and ink: the scene segments' hull vertices
+// (the same points), stand-ins' computed by prepare, which readies the ids a measure will
+// read so that the measures can run on several threads.
 struct Polylines {
     const HullTable* hulls = nullptr;
     size_t sceneCount = 0;
     const std::vector<double>* sceneArcs = nullptr; // the scene segments' arc lengths
     static constexpr uint32_t kNone = UINT32_MAX;
-    std::vector<uint32_t> row;       // per stand-in (id - sceneCount): its row below, or kNone
-    std::vector<glm::dvec2> points;  // kHullVertices per prepared stand-in
-    std::vector<double> inks;        // per prepared stand-in
-    // Computes the stand-ins among `used` (flags by id - sceneCount) not prepared yet.
+    std::vector<double> sceneLengths;  // per scene segment, once prepared: its chords' length
+    std::vector<uint32_t> row;         // per stand-in (id - sceneCount): its row below, or kNone
+    std::vector<glm::dvec2> points;    // kHullVertices per prepared stand-in
+    std::vector<double> lengths, inks; // per prepared stand-in
+    // Readies the ids flagged in `used` (by global id) not ready yet.
     void prepare(const Scene& scene, const GridPyramid& p, const std::vector<char>& used, unsigned threads);
     std::span<const glm::dvec2> of(uint32_t id) const;
+    double length(uint32_t id) const;
     double ink(uint32_t id, const CurveSegment& s, const Scene& scene) const;
 };
 
