@@ -48,8 +48,9 @@ struct Frame {
 };
 
 // Appends the keys of every cell within `reach` of the segment's curve (its hull: the
-// kHullVertices vertices at `v`, and the slack).
-void appendCells(const glm::dvec2* v, double slack, double reach, const Frame& f, std::vector<uint32_t>& keys) {
+// kHullVertices vertices at `v`, the slack and the deviation).
+void appendCells(const glm::dvec2* v, double slack, double deviation, double reach, const Frame& f,
+                 std::vector<uint32_t>& keys) {
     double r = reach + slack;
     // A hair over half the diagonal, so that rounding never rejects a cell the exact test
     // would keep.
@@ -58,10 +59,7 @@ void appendCells(const glm::dvec2* v, double slack, double reach, const Frame& f
     // widened by the deviation: every sub-chord lies within it, so no cell is lost, the
     // few extra cells are harmless, and each cell is tested once instead of once per
     // overlapping sub-chord.
-    glm::dvec2 first = v[0], last = v[kHullVertices - 1];
-    double deviation = 0;
-    for (int i = 0; i < kHullVertices; ++i) deviation = std::max(deviation, pointSegmentDistance(v[i], first, last));
-    glm::dvec2 chord[2] = {first, last};
+    glm::dvec2 chord[2] = {v[0], v[kHullVertices - 1]};
     const glm::dvec2* pieces = v;
     int count = kHullVertices;
     if (deviation <= 0.05 * f.cell) {
@@ -138,7 +136,7 @@ size_t collectCells(const std::vector<CurveSegment>& segs, const HullRefs& hulls
         std::vector<uint32_t> keys;
         for (size_t i = begin; i < end; ++i) {
             keys.clear();
-            appendCells(hulls.vertices[i], hulls.slack[i], segs[i].reach + margin, f, keys);
+            appendCells(hulls.vertices[i], hulls.slack[i], hulls.deviation[i], segs[i].reach + margin, f, keys);
             std::sort(keys.begin(), keys.end());
             keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
             chunk.keys.insert(chunk.keys.end(), keys.begin(), keys.end());
@@ -224,6 +222,7 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     HullTable table = curveHulls(segs, opt.threads);
     HullRefs refs;
     refs.slack = table.slack;
+    refs.deviation = table.deviation;
     for (size_t i = 0; i < segs.size(); ++i) refs.vertices.push_back(table.of(i));
     return buildGrid(segs, refs, opt);
 }
@@ -241,12 +240,11 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const HullRefs& hulls, con
         double reach = segs[i].reach + opt.filterMargin + hulls.slack[i];
         const glm::dvec2* v = hulls.vertices[i];
         glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-        double deviation = 0;
+        double deviation = hulls.deviation[i];
         for (int k = 0; k < kHullVertices; ++k) {
             ext.lo = glm::min(ext.lo, v[k] - reach);
             ext.hi = glm::max(ext.hi, v[k] + reach);
             lo = glm::min(lo, v[k]), hi = glm::max(hi, v[k]);
-            deviation = std::max(deviation, pointSegmentDistance(v[k], v[0], v[kHullVertices - 1]));
         }
         bounds[i] = glm::dvec4(lo - (reach + deviation), hi + (reach + deviation));
     }

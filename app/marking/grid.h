@@ -65,6 +65,9 @@ constexpr int kHullVertices = 17;
 struct HullTable {
     std::vector<glm::dvec2> vertices;
     std::vector<double> slack;
+    // The vertices' largest distance from the chord of the first and last: how far the
+    // curve bends, which the cell listing asks of every hull at every level.
+    std::vector<double> deviation;
     const glm::dvec2* of(size_t i) const { return vertices.data() + i * kHullVertices; }
 };
 HullTable curveHulls(const std::vector<CurveSegment>& segments, unsigned threads);
@@ -72,7 +75,7 @@ HullTable curveHulls(const std::vector<CurveSegment>& segments, unsigned threads
 // One level's hulls, segment by segment, pointing into HullTables that outlive the build.
 struct HullRefs {
     std::vector<const glm::dvec2*> vertices;
-    std::vector<double> slack;
+    std::vector<double> slack, deviation;
 };
 Grid buildGrid(const std::vector<CurveSegment>& segments, const HullRefs& hulls, const GridOptions& options);
 

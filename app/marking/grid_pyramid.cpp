@@ -44,6 +44,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
     clock.mark("hulls");
     HullRefs sceneRefs;
     sceneRefs.slack = sceneHulls.slack;
+    sceneRefs.deviation = sceneHulls.deviation;
     sceneRefs.vertices.resize(segs.size());
     for (size_t i = 0; i < segs.size(); ++i) sceneRefs.vertices[i] = sceneHulls.of(i);
     p.levels.push_back(buildGrid(segs, sceneRefs, opt));
@@ -68,7 +69,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         HullRefs hulls;
         for (uint32_t i : content.kept)
             levelSegs.push_back(segs[i]), levelIds.push_back(i), hulls.vertices.push_back(sceneHulls.of(i)),
-                hulls.slack.push_back(sceneHulls.slack[i]);
+                hulls.slack.push_back(sceneHulls.slack[i]), hulls.deviation.push_back(sceneHulls.deviation[i]);
         for (CurveSegment s : content.standIns) {
             if (s.marking >= sceneMarkings) s.marking = paintFor(p, scene, content.paints[s.marking - sceneMarkings]);
             levelIds.push_back(uint32_t(segs.size() + p.standIns.size()));
@@ -77,7 +78,8 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         }
         HullTable standInHulls = curveHulls(content.standIns, threads);
         for (size_t i = 0; i < content.standIns.size(); ++i)
-            hulls.vertices.push_back(standInHulls.of(i)), hulls.slack.push_back(standInHulls.slack[i]);
+            hulls.vertices.push_back(standInHulls.of(i)), hulls.slack.push_back(standInHulls.slack[i]),
+                hulls.deviation.push_back(standInHulls.deviation[i]);
         clock.mark(level + " stand-ins");
         GridOptions levelOptions = opt;
         levelOptions.filterMargin = margin;

@@ -39,6 +39,13 @@ const HullParams& hullParams() {
     return params;
 }
 
+double pointSegmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+    glm::dvec2 ab = b - a;
+    double len2 = glm::dot(ab, ab);
+    double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + t * ab));
+}
+
 // curvePoint, inlined (the same arithmetic, so the same points).
 glm::dvec2 hullPoint(const CurveSegment& s, const eval64::TM_Shape& sh, double x) {
     return s.mid + x * s.dir + eval64::tm_curveAt(sh, x).y * glm::dvec2(-s.dir.y, s.dir.x);
@@ -155,8 +162,16 @@ HullTable curveHulls(const std::vector<CurveSegment>& segs, unsigned threads) {
     HullTable t;
     t.vertices.resize(segs.size() * kHullVertices);
     t.slack.resize(segs.size());
+    t.deviation.resize(segs.size());
     parallelChunks(segs.size(), threadCount(threads), 1024, [&](size_t, size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) t.slack[i] = hullInto(segs[i], t.vertices.data() + i * kHullVertices);
+        for (size_t i = begin; i < end; ++i) {
+            glm::dvec2* v = t.vertices.data() + i * kHullVertices;
+            t.slack[i] = hullInto(segs[i], v);
+            double deviation = 0;
+            for (int k = 0; k < kHullVertices; ++k)
+                deviation = std::max(deviation, pointSegmentDistance(v[k], v[0], v[kHullVertices - 1]));
+            t.deviation[i] = deviation;
+        }
     });
     return t;
 }
