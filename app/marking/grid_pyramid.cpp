@@ -40,7 +40,7 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
     const unsigned threads = threadCount(opt.threads);
     // The scene segments' hulls and arc-length samples, once for every level.
     HullTable sceneHulls = curveHulls(segs, threads);
-    CurveSamples samples = curveSamples(segs, sceneHulls, threads);
+    CurveSamples samples = curveSamples(scene, segs, sceneHulls, threads);
     clock.mark("hulls");
     HullRefs sceneRefs;
     sceneRefs.slack = sceneHulls.slack;

@@ -65,6 +65,7 @@ size_t mergeableEnd(const std::vector<CurveSegment>& segs, const CurveSamples* c
             double phi = angleOf(v), spread = std::asin(tol / d);
             lo = std::max(lo, phi - spread);
             hi = std::min(hi, phi + spread);
+            if (lo > hi) break; // the sleeve only narrows: no later sample can reopen it
         }
         if (lo > hi) break;
         glm::dvec2 b = segs[k].p2 - a;
@@ -111,12 +112,38 @@ std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, cons
     return pieces;
 }
 
-struct Compact {
-    double ink = 0;
-    glm::dvec2 centroid{0};
-    glm::dvec2 doubledAngle{0}; // ink-weighted (cos 2a, sin 2a) of the segments' directions
-    size_t first = 0, end = 0;  // its segments
-};
+MarkingSummary summariseMarking(const Scene& scene, const std::vector<CurveSegment>& segs, const CurveSamples* cs,
+                                size_t first, size_t end) {
+    MarkingSummary r;
+    r.compact.first = first, r.compact.end = end;
+    for (size_t k = first; k < end; ++k) {
+        r.lo = glm::min(r.lo, glm::min(segs[k].p1, segs[k].p2) - segs[k].reach - segs[k].halfLength);
+        r.hi = glm::max(r.hi, glm::max(segs[k].p1, segs[k].p2) + segs[k].reach + segs[k].halfLength);
+    }
+    const Marking& m = scene.markings[segs[first].marking];
+    Compact& c0 = r.compact;
+    for (size_t k = first; k < end; ++k) {
+        double ink = segmentInk(segs[k], &m, arcOf(segs, cs, k));
+        double a = std::atan2(segs[k].dir.y, segs[k].dir.x);
+        c0.ink += ink;
+        c0.centroid += ink * segs[k].mid;
+        c0.doubledAngle += ink * glm::dvec2(std::cos(2 * a), std::sin(2 * a));
+    }
+    return r;
+}
+
+std::vector<MarkingSummary> summariseMarkings(const Scene& scene, const std::vector<CurveSegment>& segs,
+                                              const CurveSamples* cs, unsigned threads) {
+    std::vector<size_t> starts; // each marking's first segment
+    for (size_t first = 0; first < segs.size(); ++first)
+        if (first == 0 || segs[first].marking != segs[first - 1].marking) starts.push_back(first);
+    starts.push_back(segs.size());
+    std::vector<MarkingSummary> out(starts.size() - 1);
+    parallelChunks(out.size(), threadCount(threads), 256, [&](size_t, size_t begin, size_t end) {
+        for (size_t r = begin; r < end; ++r) out[r] = summariseMarking(scene, segs, cs, starts[r], starts[r + 1]);
+    });
+    return out;
+}
 
 } // namespace
 
@@ -131,15 +158,47 @@ glm::dvec2 CurveSamples::point(const std::vector<CurveSegment>& segs, size_t k, 
     return sampleOf(segs, this, k, q);
 }
 
-CurveSamples curveSamples(const std::vector<CurveSegment>& segs, const HullTable& hulls, unsigned threads) {
+CurveSamples curveSamples(const Scene& scene, const std::vector<CurveSegment>& segs, const HullTable& hulls,
+                          unsigned threads) {
     CurveSamples cs;
     cs.hulls = &hulls;
     cs.arc.resize(segs.size());
     parallelChunks(segs.size(), threadCount(threads), 4096, [&](size_t, size_t begin, size_t end) {
         for (size_t k = begin; k < end; ++k) cs.arc[k] = arcFrom([&](int q) { return hulls.of(k)[2 * q]; });
     });
+    cs.markings = summariseMarkings(scene, segs, &cs, threads);
     return cs;
 }
+
+namespace {
+
+// One bucket's compact markings as a box along their mean direction (paint left to the
+// caller), its density their ink over its area.
+CurveSegment compactBox(const std::vector<CurveSegment>& segs, const CurveSamples* cs, const std::vector<Compact>& members) {
+    double ink = 0;
+    glm::dvec2 doubled(0);
+    for (const Compact& c : members) ink += c.ink, doubled += c.doubledAngle;
+    double angle = 0.5 * std::atan2(doubled.y, doubled.x);
+    glm::dvec2 u(std::cos(angle), std::sin(angle)), v = perp(u);
+    glm::dvec2 lo(1e300), hi(-1e300); // in (u, v)
+    for (const Compact& c : members)
+        for (size_t k = c.first; k < c.end; ++k)
+            for (int q = 0; q <= kArcSamples; ++q) {
+                glm::dvec2 p = sampleOf(segs, cs, k, q);
+                glm::dvec2 uv(glm::dot(p, u), glm::dot(p, v));
+                lo = glm::min(lo, uv - segs[k].reach);
+                hi = glm::max(hi, uv + segs[k].reach);
+            }
+    glm::dvec2 half = glm::max(0.5 * (hi - lo), glm::dvec2(1e-3));
+    glm::dvec2 centre = 0.5 * (lo.x + hi.x) * u + 0.5 * (lo.y + hi.y) * v;
+    CurveSegment box = makeSegment(centre - half.x * u, u, centre + half.x * u, u);
+    box.halfWidth = box.reach = half.y;
+    box.flags = gpu::kSegButtStart | gpu::kSegButtEnd;
+    box.density = std::min(1.0, ink / (4 * half.x * half.y));
+    return box;
+}
+
+} // namespace
 
 LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>& segs, double margin,
                             const CurveSamples* cs, unsigned threads) {
@@ -151,10 +210,11 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
     // Buckets of compact markings: colour and margin-sized cell of their centroid.
     using BucketKey = std::tuple<float, float, float, float, int64_t, int64_t>;
     using Buckets = std::map<BucketKey, std::vector<Compact>>;
-    std::vector<size_t> starts; // each marking's first segment
-    for (size_t first = 0; first < segs.size(); ++first)
-        if (first == 0 || segs[first].marking != segs[first - 1].marking) starts.push_back(first);
-    starts.push_back(segs.size());
+    // Each marking's extent and compact form do not depend on the margin: from the
+    // samples, measured once for every level.
+    std::vector<MarkingSummary> local;
+    if (!cs || cs->markings.empty()) local = summariseMarkings(scene, segs, cs, threads);
+    const std::vector<MarkingSummary>& markings = local.empty() ? cs->markings : local;
     // Markings in contiguous chunks, joined in order: the same as one pass over them all.
     struct Part {
         std::vector<uint32_t> kept;
@@ -162,26 +222,14 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
         Buckets buckets;
     };
     std::vector<Part> parts(threadCount(threads));
-    size_t used = parallelChunks(starts.size() - 1, threadCount(threads), 512, [&](size_t c, size_t mBegin, size_t mEnd) {
+    size_t used = parallelChunks(markings.size(), threadCount(threads), 512, [&](size_t c, size_t mBegin, size_t mEnd) {
         Part& part = parts[c];
         for (size_t r = mBegin; r < mEnd; ++r) {
-            size_t first = starts[r], end = starts[r + 1];
+            const MarkingSummary& summary = markings[r];
+            size_t first = summary.compact.first, end = summary.compact.end;
             const Marking& m = scene.markings[segs[first].marking];
-            glm::dvec2 lo(1e300), hi(-1e300);
-            for (size_t k = first; k < end; ++k) {
-                lo = glm::min(lo, glm::min(segs[k].p1, segs[k].p2) - segs[k].reach - segs[k].halfLength);
-                hi = glm::max(hi, glm::max(segs[k].p1, segs[k].p2) + segs[k].reach + segs[k].halfLength);
-            }
-            if (glm::length(hi - lo) < kCompactSize * margin) {
-                Compact c0;
-                c0.first = first, c0.end = end;
-                for (size_t k = first; k < end; ++k) {
-                    double ink = segmentInk(segs[k], &m, arcOf(segs, cs, k));
-                    double a = std::atan2(segs[k].dir.y, segs[k].dir.x);
-                    c0.ink += ink;
-                    c0.centroid += ink * segs[k].mid;
-                    c0.doubledAngle += ink * glm::dvec2(std::cos(2 * a), std::sin(2 * a));
-                }
+            if (glm::length(summary.hi - summary.lo) < kCompactSize * margin) {
+                Compact c0 = summary.compact;
                 if (c0.ink > 0) {
                     c0.centroid /= c0.ink;
                     glm::dvec2 cell = glm::floor(c0.centroid / margin);
@@ -207,32 +255,20 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
             into.insert(into.end(), members.begin(), members.end());
         }
     }
-    for (const auto& [key, members] : buckets) {
-        double ink = 0;
-        glm::dvec2 doubled(0);
-        for (const Compact& c : members) ink += c.ink, doubled += c.doubledAngle;
-        double angle = 0.5 * std::atan2(doubled.y, doubled.x);
-        glm::dvec2 u(std::cos(angle), std::sin(angle)), v = perp(u);
-        glm::dvec2 lo(1e300), hi(-1e300); // in (u, v)
-        for (const Compact& c : members)
-            for (size_t k = c.first; k < c.end; ++k)
-                for (int q = 0; q <= kArcSamples; ++q) {
-                    glm::dvec2 p = sampleOf(segs, cs, k, q);
-                    glm::dvec2 uv(glm::dot(p, u), glm::dot(p, v));
-                    lo = glm::min(lo, uv - segs[k].reach);
-                    hi = glm::max(hi, uv + segs[k].reach);
-                }
-        glm::dvec2 half = glm::max(0.5 * (hi - lo), glm::dvec2(1e-3));
-        glm::dvec2 centre = 0.5 * (lo.x + hi.x) * u + 0.5 * (lo.y + hi.y) * v;
-        CurveSegment box = makeSegment(centre - half.x * u, u, centre + half.x * u, u);
-        box.halfWidth = box.reach = half.y;
-        box.flags = gpu::kSegButtStart | gpu::kSegButtEnd;
+    // The boxes on all threads, their paints in bucket order.
+    std::vector<const Buckets::value_type*> order;
+    for (const auto& entry : buckets) order.push_back(&entry);
+    std::vector<CurveSegment> boxes(order.size());
+    parallelChunks(order.size(), threadCount(threads), 256, [&](size_t, size_t begin, size_t end) {
+        for (size_t b = begin; b < end; ++b) boxes[b] = compactBox(segs, cs, order[b]->second);
+    });
+    for (size_t b = 0; b < order.size(); ++b) {
+        const BucketKey& key = order[b]->first;
         glm::vec4 colour(std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key));
         auto paint = std::find(out.paints.begin(), out.paints.end(), colour);
         if (paint == out.paints.end()) out.paints.push_back(colour), paint = out.paints.end() - 1;
-        box.marking = uint32_t(scene.markings.size() + size_t(paint - out.paints.begin()));
-        box.density = std::min(1.0, ink / (4 * half.x * half.y));
-        out.standIns.push_back(box);
+        boxes[b].marking = uint32_t(scene.markings.size() + size_t(paint - out.paints.begin()));
+        out.standIns.push_back(boxes[b]);
     }
     return out;
 }

@@ -24,14 +24,29 @@ struct LevelSegments {
     std::vector<glm::vec4> paints;         // boxes' colours, index = marking - scene markings
 };
 
+// A marking as the levels see it, the same at every margin: its extent, and its compact
+// form (ink-weighted centroid and doubled direction, not yet divided by the ink).
+struct Compact {
+    double ink = 0;
+    glm::dvec2 centroid{0};
+    glm::dvec2 doubledAngle{0}; // ink-weighted (cos 2a, sin 2a) of the segments' directions
+    size_t first = 0, end = 0;  // its segments
+};
+struct MarkingSummary {
+    glm::dvec2 lo{1e300}, hi{-1e300};
+    Compact compact;
+};
+
 // The scene segments' curves sampled once for every level: their hulls (every second
 // vertex is one of the kArcSamples + 1 arc-length samples, the same points) and arc lengths.
 struct CurveSamples {
     const HullTable* hulls = nullptr;
     std::vector<double> arc;
+    std::vector<MarkingSummary> markings; // in marking order, from the samples
     glm::dvec2 point(const std::vector<CurveSegment>& segs, size_t k, int q) const; // q of 8
 };
-CurveSamples curveSamples(const std::vector<CurveSegment>& segments, const HullTable& hulls, unsigned threads);
+CurveSamples curveSamples(const Scene& scene, const std::vector<CurveSegment>& segments, const HullTable& hulls,
+                          unsigned threads);
 
 // What a level of this margin evaluates instead of the scene's segments; with samples,
 // the same from the shared samples, over `threads` threads.
