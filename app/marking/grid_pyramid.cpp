@@ -76,10 +76,17 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
             levelSegs.push_back(s);
             p.standIns.push_back(s);
         }
-        HullTable standInHulls = curveHulls(content.standIns, threads);
+        // A piece that merged with none keeps its scene segment's curve, and so its hull.
+        std::vector<CurveSegment> fresh;
         for (size_t i = 0; i < content.standIns.size(); ++i)
-            hulls.vertices.push_back(standInHulls.of(i)), hulls.slack.push_back(standInHulls.slack[i]),
-                hulls.deviation.push_back(standInHulls.deviation[i]);
+            if (content.copyOf[i] == LevelSegments::kNotACopy) fresh.push_back(content.standIns[i]);
+        HullTable standInHulls = curveHulls(fresh, threads);
+        for (size_t i = 0, f = 0; i < content.standIns.size(); ++i) {
+            const HullTable& from = content.copyOf[i] == LevelSegments::kNotACopy ? standInHulls : sceneHulls;
+            size_t at = content.copyOf[i] == LevelSegments::kNotACopy ? f++ : content.copyOf[i];
+            hulls.vertices.push_back(from.of(at)), hulls.slack.push_back(from.slack[at]),
+                hulls.deviation.push_back(from.deviation[at]);
+        }
         clock.mark(level + " stand-ins");
         GridOptions levelOptions = opt;
         levelOptions.filterMargin = margin;

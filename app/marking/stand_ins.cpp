@@ -77,14 +77,17 @@ size_t mergeableEnd(const std::vector<CurveSegment>& segs, const CurveSamples* c
 
 // The run [first, end) of one marking as fewer straight pieces, or empty when no two
 // segments merge. A segment that merges with none stays as it is, curve and all.
+// copyOf: per piece, LevelSegments::copyOf.
 std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, const CurveSamples* cs, size_t first,
-                                     size_t end, double tol, bool closed) {
+                                     size_t end, double tol, bool closed, std::vector<uint32_t>& copyOf) {
     std::vector<CurveSegment> pieces;
+    copyOf.clear();
     bool merged = false;
     for (size_t i = first; i < end;) {
         size_t j = mergeableEnd(segs, cs, i, end, tol);
         if (j == i + 1) {
             pieces.push_back(segs[i]);
+            copyOf.push_back(uint32_t(i));
             pieces.back().flags &= ~gpu::kSegSharpJoin; // setJoinCut below decides again
             i = j;
             continue;
@@ -104,6 +107,7 @@ std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, cons
         p.flags = (segs[i].flags & (gpu::kSegButtStart | gpu::kSegRoundStart)) |
                   (segs[j - 1].flags & (gpu::kSegButtEnd | gpu::kSegRoundEnd));  // setJoinCut adds sharpness
         pieces.push_back(p);
+        copyOf.push_back(LevelSegments::kNotACopy);
         i = j;
     }
     if (!merged) return {};
@@ -219,6 +223,7 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
     struct Part {
         std::vector<uint32_t> kept;
         std::vector<CurveSegment> standIns;
+        std::vector<uint32_t> copyOf;
         Buckets buckets;
     };
     std::vector<Part> parts(threadCount(threads));
@@ -236,20 +241,24 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
                     part.buckets[{m.color.x, m.color.y, m.color.z, m.color.w, int64_t(cell.x), int64_t(cell.y)}].push_back(c0);
                 }
             } else {
-                std::vector<CurveSegment> pieces = mergeChain(segs, cs, first, end, kChainTolerance * margin, m.closed);
+                std::vector<uint32_t> copyOf;
+                std::vector<CurveSegment> pieces = mergeChain(segs, cs, first, end, kChainTolerance * margin, m.closed, copyOf);
                 if (pieces.empty())
                     for (size_t k = first; k < end; ++k) part.kept.push_back(uint32_t(k));
                 else
-                    part.standIns.insert(part.standIns.end(), pieces.begin(), pieces.end());
+                    part.standIns.insert(part.standIns.end(), pieces.begin(), pieces.end()),
+                        part.copyOf.insert(part.copyOf.end(), copyOf.begin(), copyOf.end());
             }
         }
     });
     Buckets buckets = std::move(parts[0].buckets);
     out.kept = std::move(parts[0].kept);
     out.standIns = std::move(parts[0].standIns);
+    out.copyOf = std::move(parts[0].copyOf);
     for (size_t c = 1; c < used; ++c) {
         out.kept.insert(out.kept.end(), parts[c].kept.begin(), parts[c].kept.end());
         out.standIns.insert(out.standIns.end(), parts[c].standIns.begin(), parts[c].standIns.end());
+        out.copyOf.insert(out.copyOf.end(), parts[c].copyOf.begin(), parts[c].copyOf.end());
         for (auto& [key, members] : parts[c].buckets) {
             std::vector<Compact>& into = buckets[key];
             into.insert(into.end(), members.begin(), members.end());
@@ -269,6 +278,7 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
         if (paint == out.paints.end()) out.paints.push_back(colour), paint = out.paints.end() - 1;
         boxes[b].marking = uint32_t(scene.markings.size() + size_t(paint - out.paints.begin()));
         out.standIns.push_back(boxes[b]);
+        out.copyOf.push_back(LevelSegments::kNotACopy);
     }
     return out;
 }

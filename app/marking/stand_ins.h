@@ -21,6 +21,10 @@ namespace tarmac {
 struct LevelSegments {
     std::vector<uint32_t> kept;            // scene segments used as they are
     std::vector<CurveSegment> standIns;    // new ones; marking >= scene markings: a paint
+    // Per stand-in: the scene segment whose curve it keeps unchanged (a piece that merged
+    // with none; its hull is that segment's), or kNotACopy.
+    static constexpr uint32_t kNotACopy = UINT32_MAX;
+    std::vector<uint32_t> copyOf;
     std::vector<glm::vec4> paints;         // boxes' colours, index = marking - scene markings
 };
 
