@@ -1,6 +1,7 @@
 #include "marking/grid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -125,10 +126,13 @@ struct Cells {
     size_t total = 0;
 };
 
-// SIZE_MAX once over `budget` entries (the chunks are then incomplete).
+// SIZE_MAX once over `budget` entries (the chunks are then incomplete). The chunks count
+// their entries together, so a listing over the budget stops as soon as it is, on every
+// thread; one within it never stops, whatever the threads.
 size_t collectCells(const std::vector<CurveSegment>& segs, const HullRefs& hulls, double margin, const Frame& f,
                     size_t budget, unsigned threads, Cells& out) {
     out.chunks.assign(threads, {});
+    std::atomic<size_t> listed{0};
     size_t used = parallelChunks(segs.size(), threads, 2048, [&](size_t c, size_t begin, size_t end) {
         Cells::Chunk& chunk = out.chunks[c];
         chunk.first = begin;
@@ -141,7 +145,7 @@ size_t collectCells(const std::vector<CurveSegment>& segs, const HullRefs& hulls
             keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
             chunk.keys.insert(chunk.keys.end(), keys.begin(), keys.end());
             chunk.ends.push_back(uint32_t(chunk.keys.size()));
-            if (chunk.keys.size() > budget) return;
+            if (listed.fetch_add(keys.size(), std::memory_order_relaxed) + keys.size() > budget) return;
         }
     });
     out.chunks.resize(used);
