@@ -27,19 +27,20 @@ bool segmentsIntersect(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
     return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
 }
 
-// Distance from the segment ab to the axis-aligned box [lo, hi].
-double segmentBoxDistance(glm::dvec2 a, glm::dvec2 b, glm::dvec2 lo, glm::dvec2 hi) {
+// Whether the distance from the segment ab to the axis-aligned box [lo, hi] is at most r:
+// it is when the segment meets the box, else when one of the distances between the
+// segment's and the edges' ends and the other is, so the first such ends the test.
+bool segmentNearBox(glm::dvec2 a, glm::dvec2 b, glm::dvec2 lo, glm::dvec2 hi, double r) {
     auto inside = [&](glm::dvec2 p) { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; };
-    if (inside(a) || inside(b)) return 0;
+    if (inside(a) || inside(b)) return 0 <= r;
     glm::dvec2 corners[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-    double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 4; ++i) {
         glm::dvec2 c = corners[i], d = corners[(i + 1) % 4];
-        if (segmentsIntersect(a, b, c, d)) return 0;
-        best = std::min({best, pointSegmentDistance(c, a, b), pointSegmentDistance(a, c, d),
-                         pointSegmentDistance(b, c, d)});
+        if (segmentsIntersect(a, b, c, d)) return 0 <= r;
+        if (pointSegmentDistance(c, a, b) <= r || pointSegmentDistance(a, c, d) <= r || pointSegmentDistance(b, c, d) <= r)
+            return true;
     }
-    return best;
+    return false;
 }
 
 struct Frame {
@@ -94,7 +95,7 @@ void appendCells(const glm::dvec2* v, double slack, double deviation, double rea
                 // settles most cells, the exact box distance only the ring between.
                 double centre = pointSegmentDistance(boxLo + 0.5 * f.cell, a, b);
                 if (centre > r + halfDiagonal) continue;
-                if (centre <= r || segmentBoxDistance(a, b, boxLo, boxLo + f.cell) <= r)
+                if (centre <= r || segmentNearBox(a, b, boxLo, boxLo + f.cell, r))
                     keys.push_back(gpu::tm_cellKey(uint32_t(col), uint32_t(row)));
             }
         }

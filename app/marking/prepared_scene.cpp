@@ -5,6 +5,8 @@
 #include <cmath>
 #include <glm/gtc/packing.hpp>
 
+#include "marking/parallel.h"
+
 namespace tarmac {
 
 namespace {
@@ -70,26 +72,28 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
         const Grid& g = p.grid.levels[0];
         p.localOrigin = glm::floor(g.origin + 0.5 * g.cellSize * glm::dvec2(g.columns, g.rows));
     }
-    std::vector<const CurveSegment*> all;
-    for (const CurveSegment& s : p.segments) all.push_back(&s);
-    for (const CurveSegment& s : p.grid.standIns) all.push_back(&s);
-    for (const CurveSegment* sp : all) {
-        const CurveSegment& s = *sp;
-        gpu::Segment g{};
-        g.mid = glm::vec2(s.mid - p.localOrigin);
-        g.dir = glm::vec2(s.dir);
-        g.halfLength = float(s.halfLength);
-        g.halfWidth = float(s.halfWidth);
-        g.c1 = float(s.c1), g.s1 = float(s.s1), g.c2 = float(s.c2), g.s2 = float(s.s2);
-        g.marking = s.marking;
-        g.flags = s.flags;
-        if (s.density < 1.0) g.flags |= uint32_t(glm::packHalf1x16(float(std::max(s.density, 1e-7)))) << gpu::kSegDensityShift;
-        g.arcStart = float(s.arcStart);
-        g.reach = float(s.reach);
-        g.joinTurn1 = float(s.joinTurn1);
-        g.joinTurn2 = float(s.joinTurn2);
-        p.gpuSegments.push_back(g);
-    }
+    // Scene segments then stand-ins, each converted on its own: on all threads.
+    const size_t sceneCount = p.segments.size();
+    p.gpuSegments.resize(sceneCount + p.grid.standIns.size());
+    parallelChunks(p.gpuSegments.size(), threadCount(gridOptions.threads), 16384, [&](size_t, size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            const CurveSegment& s = i < sceneCount ? p.segments[i] : p.grid.standIns[i - sceneCount];
+            gpu::Segment g{};
+            g.mid = glm::vec2(s.mid - p.localOrigin);
+            g.dir = glm::vec2(s.dir);
+            g.halfLength = float(s.halfLength);
+            g.halfWidth = float(s.halfWidth);
+            g.c1 = float(s.c1), g.s1 = float(s.s1), g.c2 = float(s.c2), g.s2 = float(s.s2);
+            g.marking = s.marking;
+            g.flags = s.flags;
+            if (s.density < 1.0) g.flags |= uint32_t(glm::packHalf1x16(float(std::max(s.density, 1e-7)))) << gpu::kSegDensityShift;
+            g.arcStart = float(s.arcStart);
+            g.reach = float(s.reach);
+            g.joinTurn1 = float(s.joinTurn1);
+            g.joinTurn2 = float(s.joinTurn2);
+            p.gpuSegments[i] = g;
+        }
+    });
     for (size_t k = 0; k < p.grid.levels.size(); ++k) {
         const Grid& g = p.grid.levels[k];
         gpu::GridLevel l{};
