@@ -10,7 +10,9 @@
 #include "marking/parallel.h"
 #include "marking/segment_math.h"
 
-#if defined(__SSE2__)
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -95,7 +97,7 @@ __m128d distance2(Lanes p, Lanes a, Lanes b) {
     return _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
 }
 
-double hullInto(const CurveSegment& s, glm::dvec2* v) {
+double hullIntoPairs(const CurveSegment& s, glm::dvec2* v) {
     const HullParams& hp = hullParams();
     const eval64::TM_Shape sh{s.halfLength, s.c1, s.s1, s.c2, s.s2};
     for (int i = 0; i + 1 < kHullVertices; i += 2) {
@@ -134,7 +136,7 @@ double pointSegmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
     return glm::dot(d, d);
 }
 
-double hullInto(const CurveSegment& s, glm::dvec2* v) {
+double hullIntoPairs(const CurveSegment& s, glm::dvec2* v) {
     const HullParams& hp = hullParams();
     const eval64::TM_Shape sh{s.halfLength, s.c1, s.s1, s.c2, s.s2};
     for (int i = 0; i <= kHullPieces; ++i) v[i] = hullPoint(s, sh, s.halfLength * hp.vertex[size_t(i)]);
@@ -148,6 +150,90 @@ double hullInto(const CurveSegment& s, glm::dvec2* v) {
     return 1.5 * std::sqrt(slack2) + 1e-9 * s.halfLength + 1e-6;
 }
 #endif
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// The same in four AVX lanes where the processor has them (chosen at run time: the build
+// targets plain x86-64). No FMA: every product is rounded as in the scalar code.
+#define TM_HULL_AVX 1
+#define TM_AVX __attribute__((target("avx")))
+
+TM_AVX inline __m256d maxOf4(__m256d x, __m256d y) { return _mm256_max_pd(y, x); }
+TM_AVX inline __m256d minOf4(__m256d x, __m256d y) { return _mm256_min_pd(y, x); }
+
+struct Lanes4 {
+    __m256d x, y;
+};
+
+// One support circle's offset term of tm_curveAt: -hl q s / max(c + sqrt(c c + q s s), 1e-30).
+TM_AVX inline __m256d sideOffset4(double halfLength, double c, double sn, __m256d q) {
+    const __m256d cv = _mm256_set1_pd(c), sv = _mm256_set1_pd(sn);
+    __m256d d = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(cv, cv), _mm256_mul_pd(_mm256_mul_pd(q, sv), sv)));
+    __m256d num = _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(-halfLength), q), sv);
+    return _mm256_div_pd(num, maxOf4(_mm256_add_pd(cv, d), _mm256_set1_pd(1e-30)));
+}
+
+TM_AVX inline Lanes4 hullPoints4(const CurveSegment& s, __m256d param) {
+    const __m256d one = _mm256_set1_pd(1.0), hl = _mm256_set1_pd(s.halfLength);
+    __m256d x = _mm256_mul_pd(hl, param);
+    __m256d u = minOf4(maxOf4(_mm256_div_pd(x, hl), _mm256_set1_pd(-1.0)), one);
+    __m256d q = maxOf4(_mm256_mul_pd(_mm256_sub_pd(one, u), _mm256_add_pd(one, u)), _mm256_setzero_pd());
+    __m256d y1 = sideOffset4(s.halfLength, s.c1, s.s1, q), y2 = sideOffset4(s.halfLength, s.c2, s.s2, q);
+    __m256d t = _mm256_mul_pd(_mm256_add_pd(u, one), _mm256_set1_pd(0.5));
+    __m256d y = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(one, t), y1), _mm256_mul_pd(t, y2));
+    Lanes4 p;
+    p.x = _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(s.mid.x), _mm256_mul_pd(x, _mm256_set1_pd(s.dir.x))),
+                        _mm256_mul_pd(y, _mm256_set1_pd(-s.dir.y)));
+    p.y = _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(s.mid.y), _mm256_mul_pd(x, _mm256_set1_pd(s.dir.y))),
+                        _mm256_mul_pd(y, _mm256_set1_pd(s.dir.x)));
+    return p;
+}
+
+TM_AVX inline __m256d distance2x4(Lanes4 p, Lanes4 a, Lanes4 b) {
+    __m256d abx = _mm256_sub_pd(b.x, a.x), aby = _mm256_sub_pd(b.y, a.y);
+    __m256d len2 = _mm256_add_pd(_mm256_mul_pd(abx, abx), _mm256_mul_pd(aby, aby));
+    __m256d dot = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(p.x, a.x), abx), _mm256_mul_pd(_mm256_sub_pd(p.y, a.y), aby));
+    __m256d t = minOf4(maxOf4(_mm256_div_pd(dot, len2), _mm256_setzero_pd()), _mm256_set1_pd(1.0));
+    t = _mm256_and_pd(_mm256_cmp_pd(len2, _mm256_setzero_pd(), _CMP_GT_OQ), t);
+    __m256d dx = _mm256_sub_pd(p.x, _mm256_add_pd(a.x, _mm256_mul_pd(t, abx)));
+    __m256d dy = _mm256_sub_pd(p.y, _mm256_add_pd(a.y, _mm256_mul_pd(t, aby)));
+    return _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+}
+
+TM_AVX double hullIntoQuads(const CurveSegment& s, glm::dvec2* v) {
+    const HullParams& hp = hullParams();
+    const eval64::TM_Shape sh{s.halfLength, s.c1, s.s1, s.c2, s.s2};
+    for (int i = 0; i + 3 < kHullVertices; i += 4) {
+        Lanes4 p = hullPoints4(s, _mm256_loadu_pd(&hp.vertex[size_t(i)]));
+        double xs[4], ys[4];
+        _mm256_storeu_pd(xs, p.x), _mm256_storeu_pd(ys, p.y);
+        for (int l = 0; l < 4; ++l) v[i + l] = {xs[l], ys[l]};
+    }
+    v[kHullPieces] = hullPoint(s, sh, s.halfLength * hp.vertex[kHullPieces]);
+    __m256d largest = _mm256_setzero_pd();
+    constexpr int kSamples = kHullPieces * kSlackSamples;
+    static_assert(kSamples % 4 == 0 && kHullPieces % 4 == 0, "samples and vertices go in fours");
+    for (int j = 0; j < kSamples; j += 4) {
+        int i0 = j / kSlackSamples, i1 = (j + 1) / kSlackSamples, i2 = (j + 2) / kSlackSamples, i3 = (j + 3) / kSlackSamples;
+        Lanes4 p = hullPoints4(s, _mm256_loadu_pd(&hp.sample[size_t(j)]));
+        Lanes4 a{_mm256_set_pd(v[i3].x, v[i2].x, v[i1].x, v[i0].x), _mm256_set_pd(v[i3].y, v[i2].y, v[i1].y, v[i0].y)};
+        Lanes4 b{_mm256_set_pd(v[i3 + 1].x, v[i2 + 1].x, v[i1 + 1].x, v[i0 + 1].x),
+                 _mm256_set_pd(v[i3 + 1].y, v[i2 + 1].y, v[i1 + 1].y, v[i0 + 1].y)};
+        largest = maxOf4(largest, distance2x4(p, a, b));
+    }
+    double lanes[4];
+    _mm256_storeu_pd(lanes, largest);
+    double slack2 = std::max(std::max(lanes[0], lanes[1]), std::max(lanes[2], lanes[3]));
+    return 1.5 * std::sqrt(slack2) + 1e-9 * s.halfLength + 1e-6;
+}
+#endif
+
+double hullInto(const CurveSegment& s, glm::dvec2* v) {
+#if defined(TM_HULL_AVX)
+    static const bool avx = __builtin_cpu_supports("avx");
+    if (avx) return hullIntoQuads(s, v);
+#endif
+    return hullIntoPairs(s, v);
+}
 
 } // namespace
 
