@@ -239,20 +239,28 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const HullRefs& hulls, con
     g.filterMargin = opt.filterMargin;
     Extent ext;
     // Per segment, its hull's box grown by everything appendCells may add to it: a bound
-    // on the cells it lists, which settles most cell-size candidates without listing them.
-    std::vector<glm::dvec4> bounds(segs.size());
-    for (size_t i = 0; i < segs.size(); ++i) {
-        double reach = segs[i].reach + opt.filterMargin + hulls.slack[i];
-        const glm::dvec2* v = hulls.vertices[i];
-        glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-        double deviation = hulls.deviation[i];
-        for (int k = 0; k < kHullVertices; ++k) {
-            ext.lo = glm::min(ext.lo, v[k] - reach);
-            ext.hi = glm::max(ext.hi, v[k] + reach);
-            lo = glm::min(lo, v[k]), hi = glm::max(hi, v[k]);
+    // on the cells it lists, which settles most cell-size candidates without listing them
+    // (only a search for the cell size needs them). The extent is a minimum and maximum,
+    // the same whichever way the chunks' are combined.
+    const bool search = !(opt.cellSize > 0);
+    std::vector<glm::dvec4> bounds(search ? segs.size() : 0);
+    std::vector<Extent> parts(threads);
+    size_t used = parallelChunks(segs.size(), threads, 4096, [&](size_t c, size_t begin, size_t end) {
+        Extent& part = parts[c];
+        for (size_t i = begin; i < end; ++i) {
+            double reach = segs[i].reach + opt.filterMargin + hulls.slack[i];
+            const glm::dvec2* v = hulls.vertices[i];
+            glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+            for (int k = 0; k < kHullVertices; ++k) {
+                part.lo = glm::min(part.lo, v[k] - reach);
+                part.hi = glm::max(part.hi, v[k] + reach);
+                lo = glm::min(lo, v[k]), hi = glm::max(hi, v[k]);
+            }
+            double grow = reach + hulls.deviation[i];
+            if (search) bounds[i] = glm::dvec4(lo - grow, hi + grow);
         }
-        bounds[i] = glm::dvec4(lo - (reach + deviation), hi + (reach + deviation));
-    }
+    });
+    for (size_t c = 0; c < used; ++c) ext.lo = glm::min(ext.lo, parts[c].lo), ext.hi = glm::max(ext.hi, parts[c].hi);
     // At most this many entries for the frame: the cells of every segment's bound.
     auto entryBound = [&](const Frame& fr) {
         size_t total = 0;

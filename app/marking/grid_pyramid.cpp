@@ -96,12 +96,16 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         p.phases.pop_back();
         gridPhases(size_t(k), g);
         // Local ids to global ones; ascending ids keep each marking's segments together.
-        for (uint32_t at = 0; at < g.lists.size();) {
-            uint32_t n = g.lists[at];
-            for (uint32_t i = 1; i <= n; ++i) g.lists[at + i] = levelIds[g.lists[at + i]];
-            std::sort(g.lists.begin() + at + 1, g.lists.begin() + at + 1 + n);
-            at += n + 1;
-        }
+        // Each list on its own, on all threads.
+        std::vector<uint32_t> listStarts;
+        for (uint32_t at = 0; at < g.lists.size(); at += g.lists[at] + 1) listStarts.push_back(at);
+        parallelChunks(listStarts.size(), threads, 1024, [&](size_t, size_t begin, size_t end) {
+            for (size_t l = begin; l < end; ++l) {
+                uint32_t at = listStarts[l], n = g.lists[at];
+                for (uint32_t i = 1; i <= n; ++i) g.lists[at + i] = levelIds[g.lists[at + i]];
+                std::sort(g.lists.begin() + at + 1, g.lists.begin() + at + 1 + n);
+            }
+        });
         clock.mark(level + " global ids");
         replaceOverfullCells(g, scene, segs, p, sceneHulls, samples.arc, threads);
         clock.mark(level + " overfull cells");
