@@ -24,14 +24,17 @@ const Marking* styleOf(const CurveSegment& s, const Scene& scene) {
     return s.marking < scene.markings.size() ? &scene.markings[s.marking] : nullptr;
 }
 
-// Total length of a polyline's chords, summed as insideFraction always did.
-double chordLength(std::span<const glm::dvec2> line) {
-    double total = 0;
-    for (size_t i = 0; i + 1 < line.size(); ++i) total += glm::length(line[i + 1] - line[i]);
-    return total;
+// Total length of a polyline's chords, summed as insideFraction always did, and its box.
+Outline outlineOf(std::span<const glm::dvec2> line) {
+    Outline o;
+    o.length = 0;
+    o.lo = o.hi = line[0];
+    for (size_t i = 0; i + 1 < line.size(); ++i) o.length += glm::length(line[i + 1] - line[i]);
+    for (glm::dvec2 v : line) o.lo = glm::min(o.lo, v), o.hi = glm::max(o.hi, v);
+    return o;
 }
 
-// Fraction of the polyline's length (`total`, chordLength's) inside the box [lo, hi]
+// Fraction of the polyline's length (`total`, outlineOf's) inside the box [lo, hi]
 // (Liang-Barsky clipping); the inside parts' extent grows [extentLo, extentHi]. A chord
 // with both ends beyond one side cannot reach the box, and one with both ends in it is
 // clipped to [0, 1]: the clipping's divisions give exactly that (rounding is monotone),
@@ -84,22 +87,21 @@ void Polylines::prepare(const Scene& scene, const GridPyramid& p, const std::vec
         if (used[sceneCount + i] && row[i] == kNone) row[i] = uint32_t(inks.size() + fresh.size()), fresh.push_back(uint32_t(i));
     size_t base = inks.size();
     inks.resize(base + fresh.size());
-    lengths.resize(inks.size());
+    outlines.resize(inks.size());
     points.resize(inks.size() * kHullVertices);
     parallelChunks(fresh.size(), threads, 1024, [&](size_t, size_t begin, size_t end) {
         for (size_t f = begin; f < end; ++f) {
             const CurveSegment& s = p.standIns[fresh[f]];
             glm::dvec2* v = points.data() + (base + f) * kHullVertices;
             for (int k = 0; k <= 16; ++k) v[k] = curvePoint(s, s.halfLength * (-1.0 + k / 8.0));
-            lengths[base + f] = chordLength({v, size_t(kHullVertices)});
+            outlines[base + f] = outlineOf({v, size_t(kHullVertices)});
             inks[base + f] = segmentInk(s, styleOf(s, scene));
         }
     });
-    // Scene segments: NaN until measured.
-    if (sceneLengths.empty()) sceneLengths.assign(sceneCount, std::numeric_limits<double>::quiet_NaN());
+    if (sceneOutlines.empty()) sceneOutlines.resize(sceneCount);
     parallelChunks(std::min(sceneCount, used.size()), threads, 4096, [&](size_t, size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i)
-            if (used[i] && std::isnan(sceneLengths[i])) sceneLengths[i] = chordLength(of(uint32_t(i)));
+            if (used[i] && std::isnan(sceneOutlines[i].length)) sceneOutlines[i] = outlineOf(of(uint32_t(i)));
     });
 }
 
@@ -108,8 +110,8 @@ std::span<const glm::dvec2> Polylines::of(uint32_t id) const {
     return {points.data() + size_t(row[id - sceneCount]) * kHullVertices, size_t(kHullVertices)};
 }
 
-double Polylines::length(uint32_t id) const {
-    return id < sceneCount ? sceneLengths[id] : lengths[row[id - sceneCount]];
+const Outline& Polylines::outline(uint32_t id) const {
+    return id < sceneCount ? sceneOutlines[id] : outlines[row[id - sceneCount]];
 }
 
 double Polylines::ink(uint32_t id, const CurveSegment& s, const Scene& scene) const {
@@ -120,9 +122,13 @@ InkByColour inkInBox(std::span<const uint32_t> list, glm::dvec2 lo, glm::dvec2 h
                      const std::vector<CurveSegment>& segs, const GridPyramid& p, const Polylines& lines) {
     InkByColour out;
     for (uint32_t id : list) {
+        // Every chord of a polyline whose box is beyond one side of this one has both ends
+        // beyond it: insideFraction would give 0.
+        const Outline& o = lines.outline(id);
+        if (o.hi.x < lo.x || o.lo.x > hi.x || o.hi.y < lo.y || o.lo.y > hi.y) continue;
         const CurveSegment& s = globalSegment(p, segs, id);
         glm::dvec2 extentLo(1e300), extentHi(-1e300);
-        double inside = insideFraction(lines.of(id), lines.length(id), lo, hi, extentLo, extentHi);
+        double inside = insideFraction(lines.of(id), o.length, lo, hi, extentLo, extentHi);
         if (inside > 0)
             addInk(out, colourOf(s, scene, p), lines.ink(id, s, scene) * inside, glm::max(lo, extentLo - s.reach),
                    glm::min(hi, extentHi + s.reach));

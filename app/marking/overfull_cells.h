@@ -4,6 +4,7 @@
 // pyramid's coarsest list uses too.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -14,7 +15,14 @@ namespace tarmac {
 // Beyond this many segments in one cell, the cell is drawn as its mean ink.
 constexpr uint32_t kMaxListed = 128;
 
-// The curves as 16 chords each, their lengths and ink: the scene segments' hull vertices
+// A polyline's chords' total length and box: most strokes a cell lists lie outside it,
+// which the box tells without reading the polyline.
+struct Outline {
+    double length = std::numeric_limits<double>::quiet_NaN(); // NaN: not measured yet
+    glm::dvec2 lo{0}, hi{0};
+};
+
+// The curves as 16 chords each, their outlines and ink: the scene segments' hull vertices
 // (the same points), stand-ins' computed by prepare, which readies the ids a measure will
 // read so that the measures can run on several threads.
 struct Polylines {
@@ -22,14 +30,15 @@ struct Polylines {
     size_t sceneCount = 0;
     const std::vector<double>* sceneArcs = nullptr; // the scene segments' arc lengths
     static constexpr uint32_t kNone = UINT32_MAX;
-    std::vector<double> sceneLengths;  // per scene segment, once prepared: its chords' length
-    std::vector<uint32_t> row;         // per stand-in (id - sceneCount): its row below, or kNone
-    std::vector<glm::dvec2> points;    // kHullVertices per prepared stand-in
-    std::vector<double> lengths, inks; // per prepared stand-in
+    std::vector<Outline> sceneOutlines; // per scene segment, once prepared
+    std::vector<uint32_t> row;          // per stand-in (id - sceneCount): its row below, or kNone
+    std::vector<glm::dvec2> points;     // kHullVertices per prepared stand-in
+    std::vector<Outline> outlines;      // per prepared stand-in
+    std::vector<double> inks;
     // Readies the ids flagged in `used` (by global id) not ready yet.
     void prepare(const Scene& scene, const GridPyramid& p, const std::vector<char>& used, unsigned threads);
     std::span<const glm::dvec2> of(uint32_t id) const;
-    double length(uint32_t id) const;
+    const Outline& outline(uint32_t id) const;
     double ink(uint32_t id, const CurveSegment& s, const Scene& scene) const;
 };
 
