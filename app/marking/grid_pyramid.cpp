@@ -107,7 +107,11 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
             }
         });
         clock.mark(level + " global ids");
-        replaceOverfullCells(g, scene, segs, p, sceneHulls, samples.arc, threads);
+        // This level's stand-ins' polylines are their hulls' vertices.
+        KnownPolylines known;
+        known.first = p.standIns.size() - content.standIns.size();
+        known.vertices.assign(hulls.vertices.begin() + std::ptrdiff_t(content.kept.size()), hulls.vertices.end());
+        replaceOverfullCells(g, scene, segs, p, sceneHulls, samples.arc, threads, &known);
         clock.mark(level + " overfull cells");
         p.levels.push_back(std::move(g));
     }

@@ -88,12 +88,34 @@ void Polylines::prepare(const Scene& scene, const GridPyramid& p, const std::vec
     size_t base = inks.size();
     inks.resize(base + fresh.size());
     outlines.resize(inks.size());
-    points.resize(inks.size() * kHullVertices);
+    rowPoints.resize(inks.size());
+    std::vector<size_t> at(fresh.size(), SIZE_MAX); // into this call's block, for those not known
+    size_t own = 0;
+    for (size_t f = 0; f < fresh.size(); ++f) {
+        size_t i = fresh[f];
+        if (known && i >= known->first && i - known->first < known->vertices.size())
+            rowPoints[base + f] = known->vertices[i - known->first];
+        else
+            at[f] = own++;
+    }
+    owned.emplace_back(own * kHullVertices);
+    glm::dvec2* block = owned.back().data();
     parallelChunks(fresh.size(), threads, 1024, [&](size_t, size_t begin, size_t end) {
         for (size_t f = begin; f < end; ++f) {
             const CurveSegment& s = p.standIns[fresh[f]];
-            glm::dvec2* v = points.data() + (base + f) * kHullVertices;
+            if (at[f] == SIZE_MAX) {
+                // The hull's vertices are curvePoint's at the same parameters, and every
+                // second one is arcLength's sample: the same ink as segmentInk(s, m).
+                const glm::dvec2* v = rowPoints[base + f];
+                double arc = 0;
+                for (int q = 1; q < kHullVertices; q += 2) arc += glm::length(v[q + 1] - v[q - 1]);
+                outlines[base + f] = outlineOf({v, size_t(kHullVertices)});
+                inks[base + f] = segmentInk(s, styleOf(s, scene), arc);
+                continue;
+            }
+            glm::dvec2* v = block + at[f] * kHullVertices;
             for (int k = 0; k <= 16; ++k) v[k] = curvePoint(s, s.halfLength * (-1.0 + k / 8.0));
+            rowPoints[base + f] = v;
             outlines[base + f] = outlineOf({v, size_t(kHullVertices)});
             inks[base + f] = segmentInk(s, styleOf(s, scene));
         }
@@ -107,7 +129,7 @@ void Polylines::prepare(const Scene& scene, const GridPyramid& p, const std::vec
 
 std::span<const glm::dvec2> Polylines::of(uint32_t id) const {
     if (id < sceneCount) return {hulls->of(id), size_t(kHullVertices)};
-    return {points.data() + size_t(row[id - sceneCount]) * kHullVertices, size_t(kHullVertices)};
+    return {rowPoints[row[id - sceneCount]], size_t(kHullVertices)};
 }
 
 const Outline& Polylines::outline(uint32_t id) const {
@@ -163,7 +185,8 @@ uint32_t paintFor(GridPyramid& p, const Scene& scene, glm::vec4 colour) {
 // box per colour over them all. Every cell's ink is measured first, on all threads, each
 // from its own list alone; the boxes are then made in slot order, which gives the paints.
 void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSegment>& segs, GridPyramid& p,
-                          const HullTable& hulls, const std::vector<double>& arcs, unsigned threads) {
+                          const HullTable& hulls, const std::vector<double>& arcs, unsigned threads,
+                          const KnownPolylines* known) {
     const int ring = int(std::ceil(g.filterMargin / g.cellSize));
     std::vector<size_t> overfull; // table slots, ascending
     for (size_t slot = 0; slot < g.table.size(); ++slot) {
@@ -193,6 +216,7 @@ void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSe
         for (uint32_t id : cellLists[i]) used[id] = 1;
     }
     Polylines lines{&hulls, segs.size(), &arcs};
+    lines.known = known;
     lines.prepare(scene, p, used, threads);
     std::vector<InkByColour> cellInk(keys.size());
     parallelChunks(keys.size(), threadCount(threads), 64, [&](size_t, size_t begin, size_t end) {

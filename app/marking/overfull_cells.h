@@ -22,6 +22,13 @@ struct Outline {
     glm::dvec2 lo{0}, hi{0};
 };
 
+// Hull vertices computed already for the stand-ins [first, first + vertices.size()) of
+// p.standIns: their polylines are those points, so need not be evaluated again.
+struct KnownPolylines {
+    size_t first = 0;
+    std::vector<const glm::dvec2*> vertices;
+};
+
 // The curves as 16 chords each, their outlines and ink: the scene segments' hull vertices
 // (the same points), stand-ins' computed by prepare, which readies the ids a measure will
 // read so that the measures can run on several threads.
@@ -31,9 +38,11 @@ struct Polylines {
     const std::vector<double>* sceneArcs = nullptr; // the scene segments' arc lengths
     static constexpr uint32_t kNone = UINT32_MAX;
     std::vector<Outline> sceneOutlines; // per scene segment, once prepared
-    std::vector<uint32_t> row;          // per stand-in (id - sceneCount): its row below, or kNone
-    std::vector<glm::dvec2> points;     // kHullVertices per prepared stand-in
-    std::vector<Outline> outlines;      // per prepared stand-in
+    const KnownPolylines* known = nullptr;
+    std::vector<uint32_t> row;                  // per stand-in (id - sceneCount): its row below, or kNone
+    std::vector<const glm::dvec2*> rowPoints;   // per prepared stand-in: its kHullVertices points
+    std::vector<std::vector<glm::dvec2>> owned; // those not known, a block per prepare
+    std::vector<Outline> outlines;              // per prepared stand-in
     std::vector<double> inks;
     // Readies the ids flagged in `used` (by global id) not ready yet.
     void prepare(const Scene& scene, const GridPyramid& p, const std::vector<char>& used, unsigned threads);
@@ -65,6 +74,7 @@ uint32_t paintFor(GridPyramid& p, const Scene& scene, glm::vec4 colour);
 // Replaces each list of g longer than kMaxListed by boxes of the mean ink of the cells a
 // slice looked up there can reach; appends the boxes to p.standIns.
 void replaceOverfullCells(Grid& g, const Scene& scene, const std::vector<CurveSegment>& segs, GridPyramid& p,
-                          const HullTable& hulls, const std::vector<double>& arcs, unsigned threads);
+                          const HullTable& hulls, const std::vector<double>& arcs, unsigned threads,
+                          const KnownPolylines* known = nullptr);
 
 } // namespace tarmac
