@@ -262,14 +262,22 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const HullRefs& hulls, con
     });
     for (size_t c = 0; c < used; ++c) ext.lo = glm::min(ext.lo, parts[c].lo), ext.hi = glm::max(ext.hi, parts[c].hi);
     // At most this many entries for the frame: the cells of every segment's bound.
+    // A count, so the chunks' add up the same whatever the threads.
     auto entryBound = [&](const Frame& fr) {
+        std::vector<size_t> totals(threads, 0);
+        size_t chunks = parallelChunks(bounds.size(), threads, 16384, [&](size_t c, size_t begin, size_t end) {
+            size_t total = 0;
+            for (size_t i = begin; i < end; ++i) {
+                const glm::dvec4& b = bounds[i];
+                glm::dvec2 lo = (glm::dvec2(b.x, b.y) - fr.origin) / fr.cell, hi = (glm::dvec2(b.z, b.w) - fr.origin) / fr.cell;
+                int c0 = std::max(0, int(std::floor(lo.x))), c1 = std::min(int(fr.columns) - 1, int(std::floor(hi.x)));
+                int r0 = std::max(0, int(std::floor(lo.y))), r1 = std::min(int(fr.rows) - 1, int(std::floor(hi.y)));
+                if (c1 >= c0 && r1 >= r0) total += size_t(c1 - c0 + 1) * size_t(r1 - r0 + 1);
+            }
+            totals[c] = total;
+        });
         size_t total = 0;
-        for (const glm::dvec4& b : bounds) {
-            glm::dvec2 lo = (glm::dvec2(b.x, b.y) - fr.origin) / fr.cell, hi = (glm::dvec2(b.z, b.w) - fr.origin) / fr.cell;
-            int c0 = std::max(0, int(std::floor(lo.x))), c1 = std::min(int(fr.columns) - 1, int(std::floor(hi.x)));
-            int r0 = std::max(0, int(std::floor(lo.y))), r1 = std::min(int(fr.rows) - 1, int(std::floor(hi.y)));
-            if (c1 >= c0 && r1 >= r0) total += size_t(c1 - c0 + 1) * size_t(r1 - r0 + 1);
-        }
+        for (size_t c = 0; c < chunks; ++c) total += totals[c];
         return total;
     };
     clock.mark("extent");
