@@ -64,9 +64,12 @@ GridPyramid buildPyramid(const Scene& scene, const std::vector<CurveSegment>& se
         LevelSegments content = levelSegments(scene, segs, margin, &samples, threads);
         const std::string level = "level " + std::to_string(k);
         std::vector<CurveSegment> levelSegs;
-        levelSegs.reserve(content.kept.size() + content.standIns.size());
+        const size_t levelCount = content.kept.size() + content.standIns.size();
+        levelSegs.reserve(levelCount);
         levelIds.clear();
+        levelIds.reserve(levelCount);
         HullRefs hulls;
+        hulls.vertices.reserve(levelCount), hulls.slack.reserve(levelCount), hulls.deviation.reserve(levelCount);
         for (uint32_t i : content.kept)
             levelSegs.push_back(segs[i]), levelIds.push_back(i), hulls.vertices.push_back(sceneHulls.of(i)),
                 hulls.slack.push_back(sceneHulls.slack[i]), hulls.deviation.push_back(sceneHulls.deviation[i]);
