@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "layout.h"
-#include "marking/parallel.h"
 #include "marking/segment_math.h"
 
 namespace tarmac {
@@ -136,51 +135,42 @@ void setJoinCut(CurveSegment& before, CurveSegment& after) {
     after.joinTurn1 = half - turn;  // from -tb (outward at the start) to minus it: the same line
 }
 
-// Appends marking mi's segments to out.
-static void appendMarking(const Marking& m, size_t mi, std::vector<CurveSegment>& out) {
-    std::vector<glm::dvec2> pts = distinctPoints(m.points, m.closed);
-    bool closed = m.closed && pts.size() >= 3;
-    if (pts.size() < 2) return;
-    std::vector<glm::dvec2> normals = pts.size() == m.points.size() ? m.normals : std::vector<glm::dvec2>{};
-    std::vector<glm::dvec2> tan = polylineTangents(pts, normals, closed);
-    size_t count = closed ? pts.size() : pts.size() - 1;
-    size_t first = out.size();
-    for (size_t i = 0; i < count; ++i) {
-        size_t j = (i + 1) % pts.size();
-        glm::dvec2 chordDir = glm::normalize(pts[j] - pts[i]);
-        if (m.smooth)
-            appendSplit(out, pts[i], tan[i], pts[j], tan[j], 0);
-        else
-            out.push_back(makeSegment(pts[i], chordDir, pts[j], chordDir));
-    }
-    double arc = 0;
-    for (size_t k = first; k < out.size(); ++k) {
-        out[k].halfWidth = 0.5 * m.width;
-        out[k].reach = out[k].halfWidth + 0.5 * (m.lines - 1) * m.spacing;
-        out[k].arcStart = arc;
-        out[k].marking = static_cast<uint32_t>(mi);
-        out[k].flags = 0;
-        arc += 2 * out[k].halfLength;
-    }
-    for (size_t k = first; k + 1 < out.size(); ++k) setJoinCut(out[k], out[k + 1]);
-    if (closed && out.size() > first + 1) setJoinCut(out.back(), out[first]);
-    if (!closed && out.size() > first) {
-        bool butt = m.cap == Cap::Butt;
-        out[first].flags |= butt ? gpu::kSegButtStart : gpu::kSegRoundStart;
-        out.back().flags |= butt ? gpu::kSegButtEnd : gpu::kSegRoundEnd;
-    }
-}
-
 std::vector<CurveSegment> buildSegments(const Scene& scene) {
-    // Markings in contiguous chunks, one per thread, joined in order: each marking's
-    // segments depend on it alone.
-    const unsigned threads = threadCount(0);
-    std::vector<std::vector<CurveSegment>> parts(threads);
-    size_t used = parallelChunks(scene.markings.size(), threads, 256, [&](size_t c, size_t begin, size_t end) {
-        for (size_t mi = begin; mi < end; ++mi) appendMarking(scene.markings[mi], mi, parts[c]);
-    });
-    std::vector<CurveSegment> out = std::move(parts[0]);
-    for (size_t c = 1; c < used; ++c) out.insert(out.end(), parts[c].begin(), parts[c].end());
+    std::vector<CurveSegment> out;
+    for (size_t mi = 0; mi < scene.markings.size(); ++mi) {
+        const Marking& m = scene.markings[mi];
+        std::vector<glm::dvec2> pts = distinctPoints(m.points, m.closed);
+        bool closed = m.closed && pts.size() >= 3;
+        if (pts.size() < 2) continue;
+        std::vector<glm::dvec2> normals = pts.size() == m.points.size() ? m.normals : std::vector<glm::dvec2>{};
+        std::vector<glm::dvec2> tan = polylineTangents(pts, normals, closed);
+        size_t count = closed ? pts.size() : pts.size() - 1;
+        size_t first = out.size();
+        for (size_t i = 0; i < count; ++i) {
+            size_t j = (i + 1) % pts.size();
+            glm::dvec2 chordDir = glm::normalize(pts[j] - pts[i]);
+            if (m.smooth)
+                appendSplit(out, pts[i], tan[i], pts[j], tan[j], 0);
+            else
+                out.push_back(makeSegment(pts[i], chordDir, pts[j], chordDir));
+        }
+        double arc = 0;
+        for (size_t k = first; k < out.size(); ++k) {
+            out[k].halfWidth = 0.5 * m.width;
+            out[k].reach = out[k].halfWidth + 0.5 * (m.lines - 1) * m.spacing;
+            out[k].arcStart = arc;
+            out[k].marking = static_cast<uint32_t>(mi);
+            out[k].flags = 0;
+            arc += 2 * out[k].halfLength;
+        }
+        for (size_t k = first; k + 1 < out.size(); ++k) setJoinCut(out[k], out[k + 1]);
+        if (closed && out.size() > first + 1) setJoinCut(out.back(), out[first]);
+        if (!closed && out.size() > first) {
+            bool butt = m.cap == Cap::Butt;
+            out[first].flags |= butt ? gpu::kSegButtStart : gpu::kSegRoundStart;
+            out.back().flags |= butt ? gpu::kSegButtEnd : gpu::kSegRoundEnd;
+        }
+    }
     return out;
 }
 
