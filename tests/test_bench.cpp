@@ -69,6 +69,8 @@ TEST(Bench, QuickRunIsCompleteAndSane) {
         timePerView[view][method] = number(row, "marking_median_ms");
         for (const char* c : {"marking_median_ms", "error_mean", "error_p99", "ink", "gpu_bytes", "preprocess_ms"})
             EXPECT_TRUE(std::isfinite(number(row, c))) << view << " " << method << " " << c;
+        EXPECT_LE(number(row, "marking_q1_ms"), number(row, "marking_median_ms")) << view << " " << method;
+        EXPECT_LE(number(row, "marking_median_ms"), number(row, "marking_q3_ms")) << view << " " << method;
         EXPECT_GE(number(row, "error_mean"), 0);
         EXPECT_LE(number(row, "error_p99"), 1.0);
         EXPECT_GT(number(row, "gpu_bytes"), 0);
@@ -82,9 +84,9 @@ TEST(Bench, QuickRunIsCompleteAndSane) {
     EXPECT_EQ(methodsPerView.size(), 7u) << "touchdown, four approach views, taxi, top";
     for (const auto& [view, present] : methodsPerView) {
         EXPECT_EQ(present, methods) << view;
-        // The constant pass is the floor: every method costs more.
-        for (const auto& [method, ms] : timePerView[view])
-            if (method != "empty") EXPECT_GT(ms, timePerView[view]["empty"]) << view << " " << method;
+        // Times are figures, not assertions (a loaded machine reorders them): only that each
+        // is a positive time.
+        for (const auto& [method, ms] : timePerView[view]) EXPECT_GT(ms, 0.0) << view << " " << method;
     }
 
     auto scaling = readCsv(dir + "/scaling.csv");

@@ -2,7 +2,6 @@
 #pragma once
 #include <algorithm>
 #include <glm/glm.hpp>
-#include <limits>
 
 namespace tarmac {
 
@@ -20,19 +19,20 @@ inline bool segmentsIntersect(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dve
     return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
 }
 
-// Distance from the segment ab to the axis-aligned box [lo, hi].
-inline double segmentBoxDistance(glm::dvec2 a, glm::dvec2 b, glm::dvec2 lo, glm::dvec2 hi) {
+// Whether the distance from the segment ab to the axis-aligned box [lo, hi] is at most r:
+// it is when the segment meets the box, else when one of the distances between the
+// segment's and the edges' ends and the other is, so the first such ends the test.
+inline bool segmentNearBox(glm::dvec2 a, glm::dvec2 b, glm::dvec2 lo, glm::dvec2 hi, double r) {
     auto inside = [&](glm::dvec2 p) { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; };
-    if (inside(a) || inside(b)) return 0;
+    if (inside(a) || inside(b)) return 0 <= r;
     glm::dvec2 corners[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
-    double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 4; ++i) {
         glm::dvec2 c = corners[i], d = corners[(i + 1) % 4];
-        if (segmentsIntersect(a, b, c, d)) return 0;
-        best = std::min({best, pointSegmentDistance(c, a, b), pointSegmentDistance(a, c, d),
-                         pointSegmentDistance(b, c, d)});
+        if (segmentsIntersect(a, b, c, d)) return 0 <= r;
+        if (pointSegmentDistance(c, a, b) <= r || pointSegmentDistance(a, c, d) <= r || pointSegmentDistance(b, c, d) <= r)
+            return true;
     }
-    return best;
+    return false;
 }
 
 } // namespace tarmac

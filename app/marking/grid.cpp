@@ -1,6 +1,7 @@
 #include "marking/grid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -13,8 +14,6 @@ namespace tarmac {
 
 namespace {
 
-constexpr int kHullPieces = 16;
-
 struct Frame {
     glm::dvec2 origin;
     double cell;
@@ -22,8 +21,9 @@ struct Frame {
 };
 
 // Appends the keys of every cell within `reach` of the segment's curve (its hull: the
-// kHullVertices vertices at `v`, and the slack).
-void appendCells(const glm::dvec2* v, double slack, double reach, const Frame& f, std::vector<uint32_t>& keys) {
+// kHullVertices vertices at `v`, the slack and the deviation).
+void appendCells(const glm::dvec2* v, double slack, double deviation, double reach, const Frame& f,
+                 std::vector<uint32_t>& keys) {
     double r = reach + slack;
     // A hair over half the diagonal, so that rounding never rejects a cell the exact test
     // would keep.
@@ -32,10 +32,7 @@ void appendCells(const glm::dvec2* v, double slack, double reach, const Frame& f
     // widened by the deviation: every sub-chord lies within it, so no cell is lost, the
     // few extra cells are harmless, and each cell is tested once instead of once per
     // overlapping sub-chord.
-    glm::dvec2 first = v[0], last = v[kHullVertices - 1];
-    double deviation = 0;
-    for (int i = 0; i < kHullVertices; ++i) deviation = std::max(deviation, pointSegmentDistance(v[i], first, last));
-    glm::dvec2 chord[2] = {first, last};
+    glm::dvec2 chord[2] = {v[0], v[kHullVertices - 1]};
     const glm::dvec2* pieces = v;
     int count = kHullVertices;
     if (deviation <= 0.05 * f.cell) {
@@ -69,7 +66,7 @@ void appendCells(const glm::dvec2* v, double slack, double reach, const Frame& f
                 // settles most cells, the exact box distance only the ring between.
                 double centre = pointSegmentDistance(boxLo + 0.5 * f.cell, a, b);
                 if (centre > r + halfDiagonal) continue;
-                if (centre <= r || segmentBoxDistance(a, b, boxLo, boxLo + f.cell) <= r)
+                if (centre <= r || segmentNearBox(a, b, boxLo, boxLo + f.cell, r))
                     keys.push_back(gpu::tm_cellKey(uint32_t(col), uint32_t(row)));
             }
         }
@@ -101,10 +98,13 @@ struct Cells {
     size_t total = 0;
 };
 
-// SIZE_MAX once over `budget` entries (the chunks are then incomplete).
+// SIZE_MAX once over `budget` entries (the chunks are then incomplete). The chunks count
+// their entries together, so a listing over the budget stops as soon as it is, on every
+// thread; one within it never stops, whatever the threads.
 size_t collectCells(const std::vector<CurveSegment>& segs, const HullRefs& hulls, double margin, const Frame& f,
                     size_t budget, unsigned threads, Cells& out) {
     out.chunks.assign(threads, {});
+    std::atomic<size_t> listed{0};
     size_t used = parallelChunks(segs.size(), threads, 2048, [&](size_t c, size_t begin, size_t end) {
         Cells::Chunk& chunk = out.chunks[c];
         chunk.first = begin;
@@ -112,12 +112,12 @@ size_t collectCells(const std::vector<CurveSegment>& segs, const HullRefs& hulls
         std::vector<uint32_t> keys;
         for (size_t i = begin; i < end; ++i) {
             keys.clear();
-            appendCells(hulls.vertices[i], hulls.slack[i], segs[i].reach + margin, f, keys);
+            appendCells(hulls.vertices[i], hulls.slack[i], hulls.deviation[i], segs[i].reach + margin, f, keys);
             std::sort(keys.begin(), keys.end());
             keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
             chunk.keys.insert(chunk.keys.end(), keys.begin(), keys.end());
             chunk.ends.push_back(uint32_t(chunk.keys.size()));
-            if (chunk.keys.size() > budget) return;
+            if (listed.fetch_add(keys.size(), std::memory_order_relaxed) + keys.size() > budget) return;
         }
     });
     out.chunks.resize(used);
@@ -154,27 +154,7 @@ std::vector<uint64_t> sortedEntries(const Cells& cells) {
     return a;
 }
 
-double hullInto(const CurveSegment& s, glm::dvec2* v) {
-    for (int i = 0; i <= kHullPieces; ++i) v[i] = curvePoint(s, s.halfLength * (-1.0 + 2.0 * i / kHullPieces));
-    // The curve is smooth between sample points; measure its deviation from each sub-chord
-    // densely and keep a 50% safety factor on top.
-    double slack = 0;
-    for (int i = 0; i < kHullPieces; ++i)
-        for (int k = 1; k < 8; ++k) {
-            double x = s.halfLength * (-1.0 + 2.0 * (i + k / 8.0) / kHullPieces);
-            slack = std::max(slack, pointSegmentDistance(curvePoint(s, x), v[i], v[i + 1]));
-        }
-    return 1.5 * slack + 1e-9 * s.halfLength + 1e-6;
-}
-
 } // namespace
-
-CurveHull curveHull(const CurveSegment& s) {
-    CurveHull h;
-    h.vertices.resize(kHullVertices);
-    h.slack = hullInto(s, h.vertices.data());
-    return h;
-}
 
 void fillSortedCells(Grid& g, const std::vector<uint64_t>& entries) {
     g.lists.clear();
@@ -214,20 +194,11 @@ void fillCells(Grid& g, std::vector<uint64_t> entries) {
     fillSortedCells(g, entries);
 }
 
-HullTable curveHulls(const std::vector<CurveSegment>& segs, unsigned threads) {
-    HullTable t;
-    t.vertices.resize(segs.size() * kHullVertices);
-    t.slack.resize(segs.size());
-    parallelChunks(segs.size(), threadCount(threads), 1024, [&](size_t, size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) t.slack[i] = hullInto(segs[i], t.vertices.data() + i * kHullVertices);
-    });
-    return t;
-}
-
 Grid buildGrid(const std::vector<CurveSegment>& segs, const GridOptions& opt) {
     HullTable table = curveHulls(segs, opt.threads);
     HullRefs refs;
     refs.slack = table.slack;
+    refs.deviation = table.deviation;
     for (size_t i = 0; i < segs.size(); ++i) refs.vertices.push_back(table.of(i));
     return buildGrid(segs, refs, opt);
 }
@@ -239,30 +210,45 @@ Grid buildGrid(const std::vector<CurveSegment>& segs, const HullRefs& hulls, con
     g.filterMargin = opt.filterMargin;
     Extent ext;
     // Per segment, its hull's box grown by everything appendCells may add to it: a bound
-    // on the cells it lists, which settles most cell-size candidates without listing them.
-    std::vector<glm::dvec4> bounds(segs.size());
-    for (size_t i = 0; i < segs.size(); ++i) {
-        double reach = segs[i].reach + opt.filterMargin + hulls.slack[i];
-        const glm::dvec2* v = hulls.vertices[i];
-        glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-        double deviation = 0;
-        for (int k = 0; k < kHullVertices; ++k) {
-            ext.lo = glm::min(ext.lo, v[k] - reach);
-            ext.hi = glm::max(ext.hi, v[k] + reach);
-            lo = glm::min(lo, v[k]), hi = glm::max(hi, v[k]);
-            deviation = std::max(deviation, pointSegmentDistance(v[k], v[0], v[kHullVertices - 1]));
+    // on the cells it lists, which settles most cell-size candidates without listing them
+    // (only a search for the cell size needs them). The extent is a minimum and maximum,
+    // the same whichever way the chunks' are combined.
+    const bool search = !(opt.cellSize > 0);
+    std::vector<glm::dvec4> bounds(search ? segs.size() : 0);
+    std::vector<Extent> parts(threads);
+    size_t used = parallelChunks(segs.size(), threads, 4096, [&](size_t c, size_t begin, size_t end) {
+        Extent& part = parts[c];
+        for (size_t i = begin; i < end; ++i) {
+            double reach = segs[i].reach + opt.filterMargin + hulls.slack[i];
+            const glm::dvec2* v = hulls.vertices[i];
+            glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+            for (int k = 0; k < kHullVertices; ++k) {
+                part.lo = glm::min(part.lo, v[k] - reach);
+                part.hi = glm::max(part.hi, v[k] + reach);
+                lo = glm::min(lo, v[k]), hi = glm::max(hi, v[k]);
+            }
+            double grow = reach + hulls.deviation[i];
+            if (search) bounds[i] = glm::dvec4(lo - grow, hi + grow);
         }
-        bounds[i] = glm::dvec4(lo - (reach + deviation), hi + (reach + deviation));
-    }
+    });
+    for (size_t c = 0; c < used; ++c) ext.lo = glm::min(ext.lo, parts[c].lo), ext.hi = glm::max(ext.hi, parts[c].hi);
     // At most this many entries for the frame: the cells of every segment's bound.
+    // A count, so the chunks' add up the same whatever the threads.
     auto entryBound = [&](const Frame& fr) {
+        std::vector<size_t> totals(threads, 0);
+        size_t chunks = parallelChunks(bounds.size(), threads, 16384, [&](size_t c, size_t begin, size_t end) {
+            size_t total = 0;
+            for (size_t i = begin; i < end; ++i) {
+                const glm::dvec4& b = bounds[i];
+                glm::dvec2 lo = (glm::dvec2(b.x, b.y) - fr.origin) / fr.cell, hi = (glm::dvec2(b.z, b.w) - fr.origin) / fr.cell;
+                int c0 = std::max(0, int(std::floor(lo.x))), c1 = std::min(int(fr.columns) - 1, int(std::floor(hi.x)));
+                int r0 = std::max(0, int(std::floor(lo.y))), r1 = std::min(int(fr.rows) - 1, int(std::floor(hi.y)));
+                if (c1 >= c0 && r1 >= r0) total += size_t(c1 - c0 + 1) * size_t(r1 - r0 + 1);
+            }
+            totals[c] = total;
+        });
         size_t total = 0;
-        for (const glm::dvec4& b : bounds) {
-            glm::dvec2 lo = (glm::dvec2(b.x, b.y) - fr.origin) / fr.cell, hi = (glm::dvec2(b.z, b.w) - fr.origin) / fr.cell;
-            int c0 = std::max(0, int(std::floor(lo.x))), c1 = std::min(int(fr.columns) - 1, int(std::floor(hi.x)));
-            int r0 = std::max(0, int(std::floor(lo.y))), r1 = std::min(int(fr.rows) - 1, int(std::floor(hi.y)));
-            if (c1 >= c0 && r1 >= r0) total += size_t(c1 - c0 + 1) * size_t(r1 - r0 + 1);
-        }
+        for (size_t c = 0; c < chunks; ++c) total += totals[c];
         return total;
     };
     clock.mark("extent");
