@@ -104,7 +104,7 @@ BenchResults runBench(const Device& dev, const PreparedScene& scene, const Bench
                 r.size = o.scalingFrames.size;
                 FrameSettings frames = o.scalingFrames;
                 if (method == Method::Brute) frames.warmup = 0, frames.repeats = 1; // seconds a frame
-                r.passes = timePasses(dev, *m, scalingCamera(), frames);
+                r.passes = timePasses(dev, *m, std::string(series) == "fixed area" ? scalingCamera() : fixedDensityCamera(), frames);
                 r.gpuBytes = m->gpuBytes;
                 r.preprocessMs = prepMs;
                 r.peakRssMiB = peakRssMiB();

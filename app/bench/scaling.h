@@ -14,8 +14,11 @@ constexpr double kFixedDensityPerKm2 = 10000.0;  // segments per square kilometr
 // The side of the square that holds `segments` at kFixedDensityPerKm2.
 double fixedDensitySide(size_t segments);
 
-// One oblique view of the middle of every synthetic scene, seeing the same ground
-// whatever the square's size: 150 m up, looking 45 degrees down.
+// The packed square's oblique view of its middle (issue 10's): 150 m up, looking 45
+// degrees down, to the horizon.
 Camera scalingCamera();
+// The fixed density's view: steep enough that it sees only ground inside the smallest
+// square, so a growing scene shows the pass the same markings per pixel.
+Camera fixedDensityCamera();
 
 } // namespace tarmac
