@@ -1,7 +1,7 @@
 // Segment hulls (grid.h): the curve as 16 sub-chords and a bound on its distance from
 // them. Every segment's hull takes 129 curve evaluations, the largest single cost of
-// preprocessing, so they run two at a time in SSE2 lanes where there are some: IEEE
-// double arithmetic operation for operation, the same bits as the scalar code.
+// preprocessing, so they run four at a time in AVX lanes where the processor has them:
+// IEEE double arithmetic operation for operation, the same bits as the scalar code.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,8 +13,6 @@
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
-#elif defined(__SSE2__)
-#include <emmintrin.h>
 #endif
 
 namespace tarmac {
@@ -48,79 +46,6 @@ glm::dvec2 hullPoint(const CurveSegment& s, const eval64::TM_Shape& sh, double x
     return s.mid + x * s.dir + eval64::tm_curveAt(sh, x).y * glm::dvec2(-s.dir.y, s.dir.x);
 }
 
-#if defined(__SSE2__)
-// glm's and std's max(x, y) = x < y ? y : x and min(x, y) = y < x ? y : x, NaNs and signed
-// zeros included.
-__m128d maxOf(__m128d x, __m128d y) { return _mm_max_pd(y, x); }
-__m128d minOf(__m128d x, __m128d y) { return _mm_min_pd(y, x); }
-
-struct Lanes {
-    __m128d x, y;
-};
-
-// hullPoint at two chord parameters: tm_curveAt's offset, then the world point.
-Lanes hullPoints(const CurveSegment& s, __m128d param) {
-    const __m128d one = _mm_set1_pd(1.0), hl = _mm_set1_pd(s.halfLength);
-    __m128d x = _mm_mul_pd(hl, param);
-    __m128d u = minOf(maxOf(_mm_div_pd(x, hl), _mm_set1_pd(-1.0)), one);
-    __m128d q = maxOf(_mm_mul_pd(_mm_sub_pd(one, u), _mm_add_pd(one, u)), _mm_setzero_pd());
-    auto side = [&](double c, double sn) {
-        const __m128d cv = _mm_set1_pd(c), sv = _mm_set1_pd(sn);
-        __m128d d = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(cv, cv), _mm_mul_pd(_mm_mul_pd(q, sv), sv)));
-        __m128d num = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(-s.halfLength), q), sv);
-        return _mm_div_pd(num, maxOf(_mm_add_pd(cv, d), _mm_set1_pd(1e-30)));
-    };
-    __m128d y1 = side(s.c1, s.s1), y2 = side(s.c2, s.s2);
-    __m128d t = _mm_mul_pd(_mm_add_pd(u, one), _mm_set1_pd(0.5));
-    __m128d y = _mm_add_pd(_mm_mul_pd(_mm_sub_pd(one, t), y1), _mm_mul_pd(t, y2));
-    Lanes p;
-    p.x = _mm_add_pd(_mm_add_pd(_mm_set1_pd(s.mid.x), _mm_mul_pd(x, _mm_set1_pd(s.dir.x))), _mm_mul_pd(y, _mm_set1_pd(-s.dir.y)));
-    p.y = _mm_add_pd(_mm_add_pd(_mm_set1_pd(s.mid.y), _mm_mul_pd(x, _mm_set1_pd(s.dir.y))), _mm_mul_pd(y, _mm_set1_pd(s.dir.x)));
-    return p;
-}
-
-// pointSegmentDistance2 in two lanes, each with its own segment.
-__m128d distance2(Lanes p, Lanes a, Lanes b) {
-    __m128d abx = _mm_sub_pd(b.x, a.x), aby = _mm_sub_pd(b.y, a.y);
-    __m128d len2 = _mm_add_pd(_mm_mul_pd(abx, abx), _mm_mul_pd(aby, aby));
-    __m128d dot = _mm_add_pd(_mm_mul_pd(_mm_sub_pd(p.x, a.x), abx), _mm_mul_pd(_mm_sub_pd(p.y, a.y), aby));
-    // std::clamp(v, 0, 1) = v < 0 ? 0 : (1 < v ? 1 : v); then 0 where len2 > 0 fails.
-    __m128d t = minOf(maxOf(_mm_div_pd(dot, len2), _mm_setzero_pd()), _mm_set1_pd(1.0));
-    t = _mm_and_pd(_mm_cmpgt_pd(len2, _mm_setzero_pd()), t);
-    __m128d dx = _mm_sub_pd(p.x, _mm_add_pd(a.x, _mm_mul_pd(t, abx)));
-    __m128d dy = _mm_sub_pd(p.y, _mm_add_pd(a.y, _mm_mul_pd(t, aby)));
-    return _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-}
-
-double hullIntoPairs(const CurveSegment& s, glm::dvec2* v) {
-    const HullParams& hp = hullParams();
-    const eval64::TM_Shape sh{s.halfLength, s.c1, s.s1, s.c2, s.s2};
-    for (int i = 0; i + 1 < kHullVertices; i += 2) {
-        Lanes p = hullPoints(s, _mm_loadu_pd(&hp.vertex[size_t(i)]));
-        double xs[2], ys[2];
-        _mm_storeu_pd(xs, p.x), _mm_storeu_pd(ys, p.y);
-        v[i] = {xs[0], ys[0]}, v[i + 1] = {xs[1], ys[1]};
-    }
-    v[kHullPieces] = hullPoint(s, sh, s.halfLength * hp.vertex[kHullPieces]);
-    // The curve is smooth between sample points; measure its deviation from each sub-chord
-    // densely and keep a 50% safety factor on top. The largest squared distance does not
-    // depend on the order the samples are taken in (NaNs are skipped either way).
-    __m128d largest = _mm_setzero_pd();
-    constexpr int kSamples = kHullPieces * kSlackSamples;
-    static_assert(kSamples % 2 == 0, "samples go in pairs");
-    for (int j = 0; j < kSamples; j += 2) {
-        int i0 = j / kSlackSamples, i1 = (j + 1) / kSlackSamples;
-        Lanes p = hullPoints(s, _mm_loadu_pd(&hp.sample[size_t(j)]));
-        Lanes a{_mm_set_pd(v[i1].x, v[i0].x), _mm_set_pd(v[i1].y, v[i0].y)};
-        Lanes b{_mm_set_pd(v[i1 + 1].x, v[i0 + 1].x), _mm_set_pd(v[i1 + 1].y, v[i0 + 1].y)};
-        largest = maxOf(largest, distance2(p, a, b));
-    }
-    double lanes[2];
-    _mm_storeu_pd(lanes, largest);
-    double slack2 = std::max(lanes[0], lanes[1]);
-    return 1.5 * std::sqrt(slack2) + 1e-9 * s.halfLength + 1e-6;
-}
-#else
 // The distance from p to the segment ab, squared: the largest of these, square-rooted
 // once, is exactly the largest distance (the root is monotone and correctly rounded).
 double pointSegmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
@@ -131,7 +56,7 @@ double pointSegmentDistance2(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
     return glm::dot(d, d);
 }
 
-double hullIntoPairs(const CurveSegment& s, glm::dvec2* v) {
+double hullIntoScalar(const CurveSegment& s, glm::dvec2* v) {
     const HullParams& hp = hullParams();
     const eval64::TM_Shape sh{s.halfLength, s.c1, s.s1, s.c2, s.s2};
     for (int i = 0; i <= kHullPieces; ++i) v[i] = hullPoint(s, sh, s.halfLength * hp.vertex[size_t(i)]);
@@ -144,11 +69,11 @@ double hullIntoPairs(const CurveSegment& s, glm::dvec2* v) {
     }
     return 1.5 * std::sqrt(slack2) + 1e-9 * s.halfLength + 1e-6;
 }
-#endif
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-// The same in four AVX lanes where the processor has them (chosen at run time: the build
-// targets plain x86-64). No FMA: every product is rounded as in the scalar code.
+// The same in four AVX lanes (chosen at run time: the build targets plain x86-64). No
+// FMA: every product is rounded as in the scalar code. glm's and std's max(x, y) =
+// x < y ? y : x and min(x, y) = y < x ? y : x, NaNs and signed zeros included.
 #define TM_HULL_AVX 1
 #define TM_AVX __attribute__((target("avx")))
 
@@ -227,7 +152,7 @@ double hullInto(const CurveSegment& s, glm::dvec2* v) {
     static const bool avx = __builtin_cpu_supports("avx");
     if (avx) return hullIntoQuads(s, v);
 #endif
-    return hullIntoPairs(s, v);
+    return hullIntoScalar(s, v);
 }
 
 } // namespace
