@@ -42,10 +42,15 @@ void listChildren(const std::vector<uint32_t>& ids, const std::vector<SplitShape
         int x1 = std::min(n - 1, int(std::floor((s.hi.x + r - cellLo.x) / size)));
         int y0 = std::max(0, int(std::floor((s.lo.y - r - cellLo.y) / size)));
         int y1 = std::min(n - 1, int(std::floor((s.hi.y + r - cellLo.y) / size)));
+        // Squared distances against the squared bound: no root per child.
+        const glm::dvec2 ab = s.b - s.a;
+        const double len2 = glm::dot(ab, ab), within2 = (r + halfDiagonal) * (r + halfDiagonal);
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
                 glm::dvec2 centre = cellLo + (glm::dvec2(x, y) + 0.5) * size;
-                if (pointSegmentDistance(centre, s.a, s.b) <= r + halfDiagonal) {
+                double t = len2 > 0 ? std::clamp(glm::dot(centre - s.a, ab) / len2, 0.0, 1.0) : 0.0;
+                glm::dvec2 d = centre - (s.a + t * ab);
+                if (glm::dot(d, d) <= within2) {
                     out.child.push_back(uint32_t(y * n + x));
                     out.id.push_back(id);
                     ++out.count[size_t(y * n + x)];
