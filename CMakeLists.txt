@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(tarmac LANGUAGES CXX)
+project(tarmac VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +28,14 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # {sType} initialisers zero the rest on purpose, hence no -Wmissing-field-initializers.
 set(TARMAC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wno-missing-field-initializers)
+
+# The package's version is the header's (app/include/tarmac/version.h), which hosts read.
+file(STRINGS app/include/tarmac/version.h header_version REGEX "TARMAC_VERSION_STRING")
+if(NOT header_version MATCHES "\"${PROJECT_VERSION}\"")
+  message(FATAL_ERROR "app/include/tarmac/version.h (${header_version}) differs from project() ${PROJECT_VERSION}")
+endif()
+
+option(TARMAC_BUILD_EXAMPLES "Build the example hosts (app/examples)" ON)
 
 add_subdirectory(shaders)
 add_subdirectory(app)

@@ -4,22 +4,28 @@
 # it does not depend on: dependencies only point down.
 #
 #   cli       argument parsing, the subcommands
-#   bench     tarmac bench: every method on the same frames, error, plots -> render reference airport
-#   window    the GLFW viewer: swapchain and its presenter, overlay  -> render
-#   render    renderer, ground pass, the frame, frame loop, readback -> gpu marking camera
+#   bench     tarmac bench: every method on the same frames, error, plots -> host reference airport
+#   window    the GLFW viewer: swapchain and its presenter, overlay  -> host
+#   host      the CLI as a host of the library: its device, cameras, frames -> api
+#   api       the library's public API (include/tarmac/tarmac.h)    -> render airport
+#   render    renderer, passes, views, frame loop, readback          -> gpu marking camera
 #   gpu       device, resources, barriers, pipelines, owners         -> (shaders only)
 #   reference the CPU coverage reference (double, supersampled) and error -> marking camera
 #   camera    camera, camera paths, the viewer's flight model        -> scene
 #   marking   curves, the grid, GPU-ready scene data (no Vulkan)      -> scene
 #   airport   default airport, runway markings, apt.dat import (GLU)   -> scene
 #   scene     scene model, glTF loader and writer, image and file I/O
-set(TARMAC_LAYERS scene airport marking camera reference gpu render window bench cli)
+set(TARMAC_LAYERS scene airport marking camera reference gpu render api host window bench cli)
 
 function(tarmac_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;LAYERS;LINK" ${ARGN})
   add_library(tarmac_${name} STATIC ${L_SOURCES})
-  target_include_directories(tarmac_${name} PUBLIC ${PROJECT_SOURCE_DIR}/app)
+  target_include_directories(tarmac_${name} PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/app/include)
   target_compile_options(tarmac_${name} PRIVATE ${TARMAC_WARNINGS})
+  # Position-independent and hidden: the layers below the API also make libtarmac.so,
+  # which exports the public API alone (include/tarmac/export.h).
+  set_target_properties(tarmac_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                                                  VISIBILITY_INLINES_HIDDEN ON)
   target_compile_definitions(tarmac_${name} PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
   set(allowed ${name})
   foreach(dep ${L_LAYERS})
@@ -47,12 +53,44 @@ function(tarmac_layer name)
   endforeach()
 endfunction()
 
+include(GNUInstallDirs)
 foreach(layer ${TARMAC_LAYERS})
   add_subdirectory(${layer})
 endforeach()
+
+# The library a host links, tarmac::tarmac: the layers up to the API in one shared
+# library (the SPIR-V inside it), public headers in app/include/tarmac.
+add_library(tarmac_library SHARED library.cpp)
+set_target_properties(tarmac_library PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(tarmac_library PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,tarmac_api>")
+target_link_libraries(tarmac_library PUBLIC Vulkan::Vulkan)
+target_include_directories(tarmac_library PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/app/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(tarmac_library PROPERTIES OUTPUT_NAME tarmac EXPORT_NAME tarmac VERSION ${PROJECT_VERSION}
+                                                SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                                                LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+add_library(tarmac::tarmac ALIAS tarmac_library)
 
 add_executable(tarmac main.cpp)
 # build/tarmac, where the README and users look for it.
 set_target_properties(tarmac PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(tarmac PRIVATE tarmac_cli)
 target_compile_options(tarmac PRIVATE ${TARMAC_WARNINGS})
+
+if(TARMAC_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# cmake --install: headers, library and a package config, so a host writes
+# find_package(tarmac CONFIG REQUIRED) and target_link_libraries(host tarmac::tarmac).
+include(CMakePackageConfigHelpers)
+install(TARGETS tarmac_library EXPORT tarmacTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/app/include/tarmac DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS tarmac RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT tarmacTargets NAMESPACE tarmac:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tarmac)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/tarmacConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tarmacConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tarmac)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tarmacConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tarmacConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tarmacConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tarmac)

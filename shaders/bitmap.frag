@@ -10,7 +10,6 @@
 #include "ray.h"
 
 layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
-layout(binding = kBindingGround) uniform sampler2D groundImage;
 layout(std140, set = 2, binding = kBindingBitmapInfo) uniform BitmapBlock { BitmapInfo bitmap; };
 layout(set = 2, binding = kBindingBitmapTiles) uniform sampler2DArray tiles;
 layout(set = 2, binding = kBindingBitmapCoarse) uniform sampler2D coarse;
@@ -78,23 +77,17 @@ float bitmapCoverage(vec2 p, vec2 jx, vec2 jy) {
 }
 
 void main() {
-    vec4 ground = texelFetch(groundImage, ivec2(gl_FragCoord.xy), 0);
     GroundHit h = groundHit(frame, gl_FragCoord.xy);
-    float coverage = 0.0;
-    // Raised geometry (ground.a = 1) in front of the ground hides the markings entirely.
-    if (h.hit && ground.a < 1.0) {
-        float k = frame.eye.w;
-        vec3 right = frame.right.xyz * k, up = frame.up.xyz * k;
-        // The pixel's square on the ground, from the ray (as markings.frag computes it).
-        vec2 jx = h.t * (right.xy - h.dir.xy * (right.z / h.dir.z));
-        vec2 jy = h.t * (-up.xy + h.dir.xy * (up.z / h.dir.z));
-        coverage = bitmapCoverage(h.p0, jx, jy);
+    if (!h.hit) {
+        if (frame.paintSky == 0u) discard;
+        gl_FragDepth = frame.depthFar;
+        outColor = skyOutput(frame);
+        return;
     }
-    vec3 base = h.hit ? ground.rgb : ground.rgb + (frame.skyColor.rgb - frame.groundColor.rgb) * (1.0 - ground.a);
-    float visible = 1.0 - ground.a;
-    float c = coverage * visible;
-    if (frame.outputKind == kOutputCoverage)
-        outColor = vec4(c, 0.0, 0.0, 1.0);
-    else
-        outColor = vec4(kMarkingColor * c + base * (1.0 - c), 1.0);
+    gl_FragDepth = groundDepth(frame, h); // the host's nearer geometry hides the markings
+    // The pixel's square on the ground, from the ray (as markings.frag computes it).
+    vec2 jx, jy;
+    footprintAxes(frame, h, jx, jy);
+    float c = bitmapCoverage(h.p0, jx, jy);
+    outColor = passOutput(frame, kMarkingColor * c, c, c); // premultiplied, as markings.frag
 }

@@ -4,4 +4,4 @@
 // every pixel.
 layout(location = 0) out vec4 outColor;
 
-void main() { outColor = vec4(0.0, 0.0, 0.0, 1.0); }
+void main() { outColor = vec4(0.0); } // transparent: blended over, it leaves the ground

@@ -1,5 +1,5 @@
 #version 460
-// Base colour (factor times texture); alpha marks raised geometry, which hides markings.
+// Base colour (factor times texture); raised geometry hides markings by its depth.
 // Raised faces get a little sun so their shape reads; flat ground stays as authored.
 #extension GL_GOOGLE_include_directive : require
 #include "layout.h"
@@ -20,5 +20,5 @@ void main() {
         vec3 n = normalize(cross(dFdx(position), dFdy(position)));
         c.rgb *= 0.55 + 0.45 * abs(dot(n, kSun));
     }
-    outColor = vec4(c.rgb, push.raised != 0u ? 1.0 : 0.0);
+    outColor = vec4(c.rgb, 1.0); // opaque: the marking pass blends over it
 }

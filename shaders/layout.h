@@ -29,7 +29,7 @@ TM_CONST kBindingSegments = 1;  // readonly buffer Segment[]
 TM_CONST kBindingMarkings = 2;  // readonly buffer Marking[]
 TM_CONST kBindingCellTable = 3; // readonly buffer uvec2[] (list1: hash table of cells)
 TM_CONST kBindingCellLists = 4; // readonly buffer uint[] (list2: count, then segment ids)
-TM_CONST kBindingGround = 5;    // sampler2D: the ground pass's resolved image (alpha: raised)
+TM_CONST kBindingUnused5 = 5;   // (was the ground image: the pass now blends and depth-tests)
 TM_CONST kBindingLevels = 6;    // readonly buffer GridLevel[] (the grid pyramid, finest first)
 TM_CONST kBindingStats = 7;     // buffer PassStats: segments evaluated, when asked for
 // Set 1, ground pass only: the material's base colour texture.
@@ -92,8 +92,8 @@ TM_CONST kVariantGrid = 0u;       // cell lookup, listed segments only
 TM_CONST kVariantBruteForce = 1u; // every segment for every pixel (the seed without list2)
 
 // FrameUniforms.outputKind
-TM_CONST kOutputColor = 0u;    // sRGB colour image
-TM_CONST kOutputCoverage = 1u; // linear coverage of the union of all markings
+TM_CONST kOutputColor = 0u;    // premultiplied linear colour and alpha (blended over, or written)
+TM_CONST kOutputCoverage = 1u; // linear coverage of the union of all markings in red
 
 // One marking segment in its chord frame: the curve is y(x) over x in [-L/2, L/2] with
 // x along `dir` from the chord midpoint and y along the left normal (METHOD.md's stable
@@ -161,10 +161,13 @@ struct Marking {
 
 struct FrameUniforms {
     mat4 clipFromLocal; // scene-local to clip space (reversed infinite Z), for rasterised geometry
-    vec4 eye;          // xyz scene-local; w = 2 tan(fov/2) / height (ray step per pixel)
-    vec4 forward;      // unit view direction (w unused)
-    vec4 right;        // unit screen-right (w unused)
-    vec4 up;           // unit screen-up (w unused)
+    vec4 eye;          // xyz scene-local (w unused)
+    // The view's pixel rays, from its view and projection matrices (any perspective:
+    // off-axis, reversed or infinite depth): the unnormalised ray through framebuffer
+    // position f (gl_FragCoord.xy) is rayBase + f.x rayDx + f.y rayDy.
+    vec4 rayBase;
+    vec4 rayDx;
+    vec4 rayDy;
     vec4 skyColor;     // linear RGB
     vec4 groundColor;  // linear RGB
     vec2 sceneLo;      // scene-local bounds of every stroke, widened by its reach
@@ -177,7 +180,9 @@ struct FrameUniforms {
     uint variant;      // kVariant*
     uint collectStats; // 1: count segment evaluations into PassStats
     uint sceneList;    // offset in the cell lists of every scene segment (brute force)
-    uint pad0, pad1, pad2;
+    uint paintSky;     // 1: rays that miss the ground paint skyColor at depthFar; 0: leave them
+    float depthFar;    // the view's depth at infinity: 0 with reversed Z, 1 with standard
+    uint pad0;
 };
 
 // The bitmap's geometry (std140). Fine texel (i, j) covers scene-local
@@ -234,7 +239,7 @@ static_assert(sizeof(OverlayPush) == 32, "OverlayPush must match std430");
 static_assert(offsetof(Segment, halfLength) == 16 && offsetof(Segment, joinTurns) == 48, "Segment offsets");
 static_assert(offsetof(GridLevel, cellSize) == 8 && offsetof(GridLevel, columns) == 16, "GridLevel offsets");
 static_assert(offsetof(Marking, dashOn) == 16 && offsetof(Marking, lines) == 28, "Marking offsets");
-static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, sceneLo) == 160 &&
+static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, rayBase) == 80 && offsetof(FrameUniforms, sceneLo) == 160 &&
                   offsetof(FrameUniforms, imageSize) == 176 && offsetof(FrameUniforms, variant) == 200,
               "FrameUniforms offsets");
 static_assert(offsetof(GroundPush, raised) == 16, "GroundPush offsets");

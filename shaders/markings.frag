@@ -19,7 +19,6 @@ layout(std430, binding = kBindingCellTable) readonly buffer CellTableBlock { uve
 layout(std430, binding = kBindingCellLists) readonly buffer CellListBlock { uint cellLists[]; };
 layout(std430, binding = kBindingLevels) readonly buffer LevelBlock { GridLevel levels[]; };
 layout(std430, binding = kBindingStats) buffer StatsBlock { PassStats stats; };
-layout(binding = kBindingGround) uniform sampler2D groundImage;
 
 layout(location = 0) out vec4 outColor;
 
@@ -176,19 +175,22 @@ uvec2 footprintList(vec2 p0, vec2 jx, vec2 jy, float reach) {
 }
 
 void main() {
-    vec4 ground = texelFetch(groundImage, ivec2(gl_FragCoord.xy), 0);
     GroundHit h = groundHit(frame, gl_FragCoord.xy);
+    if (!h.hit) {
+        if (frame.paintSky == 0u) discard;
+        gl_FragDepth = frame.depthFar;
+        outColor = skyOutput(frame);
+        return;
+    }
+    // Whatever the host drew in front of the ground (raised geometry, an aircraft) hides
+    // the markings: the depth test against its depth buffer.
+    gl_FragDepth = groundDepth(frame, h);
     vec3 color = vec3(0.0); // premultiplied, mean over the slices
     float alpha = 0.0, coverage = 0.0;
     uint evaluated = 0u, sliceCount = 0u, listed = 0u;
-    // Raised geometry (ground.a = 1) in front of the ground hides the markings entirely.
-    if (h.hit && ground.a < 1.0) {
-        float k = frame.eye.w;
-        vec3 right = frame.right.xyz * k, up = frame.up.xyz * k;
-        // The pixel's square on the ground: derivative of p0 along the pixel axes, from the
-        // ray itself (d p0 = t0 (dv - v dv.z / v.z)), not from neighbouring fragments.
-        vec2 jx = h.t * (right.xy - h.dir.xy * (right.z / h.dir.z));
-        vec2 jy = h.t * (-up.xy + h.dir.xy * (up.z / h.dir.z));
+    {
+        vec2 jx, jy;
+        footprintAxes(frame, h, jx, jy);
         bool alongX = length(jx) >= length(jy);
         float major = max(length(jx), length(jy)), minor = min(length(jx), length(jy));
         // Slices about as long as the footprint is wide (slicing even 1.2:1 footprints
@@ -210,8 +212,8 @@ void main() {
             float offset = (float(i) + 0.5) / float(n) - 0.5;
             GroundHit s = n == 1u ? h : groundHit(frame, gl_FragCoord.xy + (alongX ? vec2(offset, 0.0) : vec2(0.0, offset)));
             if (!s.hit) continue; // this part of the pixel sees the sky
-            vec2 sx = s.t * (right.xy - s.dir.xy * (right.z / s.dir.z));
-            vec2 sy = s.t * (-up.xy + s.dir.xy * (up.z / s.dir.z));
+            vec2 sx, sy;
+            footprintAxes(frame, s, sx, sy);
             if (alongX) sx /= float(n); else sy /= float(n);
             float reach = 0.5 * (length(sx) + length(sy));
             Accum a;
@@ -256,12 +258,7 @@ void main() {
         atomicAdd(stats.listed, listed);
         atomicMax(stats.maxListedPerPixel, listed);
     }
-    // The ground pass cleared to the ground colour; where the ray sees the sky, whatever
-    // raised geometry did not cover (alpha) is sky.
-    vec3 base = h.hit ? ground.rgb : ground.rgb + (frame.skyColor.rgb - frame.groundColor.rgb) * (1.0 - ground.a);
-    float visible = 1.0 - ground.a;
-    if (frame.outputKind == kOutputCoverage)
-        outColor = vec4(coverage * visible, 0.0, 0.0, 1.0);
-    else
-        outColor = vec4(color * visible + base * (1.0 - alpha * visible), 1.0);
+    // Premultiplied: blended over what the host drew (ONE, ONE_MINUS_SRC_ALPHA), or
+    // written for the host to compose.
+    outColor = passOutput(frame, color, alpha, coverage);
 }

@@ -11,13 +11,42 @@ struct GroundHit {
 };
 
 GroundHit groundHit(FrameUniforms frame, vec2 fragCoord) {
-    float k = frame.eye.w;
-    vec2 c = fragCoord - 0.5 * vec2(frame.imageSize);
     GroundHit h;
-    h.dir = frame.forward.xyz + c.x * k * frame.right.xyz - c.y * k * frame.up.xyz;
+    h.dir = frame.rayBase.xyz + fragCoord.x * frame.rayDx.xyz + fragCoord.y * frame.rayDy.xyz;
     vec3 eye = frame.eye.xyz;
     h.hit = eye.z > 0.0 && -h.dir.z * kMaxRange > eye.z * length(h.dir);
     h.t = h.hit ? eye.z / -h.dir.z : 0.0;
     h.p0 = eye.xy + h.dir.xy * h.t;
     return h;
+}
+
+// The pixel's square on the ground: the derivatives of the hit point along the
+// framebuffer's x and y, from the ray itself (d p0 = t (dv - v dv.z / v.z)), not from
+// neighbouring fragments.
+void footprintAxes(FrameUniforms frame, GroundHit h, out vec2 jx, out vec2 jy) {
+    vec3 dx = frame.rayDx.xyz, dy = frame.rayDy.xyz;
+    jx = h.t * (dx.xy - h.dir.xy * (dx.z / h.dir.z));
+    jy = h.t * (dy.xy - h.dir.xy * (dy.z / h.dir.z));
+}
+
+// What a marking pass writes at its ground hit goes to the depth test against what the
+// host drew: the hit point, pulled towards the eye by this fraction of its distance so a
+// host ground drawn at z = 0 (whose rasterised depth differs in its last bits) never hides
+// it, while anything standing on the ground (an aircraft's wheel, a box) does.
+const float kDepthPull = 1.0 / 4096.0;
+
+float groundDepth(FrameUniforms frame, GroundHit h) {
+    vec3 p = frame.eye.xyz + h.dir * (h.t * (1.0 - kDepthPull));
+    vec4 clip = frame.clipFromLocal * vec4(p, 1.0);
+    return clamp(clip.z / clip.w, 0.0, 1.0);
+}
+
+// The pass's output from premultiplied linear colour, alpha and coverage.
+vec4 passOutput(FrameUniforms frame, vec3 color, float alpha, float coverage) {
+    return frame.outputKind == kOutputCoverage ? vec4(coverage, 0.0, 0.0, 1.0) : vec4(color, alpha);
+}
+
+// The sky, where the ray misses the ground (only when the view paints it).
+vec4 skyOutput(FrameUniforms frame) {
+    return frame.outputKind == kOutputCoverage ? vec4(0.0, 0.0, 0.0, 1.0) : vec4(frame.skyColor.rgb, 1.0);
 }

@@ -35,7 +35,6 @@ layout(std430, binding = kBindingCellTable) readonly buffer CellTableBlock { uve
 layout(std430, binding = kBindingCellLists) readonly buffer CellListBlock { uint cellLists[]; };
 layout(std430, binding = kBindingLevels) readonly buffer LevelBlock { GridLevel levels[]; };
 layout(std430, binding = kBindingStats) buffer StatsBlock { PassStats stats; };
-layout(binding = kBindingGround) uniform sampler2D groundImage;
 
 layout(location = 0) out vec4 outColor;
 
@@ -102,12 +101,18 @@ bool insideSegment(Segment s, Marking m, vec2 p) {
 }
 
 void main() {
-    vec4 ground = texelFetch(groundImage, ivec2(gl_FragCoord.xy), 0);
     GroundHit h = groundHit(frame, gl_FragCoord.xy);
+    if (!h.hit) {
+        if (frame.paintSky == 0u) discard;
+        gl_FragDepth = frame.depthFar;
+        outColor = skyOutput(frame);
+        return;
+    }
+    gl_FragDepth = groundDepth(frame, h); // the host's nearer geometry hides the markings
     vec3 color = vec3(0.0); // premultiplied, markings in file order
     float alpha = 0.0, coverage = 0.0;
     uint evaluated = 0u;
-    bool looked = h.hit && ground.a < 1.0;
+    bool looked = true;
     if (looked) {
         uvec2 range = cellRange(0u, h.p0);
         uint current = kEmptyCellKey;
@@ -142,12 +147,5 @@ void main() {
         atomicAdd(stats.listed, evaluated);
         atomicMax(stats.maxListedPerPixel, evaluated);
     }
-    // As markings.frag: where the ray sees the sky, whatever raised geometry did not
-    // cover (alpha) is sky; raised geometry hides the markings.
-    vec3 base = h.hit ? ground.rgb : ground.rgb + (frame.skyColor.rgb - frame.groundColor.rgb) * (1.0 - ground.a);
-    float visible = 1.0 - ground.a;
-    if (frame.outputKind == kOutputCoverage)
-        outColor = vec4(coverage * visible, 0.0, 0.0, 1.0);
-    else
-        outColor = vec4(color * visible + base * (1.0 - alpha * visible), 1.0);
+    outColor = passOutput(frame, color, alpha, coverage); // premultiplied, as markings.frag
 }

@@ -52,10 +52,12 @@ target_compile_options(tarmac_vulkan_probe PRIVATE ${TARMAC_WARNINGS})
 
 add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp
   test_validation.cpp test_hard_cases.cpp test_hard_cameras.cpp test_hard_offsets.cpp hard_case_support.cpp
-  test_apt_cli.cpp test_bench.cpp test_bitmap_render.cpp test_seed.cpp test_big_scene.cpp)
+  test_apt_cli.cpp test_bench.cpp test_bitmap_render.cpp test_seed.cpp test_big_scene.cpp test_hosting.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
-target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TARGET_FILE:tarmac_vulkan_probe>")
-add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe)
+target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TARGET_FILE:tarmac_vulkan_probe>"
+  TARMAC_MINIMAL_HOST="$<TARGET_FILE:tarmac_minimal_host>"
+  TARMAC_THREE_CHANNEL_HOST="$<TARGET_FILE:tarmac_three_channel_host>")
+add_dependencies(tarmac_render_tests tarmac tarmac_vulkan_probe tarmac_minimal_host tarmac_three_channel_host)
 gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)
 
 # Issue 8's far-field targets at a CI size (160x90): band errors, ink and flicker against
@@ -91,7 +93,7 @@ foreach(f apt_dat apt_lines apt_scene bezier_fit local_frame tessellate runway_m
   list(APPEND apt_sanitized_sources ${PROJECT_SOURCE_DIR}/app/airport/${f}.cpp)
 endforeach()
 add_library(tarmac_loader_sanitized STATIC ${scene_sources} ${marking_sources} ${apt_sanitized_sources})
-target_include_directories(tarmac_loader_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_include_directories(tarmac_loader_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/app/include)
 target_compile_definitions(tarmac_loader_sanitized PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
 target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
@@ -126,7 +128,7 @@ if(TARMAC_FUZZ)
   add_custom_command(
     OUTPUT ${FUZZ_EXE}
     COMMAND ${CLANGXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${PROJECT_SOURCE_DIR}/app
+            -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${PROJECT_SOURCE_DIR}/app -I${PROJECT_SOURCE_DIR}/app/include
             ${fuzz_flags} ${FUZZ_SOURCES}
             "$<TARGET_LINKER_FILE:TinyGLTF::TinyGLTF>" "$<TARGET_PROPERTY:PkgConfig::STB,INTERFACE_LINK_LIBRARIES>"
             "$<TARGET_FILE:PNG::PNG>" "$<TARGET_FILE:ZLIB::ZLIB>" -o ${FUZZ_EXE}
@@ -151,7 +153,7 @@ if(TARMAC_FUZZ)
   add_custom_command(
     OUTPUT ${FUZZ_APT_EXE}
     COMMAND ${CLANGXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${PROJECT_SOURCE_DIR}/app
+            -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${PROJECT_SOURCE_DIR}/app -I${PROJECT_SOURCE_DIR}/app/include
             ${FUZZ_APT_SOURCES} "$<TARGET_LINKER_FILE:OpenGL::GLU>" -o ${FUZZ_APT_EXE}
     DEPENDS ${FUZZ_APT_SOURCES}
     COMMAND_EXPAND_LISTS
@@ -188,3 +190,22 @@ add_executable(tarmac_bitmap_tests test_bitmap_bake.cpp)
 target_link_libraries(tarmac_bitmap_tests PRIVATE tarmac_render GTest::gtest_main)
 target_compile_options(tarmac_bitmap_tests PRIVATE ${TARMAC_WARNINGS})
 gtest_discover_tests(tarmac_bitmap_tests PROPERTIES LABELS render)
+
+# The library's API in process, on lavapipe under validation: refusals (a device without a
+# needed feature, unsupported targets, bad views and polylines), scenes swapped while
+# frames are in flight, preparation off the frame, a context destroyed with frames in
+# flight, and the host's own polylines. It links the shared library, as a host does.
+add_executable(tarmac_api_tests test_api.cpp)
+target_link_libraries(tarmac_api_tests PRIVATE tarmac_example_device GTest::gtest_main)
+target_compile_options(tarmac_api_tests PRIVATE ${TARMAC_WARNINGS})
+gtest_discover_tests(tarmac_api_tests PROPERTIES LABELS render)
+
+# The installed package, consumed by a project outside the build tree (the example
+# hosts, built on their own with find_package), renders a frame under validation.
+add_test(NAME Embedding.InstalledPackageBuildsAndRenders
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${TEST_OUTPUT}/embedding
+          -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/embedding_check.cmake)
+set_tests_properties(Embedding.InstalledPackageBuildsAndRenders PROPERTIES LABELS render TIMEOUT 300)
+add_test(NAME Readme.EmbeddingCodeIsTheMinimalHost
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_check.cmake)
+set_tests_properties(Readme.EmbeddingCodeIsTheMinimalHost PROPERTIES LABELS unit)

@@ -119,6 +119,14 @@ TEST(Sequence, DemoWithoutADisplayRendersTheApproach) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("written to " + dir + "/approach"), std::string::npos) << r.out;
     EXPECT_TRUE(fs::exists(dir + "/approach/frame_0002.png"));
+    // And the approach as one video: H.264 at the frames' size, every frame in it.
+    EXPECT_NE(r.out.find("the approach as one video: " + dir + "/approach/approach.mp4"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir + "/approach/approach.mp4.part.mp4"));
+    test::RunResult probe = test::runProgram("ffprobe", {"-v", "error", "-count_frames", "-select_streams", "v:0",
+                                                         "-show_entries", "stream=codec_name,width,height,nb_read_frames",
+                                                         "-of", "csv=p=0", dir + "/approach/approach.mp4"});
+    EXPECT_EQ(probe.exitCode, 0) << probe.err;
+    EXPECT_EQ(test::lines(probe.out).at(0), "h264,1280,720,3") << probe.out;
 }
 
 TEST(View, UnwritableScreenshotIsRefusedAndEverythingIsDestroyed) {

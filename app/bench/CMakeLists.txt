@@ -1,1 +1,1 @@
-tarmac_layer(bench SOURCES measure.cpp progress.cpp report.cpp run.cpp scaling.cpp views.cpp LAYERS render reference airport)
+tarmac_layer(bench SOURCES measure.cpp progress.cpp report.cpp run.cpp scaling.cpp views.cpp LAYERS host reference airport)

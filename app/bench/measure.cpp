@@ -18,10 +18,13 @@ Timing summarise(std::vector<double> ms) {
     return t;
 }
 
-PassFigures timePasses(const Device& dev, MethodRenderer& m, const Camera& cam, const FrameSettings& settings) {
+PassFigures timePasses(const Device& dev, Context& ctx, MarkingMethod method, const Camera& cam,
+                       const FrameSettings& settings) {
     PassFigures f;
+    FrameLoopSettings ls = hostedLoopSettings(dev, ctx, settings.size, false, false);
+    TargetId target = ctx.addTarget(hostedTarget(ls, false));
     Owned<FrameLoop, destroyFrameLoop> loop(dev);
-    createFrameLoop(dev, m.renderer, settings.size, kColorFormat, *loop);
+    createFrameLoop(dev, ls, *loop);
     std::vector<double> marking, ground;
     int frame = 0;
     ReadbackPresenter keep(false, [&](uint64_t, HeadlessFrame&&, const PassTimes& t) {
@@ -29,35 +32,37 @@ PassFigures timePasses(const Device& dev, MethodRenderer& m, const Camera& cam, 
         marking.push_back(t.markingMs);
         ground.push_back(t.groundMs);
     });
-    gpu::FrameUniforms u = frameUniforms(m.renderer, cam, settings.size, gpu::kOutputColor, m.variant);
-    for (int i = 0; i < settings.warmup + settings.repeats; ++i) renderFrame(*loop, keep, u);
+    ViewDesc view = cameraViewDesc(cam, settings.size, {});
+    for (int i = 0; i < settings.warmup + settings.repeats; ++i) renderFrame(*loop, keep, recordViews(ctx, target, {view}));
     finishFrames(*loop, keep);
     f.marking = summarise(marking);
     f.groundMs = summarise(ground).median;
 
-    f.counted = m.method == Method::Seed || m.method == Method::Tarmac;
+    f.counted = method == MarkingMethod::Seed || method == MarkingMethod::Tarmac;
     if (f.counted) {
-        u.collectStats = 1;
+        view.collectStats = true;
         ReadbackPresenter discard(false, [](uint64_t, HeadlessFrame&&, const PassTimes&) {});
-        renderFrame(*loop, discard, u);
+        renderFrame(*loop, discard, recordViews(ctx, target, {view}));
         finishFrames(*loop, discard);
-        gpu::PassStats st = passStats(m.renderer, lastSlot(*loop));
-        f.segmentsMean = st.pixels ? double(st.evaluated) / st.pixels : 0.0;
-        f.segmentsMax = st.maxPerPixel;
-        f.listedMean = st.pixels ? double(st.listed) / st.pixels : 0.0;
+        PassStats st = ctx.passStats(lastSlot(*loop));
+        f.segmentsMean = st.pixels ? double(st.evaluated) / double(st.pixels) : 0.0;
+        f.segmentsMax = st.maxEvaluatedPerPixel;
+        f.listedMean = st.pixels ? double(st.listed) / double(st.pixels) : 0.0;
     }
     return f;
 }
 
-std::vector<double> renderCoverage(const Device& dev, MethodRenderer& m, const Camera& cam, VkExtent2D size) {
+std::vector<double> renderCoverage(const Device& dev, Context& ctx, const Camera& cam, VkExtent2D size) {
+    FrameLoopSettings ls = hostedLoopSettings(dev, ctx, size, true, false);
+    TargetId target = ctx.addTarget(hostedTarget(ls, true));
     Owned<FrameLoop, destroyFrameLoop> loop(dev);
-    createFrameLoop(dev, m.renderer, size, kCoverageFormat, *loop);
+    createFrameLoop(dev, ls, *loop);
     std::vector<double> coverage;
     ReadbackPresenter keep(true, [&](uint64_t, HeadlessFrame&& f, const PassTimes&) {
         coverage.resize(f.samples.size());
         for (size_t i = 0; i < coverage.size(); ++i) coverage[i] = f.samples[i] / 65535.0;
     });
-    renderFrame(*loop, keep, frameUniforms(m.renderer, cam, size, gpu::kOutputCoverage, m.variant));
+    renderFrame(*loop, keep, recordViews(ctx, target, {cameraViewDesc(cam, size, {}, false)}));
     finishFrames(*loop, keep);
     return coverage;
 }

@@ -8,7 +8,8 @@
 
 #include "bench/views.h"
 #include "reference/coverage_error.h"
-#include "render/method.h"
+#include "gpu/device.h"
+#include "host/hosting.h"
 
 namespace tarmac {
 
@@ -34,12 +35,14 @@ struct PassFigures {
     double listedMean = 0;   // list entries read per such pixel (each a segment load)
 };
 
-// Times `m` rendering `cam` at settings.size, then counts its evaluations in a frame of
-// their own (the counters' atomics would slow the timed ones).
-PassFigures timePasses(const Device& dev, MethodRenderer& m, const Camera& cam, const FrameSettings& settings);
+// Times the context's scene (set up with `method`) rendering `cam` at settings.size,
+// then counts its evaluations in a frame of their own (the counters' atomics would slow
+// the timed ones). Frames go through the public API, as any host's.
+PassFigures timePasses(const Device& dev, Context& ctx, MarkingMethod method, const Camera& cam,
+                       const FrameSettings& settings);
 
-// `m`'s coverage of `cam` at `size`, row-major, row 0 at the top, in [0, 1].
-std::vector<double> renderCoverage(const Device& dev, MethodRenderer& m, const Camera& cam, VkExtent2D size);
+// The context's coverage of `cam` at `size`, row-major, row 0 at the top, in [0, 1].
+std::vector<double> renderCoverage(const Device& dev, Context& ctx, const Camera& cam, VkExtent2D size);
 
 struct MethodRun {
     std::string method, setting, view;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bench/scaling.h"
+#include "api/bridge.h"
 #include "gpu/owner.h"
 
 namespace tarmac {
@@ -26,17 +27,24 @@ double msSince(std::chrono::steady_clock::time_point t) {
 
 // The method runs of one scene: a method appears once per setting (the bitmap per texel).
 struct Setup {
-    Method method;
-    MethodOptions options;
+    MarkingMethod method;
+    SceneOptions options;
 };
 std::vector<Setup> setups(const BenchOptions& o) {
     std::vector<Setup> s;
-    for (Method m : o.methods) {
-        if (m != Method::Bitmap) s.push_back({m, {}});
+    for (MarkingMethod m : o.methods) {
+        if (m != MarkingMethod::Bitmap) s.push_back({m, {m}});
         else
-            for (double t : o.texels) s.push_back({m, MethodOptions{t}});
+            for (double t : o.texels) s.push_back({m, SceneOptions{m, t}});
     }
     return s;
+}
+
+// A context of the bench's own device with the scene set up for one method.
+std::unique_ptr<Context> methodContext(const Device& dev, const ReadyScene& scene, const SceneOptions& options) {
+    std::unique_ptr<Context> ctx = createHostedContext(dev);
+    ctx->setScene(scene, options);
+    return ctx;
 }
 
 std::string texelName(double metres) {
@@ -47,8 +55,9 @@ std::string texelName(double metres) {
 
 } // namespace
 
-BenchResults runBench(const Device& dev, const PreparedScene& scene, const BenchOptions& o,
+BenchResults runBench(const Device& dev, const ReadyScene& ready, const BenchOptions& o,
                       const std::function<void(int, int, const std::string&)>& progress) {
+    const PreparedScene& scene = preparedOf(ready);
     auto start = std::chrono::steady_clock::now();
     BenchResults res;
     res.device = dev.properties.deviceName;
@@ -67,19 +76,19 @@ BenchResults runBench(const Device& dev, const PreparedScene& scene, const Bench
         progress(++done, total, "reference at " + v.name);
     }
     for (const Setup& s : runs) {
-        Owned<MethodRenderer, destroyMethodRenderer> m(dev);
-        createMethodRenderer(dev, scene, s.method, s.options, *m);
+        std::unique_ptr<Context> m = methodContext(dev, ready, s.options);
+        SceneInfo info = m->sceneInfo();
         for (size_t i = 0; i < views.size(); ++i) {
             MethodRun r;
             r.method = methodName(s.method);
-            r.setting = s.method == Method::Bitmap ? texelName(s.options.texelSize) : m->setting;
+            r.setting = s.method == MarkingMethod::Bitmap ? texelName(s.options.bitmapTexel) : info.setting;
             r.view = views[i].name;
             FrameSettings frames = o.frames;
-            if (s.method == Method::Brute) frames.warmup = 0, frames.repeats = 1; // seconds a frame: noise is small
-            r.passes = timePasses(dev, *m, views[i].camera, frames);
+            if (s.method == MarkingMethod::Brute) frames.warmup = 0, frames.repeats = 1; // seconds a frame: noise is small
+            r.passes = timePasses(dev, *m, s.method, views[i].camera, frames);
             r.error = coverageError(renderCoverage(dev, *m, views[i].camera, o.errorSize), references[i]);
-            r.gpuBytes = m->gpuBytes;
-            r.preprocessMs = scene.prepareMs + m->preprocessMs;
+            r.gpuBytes = info.gpuBytes;
+            r.preprocessMs = scene.prepareMs + info.preprocessMs;
             res.runs.push_back(r);
             progress(++done, total, r.method + " at " + r.view);
         }
@@ -90,22 +99,22 @@ BenchResults runBench(const Device& dev, const PreparedScene& scene, const Bench
         for (size_t n : o.segmentCounts) {
             double side = std::string(series) == "fixed area" ? kFixedAreaSide : fixedDensitySide(n);
             auto prepStart = std::chrono::steady_clock::now();
-            PreparedScene synthetic = prepareScene(syntheticScene(n, side), o.grid);
+            ReadyScene synthetic = prepareScene(wrapScene(syntheticScene(n, side)), o.grid);
             double prepMs = msSince(prepStart);
-            for (Method method : {Method::Tarmac, Method::Brute}) {
-                if (method == Method::Brute && n > o.bruteUpTo) continue;
-                Owned<MethodRenderer, destroyMethodRenderer> m(dev);
-                createMethodRenderer(dev, synthetic, method, {}, *m);
+            for (MarkingMethod method : {MarkingMethod::Tarmac, MarkingMethod::Brute}) {
+                if (method == MarkingMethod::Brute && n > o.bruteUpTo) continue;
+                std::unique_ptr<Context> m = methodContext(dev, synthetic, {method});
                 ScalingRun r;
                 r.series = series;
                 r.method = methodName(method);
-                r.segments = synthetic.segments.size();
+                r.segments = synthetic.segmentCount();
                 r.side = side;
                 r.size = o.scalingFrames.size;
                 FrameSettings frames = o.scalingFrames;
-                if (method == Method::Brute) frames.warmup = 0, frames.repeats = 1; // seconds a frame
-                r.passes = timePasses(dev, *m, std::string(series) == "fixed area" ? scalingCamera() : fixedDensityCamera(), frames);
-                r.gpuBytes = m->gpuBytes;
+                if (method == MarkingMethod::Brute) frames.warmup = 0, frames.repeats = 1; // seconds a frame
+                r.passes = timePasses(dev, *m, method,
+                                      std::string(series) == "fixed area" ? scalingCamera() : fixedDensityCamera(), frames);
+                r.gpuBytes = m->sceneInfo().gpuBytes;
                 r.preprocessMs = prepMs;
                 r.peakRssMiB = peakRssMiB();
                 res.scaling.push_back(r);
@@ -116,9 +125,8 @@ BenchResults runBench(const Device& dev, const PreparedScene& scene, const Bench
     if (!o.imageSizes.empty()) {
         Camera cam = defaultCamera(scene.scene);
         for (VkExtent2D size : o.imageSizes) {
-            for (Method method : {Method::Tarmac, Method::Empty}) {
-                Owned<MethodRenderer, destroyMethodRenderer> m(dev);
-                createMethodRenderer(dev, scene, method, {}, *m);
+            for (MarkingMethod method : {MarkingMethod::Tarmac, MarkingMethod::Empty}) {
+                std::unique_ptr<Context> m = methodContext(dev, ready, {method});
                 ScalingRun r;
                 r.series = "image size";
                 r.method = methodName(method);
@@ -126,8 +134,8 @@ BenchResults runBench(const Device& dev, const PreparedScene& scene, const Bench
                 r.size = size;
                 FrameSettings frames = o.scalingFrames;
                 frames.size = size;
-                r.passes = timePasses(dev, *m, cam, frames);
-                r.gpuBytes = m->gpuBytes;
+                r.passes = timePasses(dev, *m, method, cam, frames);
+                r.gpuBytes = m->sceneInfo().gpuBytes;
                 r.preprocessMs = scene.prepareMs;
                 r.peakRssMiB = peakRssMiB();
                 res.scaling.push_back(r);

@@ -14,7 +14,7 @@ namespace tarmac {
 struct BenchOptions {
     FrameSettings frames;                 // the views' timed frames
     VkExtent2D errorSize{320, 180};       // the error pass (the reference costs per pixel)
-    std::vector<Method> methods{std::begin(kAllMethods), std::end(kAllMethods)};
+    std::vector<MarkingMethod> methods{std::begin(kAllMarkingMethods), std::end(kAllMarkingMethods)};
     std::vector<double> texels{0.05, 0.1, 0.2}; // one bitmap run per texel size, metres
     ReferenceOptions reference;
     // Scaling runs; none when `segmentCounts` and `imageSizes` are empty.
@@ -22,7 +22,7 @@ struct BenchOptions {
     std::vector<VkExtent2D> imageSizes;
     FrameSettings scalingFrames{{320, 180}, 1, 5};
     size_t bruteUpTo = 10000; // brute force's cost grows with the scene: only this far
-    GridOptions grid;         // the synthetic scenes' grids
+    PrepareOptions grid;      // the synthetic scenes' grids
 };
 
 struct ScalingRun {
@@ -46,7 +46,7 @@ struct BenchResults {
 };
 
 // `progress` is told each finished step: (done, total, what).
-BenchResults runBench(const Device& dev, const PreparedScene& scene, const BenchOptions& options,
+BenchResults runBench(const Device& dev, const ReadyScene& scene, const BenchOptions& options,
                       const std::function<void(int, int, const std::string&)>& progress);
 
 } // namespace tarmac

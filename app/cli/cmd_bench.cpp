@@ -8,6 +8,7 @@
 #include "bench/run.h"
 #include "cli/command_setup.h"
 #include "cli/commands.h"
+#include "api/bridge.h"
 #include "gpu/session.h"
 
 namespace tarmac {
@@ -70,7 +71,7 @@ int runBench(const std::vector<std::string>& args) {
     ParsedArgs p = parseArgs(args, spec);
     bool quick = p.has("--quick");
     BenchOptions o;
-    o.grid = gridOptions(p);
+    o.grid = prepareOptions(p);
     o.grid.cellSize = 0; // the synthetic squares span 100 m to 10 km: each its own size
     if (quick) {
         o.frames = {{160, 90}, 1, 3};
@@ -91,7 +92,7 @@ int runBench(const std::vector<std::string>& args) {
     if (auto v = p.value("--methods")) {
         o.methods.clear();
         for (const std::string& name : splitList(*v)) {
-            auto m = parseMethod(name);
+            auto m = parseMarkingMethod(name);
             if (!m) throw InputError("bench: --methods: unknown method '" + name + "' (seed, tarmac, brute, bitmap, empty)");
             o.methods.push_back(*m);
         }
@@ -116,7 +117,7 @@ int runBench(const std::vector<std::string>& args) {
     std::filesystem::create_directories(outDir, ec);
     if (!std::filesystem::is_directory(outDir)) throw InputError(outDir + ": cannot create the output directory");
 
-    PreparedScene scene = prepareScene(loadScene(p), gridOptions(p));
+    ReadyScene scene = prepareScene(wrapScene(loadScene(p)), prepareOptions(p));
     Session session;
     auto start = std::chrono::steady_clock::now();
     BenchResults results = runBench(session.dev, scene, o, [&](int done, int total, const std::string& what) {
@@ -126,7 +127,7 @@ int runBench(const std::vector<std::string>& args) {
     if (code != 0) return code; // figures from a run with validation errors are not reported
     printTable(stdout, results);
     printTargets(stdout, results);
-    std::printf("\n%s: %zu segments; bench took %.0f s\n", scene.scene.source.c_str(), scene.segments.size(),
+    std::printf("\n%s: %zu segments; bench took %.0f s\n", preparedOf(scene).scene.source.c_str(), scene.segmentCount(),
                 results.seconds);
     for (const std::string& f : writeCsv(outDir, results)) std::printf("written: %s\n", f.c_str());
     for (const std::string& f : writePlots(outDir, results)) std::printf("written: %s\n", f.c_str());

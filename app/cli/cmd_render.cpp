@@ -6,11 +6,12 @@
 #include "bench/progress.h"
 #include "camera/camera_path.h"
 #include "cli/command_setup.h"
+#include "api/bridge.h"
+#include "cli/commands.h"
 #include "gpu/owner.h"
 #include "gpu/session.h"
-#include "cli/commands.h"
+#include "host/hosting.h"
 #include "render/frame_loop.h"
-#include "render/method.h"
 #include "render/readback.h"
 #include "scene/image_io.h"
 
@@ -29,6 +30,11 @@ default airport when omitted) headless.
                     touchdown view, else an oblique view of its markings
   --target X,Y,Z    point looked at
   --fov DEG         vertical field of view in degrees (default 45)
+  --frustum L,R,B,T an off-axis view instead of --fov: the angles in degrees of the left,
+                    right, bottom and top edges from the view's axis, negative to the left
+                    and below (-60,-20,-15,15 is a left channel of a wide display)
+  --reverse-z       reversed depth (1 at the near plane, 0 at infinity) instead of
+                    standard depth (0 at the near plane, 1 at infinity)
   --size WxH        image size in pixels (default 1280x720)
   --out FILE.png    output file (written whole or not at all)
   --coverage        write 16-bit greyscale linear coverage of the union of all visible
@@ -62,8 +68,8 @@ PngImage toPng(HeadlessFrame&& f, bool coverage) {
 int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
-                     "--path", "--frames", "--out-dir", "--airport", "--method", "--texel"},
-                    {"--coverage", "--time", "--brute-force", "--no-cell-split"}};
+                     "--path", "--frames", "--out-dir", "--airport", "--method", "--texel", "--frustum"},
+                    {"--coverage", "--time", "--brute-force", "--no-cell-split", "--reverse-z"}};
     ParsedArgs p = parseArgs(args, spec);
     bool sequence = p.has("--path");
     auto out = p.value("--out");
@@ -82,7 +88,10 @@ int runRender(const std::vector<std::string>& args) {
         if (!dir.empty() && !std::filesystem::is_directory(dir)) throw InputError(*out + ": directory does not exist");
     }
 
-    PreparedScene scene = prepareScene(loadScene(p), gridOptions(p));
+    Projection projection = projectionOptions(p);
+    if (sequence && projection.offAxis) throw InputError("render: --frustum does not combine with --path");
+    ReadyScene ready = prepareScene(wrapScene(loadScene(p)), prepareOptions(p));
+    const PreparedScene& scene = preparedOf(ready);
     CameraPath path;
     Camera cam = defaultCamera(scene.scene);
     if (sequence) path = pathByName(*p.value("--path"), scene.scene);
@@ -93,31 +102,34 @@ int runRender(const std::vector<std::string>& args) {
         if (!std::filesystem::is_directory(*outDir)) throw InputError(*outDir + ": cannot create the output directory");
     }
 
-    Method method = p.has("--brute-force") ? Method::Brute : Method::Tarmac;
+    MarkingMethod method = p.has("--brute-force") ? MarkingMethod::Brute : MarkingMethod::Tarmac;
     if (auto name = p.value("--method")) {
-        auto m = parseMethod(*name);
+        auto m = parseMarkingMethod(*name);
         if (!m) throw InputError("render: unknown --method '" + *name + "' (seed, tarmac, brute, bitmap, empty)");
-        if (p.has("--brute-force") && *m != Method::Brute) throw InputError("render: --brute-force contradicts --method");
+        if (p.has("--brute-force") && *m != MarkingMethod::Brute) throw InputError("render: --brute-force contradicts --method");
         method = *m;
     }
-    MethodOptions methodOptions;
+    SceneOptions sceneOptions;
+    sceneOptions.method = method;
     if (auto t = p.value("--texel")) {
-        methodOptions.texelSize = parseNumber("--texel", *t);
-        if (!(methodOptions.texelSize >= 0.01 && methodOptions.texelSize <= 100))
+        sceneOptions.bitmapTexel = parseNumber("--texel", *t);
+        if (!(sceneOptions.bitmapTexel >= 0.01 && sceneOptions.bitmapTexel <= 100))
             throw InputError("--texel: must be 0.01 to 100 m");
     }
 
+    // The command line hosts the library as any renderer would: its own device, the
+    // library's context on it, and its frames recorded through the public API.
     Session session;
-    Owned<MethodRenderer, destroyMethodRenderer> painter(session.dev); // destroyed on every way out
-    createMethodRenderer(session.dev, scene, method, methodOptions, *painter);
-    Renderer* renderer = &painter->renderer;
+    std::unique_ptr<Context> ctx = createHostedContext(session.dev);
+    ctx->setScene(ready, sceneOptions);
+    SceneInfo info = ctx->sceneInfo();
     bool coverage = p.has("--coverage");
-    uint32_t kind = coverage ? gpu::kOutputCoverage : gpu::kOutputColor;
-    uint32_t variant = painter->variant;
     VkExtent2D extent{size.x, size.y};
     // Two frames in flight: while the GPU renders one, the CPU writes the last one's PNG.
+    FrameLoopSettings settings = hostedLoopSettings(session.dev, *ctx, extent, coverage, projection.reversedDepth);
+    TargetId target = ctx->addTarget(hostedTarget(settings, coverage));
     Owned<FrameLoop, destroyFrameLoop> loop(session.dev);
-    createFrameLoop(session.dev, *renderer, extent, coverage ? kCoverageFormat : kColorFormat, *loop);
+    createFrameLoop(session.dev, settings, *loop);
     auto clean = [&] { return session.dev.validation->errors.load() == 0; };
     int code = 0;
     if (!sequence) {
@@ -128,33 +140,34 @@ int runRender(const std::vector<std::string>& args) {
             ground.push_back(t.groundMs);
             last = std::move(f);
         });
-        gpu::FrameUniforms u = frameUniforms(*renderer, cam, extent, kind, variant);
-        for (int i = 0; i < repeats; ++i) renderFrame(*loop, keepLast, u);
+        ViewDesc view = cameraViewDesc(cam, extent, projection, !coverage);
+        for (int i = 0; i < repeats; ++i) renderFrame(*loop, keepLast, recordViews(*ctx, target, {view}));
         finishFrames(*loop, keepLast);
         if (p.has("--time")) {
             std::sort(ms.begin(), ms.end());
             std::sort(ground.begin(), ground.end());
             std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames at %ux%u (%s, %zu segments)\n",
                         ms[ms.size() / 2], ms.front(), ms.size(), size.x, size.y,
-                        methodName(method), scene.segments.size());
-            std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], scene.groundTriangles);
-            if (!painter->setting.empty())
-                std::printf("%s: %s, preprocessing %.0f ms, GPU bytes %zu\n", methodName(method), painter->setting.c_str(),
-                            painter->preprocessMs, painter->gpuBytes);
+                        methodName(method), info.segments);
+            std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], info.groundTriangles);
+            if (!info.setting.empty())
+                std::printf("%s: %s, preprocessing %.0f ms, GPU bytes %zu\n", methodName(method), info.setting.c_str(),
+                            info.preprocessMs, info.gpuBytes);
             // Counted in a frame of its own: the counters' atomics would slow the timed ones.
-            gpu::FrameUniforms counted = u;
-            counted.collectStats = 1;
+            ViewDesc counted = view;
+            counted.collectStats = true;
             ReadbackPresenter discard(coverage, [](uint64_t, HeadlessFrame&&, const PassTimes&) {});
-            renderFrame(*loop, discard, counted);
+            renderFrame(*loop, discard, recordViews(*ctx, target, {counted}));
             finishFrames(*loop, discard);
-            gpu::PassStats st = passStats(*renderer, lastSlot(*loop));
-            std::printf("segments evaluated per pixel: mean %.2f, max %u (over %u pixels that look up markings; "
+            PassStats st = ctx->passStats(lastSlot(*loop));
+            std::printf("segments evaluated per pixel: mean %.2f, max %u (over %llu pixels that look up markings; "
                         "%.2f footprint slices each)\n",
-                        st.pixels ? double(st.evaluated) / st.pixels : 0.0, st.maxPerPixel, st.pixels,
-                        st.pixels ? double(st.slices) / st.pixels : 0.0);
+                        st.pixels ? double(st.evaluated) / double(st.pixels) : 0.0, st.maxEvaluatedPerPixel,
+                        (unsigned long long)st.pixels,
+                        st.pixels ? double(st.slices) / double(st.pixels) : 0.0);
             std::printf("segments listed per pixel: mean %.2f, max %u (each listed one is loaded; most are rejected "
                         "before evaluation)\n",
-                        st.pixels ? double(st.listed) / st.pixels : 0.0, st.maxListedPerPixel);
+                        st.pixels ? double(st.listed) / double(st.pixels) : 0.0, st.maxListedPerPixel);
         }
         code = session.finish(0);
         if (code == 0) writePng(*out, toPng(std::move(last), coverage)); // nothing from a faulted run
@@ -172,7 +185,7 @@ int runRender(const std::vector<std::string>& args) {
         for (int i = 0; i < frames && clean(); ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;
             Camera c = evaluatePath(path, path.keys.front().time + t);
-            renderFrame(*loop, writeFiles, frameUniforms(*renderer, c, extent, kind, variant));
+            renderFrame(*loop, writeFiles, recordViews(*ctx, target, {cameraViewDesc(c, extent, projection, !coverage)}));
         }
         finishFrames(*loop, writeFiles);
         code = session.finish(0);

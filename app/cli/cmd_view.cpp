@@ -1,7 +1,9 @@
 #include <cstdio>
 
+#include "api/bridge.h"
 #include "cli/command_setup.h"
 #include "cli/commands.h"
+#include "cli/video.h"
 #include "window/viewer.h"
 
 namespace tarmac {
@@ -19,6 +21,8 @@ rendering.
   --fullscreen       fill the primary monitor
   --no-vsync         present without waiting for vertical blank where possible
   --eye X,Y,Z --target X,Y,Z --fov DEG   start (or, scripted, stay) at this camera
+  --frustum L,R,B,T  an off-axis view instead of --fov (see `tarmac render --help`)
+  --reverse-z        reversed depth instead of standard depth
 
 Controls: W/S forward/back, A/D strafe, Q/E down/up, drag the mouse to look, scroll or
 +/- for speed, Shift fast; 1 touchdown view, 2 approach view, 3 top view; P plays the
@@ -38,7 +42,8 @@ const char* kDemoHelp = R"(usage: tarmac demo [--frames N] [--out-dir DIR]
 
 The main job: opens the window on the default airport when a display is there; otherwise
 renders the default airport's approach path headless (N frames, default 96) into DIR
-(default tarmac-approach) and says where it went.
+(default tarmac-approach), encodes them as one video, DIR/approach.mp4 (24 frames per
+second, with ffmpeg), and says where they went.
 )";
 
 } // namespace
@@ -46,8 +51,8 @@ renders the default airport's approach path headless (N frames, default 96) into
 int runView(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kViewHelp), 0;
     OptionSpec spec{{"--size", "--eye", "--target", "--fov", "--path", "--frames", "--screenshot", "--resize-to",
-                     "--cell-size", "--filter-margin", "--airport"},
-                    {"--fullscreen", "--no-vsync", "--no-cell-split"}};
+                     "--cell-size", "--filter-margin", "--airport", "--frustum"},
+                    {"--fullscreen", "--no-vsync", "--no-cell-split", "--reverse-z"}};
     ParsedArgs p = parseArgs(args, spec);
     std::string why;
     if (!displayAvailable(why)) throw InputError("view: " + why + "; render headless with `tarmac render` instead");
@@ -60,11 +65,13 @@ int runView(const std::vector<std::string>& args) {
     if (auto v = p.value("--resize-to")) o.resizeTo = parseSize("--resize-to", *v);
     if ((p.has("--path") || p.has("--screenshot") || p.has("--resize-to")) && o.frames == 0)
         throw InputError("view: --path, --screenshot and --resize-to are for scripted runs: add --frames N");
-    PreparedScene scene = prepareScene(loadScene(p), gridOptions(p));
-    if (auto v = p.value("--path")) o.path = pathByName(*v, scene.scene);
+    o.projection = projectionOptions(p);
+    ReadyScene ready = prepareScene(wrapScene(loadScene(p)), prepareOptions(p));
+    const Scene& scene = preparedOf(ready).scene;
+    if (auto v = p.value("--path")) o.path = pathByName(*v, scene);
     if (p.has("--eye") || p.has("--target") || p.has("--fov") || (o.frames > 0 && !o.path))
-        o.fixed = cameraOptions(p, defaultCamera(scene.scene));
-    return runViewer(scene, o);
+        o.fixed = cameraOptions(p, defaultCamera(scene));
+    return runViewer(ready, o);
 }
 
 int runDemo(const std::vector<std::string>& args) {
@@ -75,7 +82,12 @@ int runDemo(const std::vector<std::string>& args) {
     if (displayAvailable(why)) return runView({});
     std::string frames = p.value("--frames").value_or("96"), dir = p.value("--out-dir").value_or("tarmac-approach");
     std::fprintf(stderr, "tarmac demo: %s, so the approach path is rendered headless instead\n", why.c_str());
-    return runRender({"--path", "approach", "--frames", frames, "--out-dir", dir});
+    int code = runRender({"--path", "approach", "--frames", frames, "--out-dir", dir});
+    if (code != 0) return code;
+    std::string video = dir + "/approach.mp4";
+    encodeVideo(dir, video, 24);
+    std::printf("the approach as one video: %s\n", video.c_str());
+    return 0;
 }
 
 } // namespace tarmac

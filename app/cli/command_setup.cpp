@@ -55,6 +55,37 @@ GridOptions gridOptions(const ParsedArgs& p) {
     return g;
 }
 
+PrepareOptions prepareOptions(const ParsedArgs& p) {
+    GridOptions g = gridOptions(p);
+    PrepareOptions o;
+    o.cellSize = g.cellSize;
+    o.filterMargin = g.filterMargin;
+    o.splitDenseCells = g.splitDenseCells;
+    return o;
+}
+
+Projection projectionOptions(const ParsedArgs& p) {
+    Projection proj;
+    proj.reversedDepth = p.has("--reverse-z");
+    if (auto v = p.value("--frustum")) {
+        if (p.has("--fov")) throw InputError("--frustum replaces --fov: give one of them");
+        std::vector<double> a;
+        size_t start = 0;
+        while (start <= v->size()) {
+            size_t comma = v->find(',', start);
+            std::string part = v->substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            a.push_back(parseNumber("--frustum", part));
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
+        if (a.size() != 4) throw InputError("--frustum: expected L,R,B,T (four angles in degrees), got '" + *v + "'");
+        proj.offAxis = true;
+        proj.left = a[0], proj.right = a[1], proj.bottom = a[2], proj.top = a[3];
+        frustum(proj.left, proj.right, proj.bottom, proj.top); // refuses unusable angles now
+    }
+    return proj;
+}
+
 Camera cameraOptions(const ParsedArgs& p, Camera cam) {
     if (auto v = p.value("--eye")) cam.eye = parseVec3("--eye", *v);
     if (auto v = p.value("--target")) cam.target = parseVec3("--target", *v);

@@ -5,6 +5,7 @@
 
 #include "camera/camera.h"
 #include "cli/args.h"
+#include "host/hosting.h"
 #include "marking/prepared_scene.h"
 
 namespace tarmac {
@@ -16,6 +17,10 @@ bool wantsHelp(const std::vector<std::string>& args);
 // `details` (with the datum) when given.
 Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details = nullptr);
 GridOptions gridOptions(const ParsedArgs& p);
+// The same as the library's preparation options.
+PrepareOptions prepareOptions(const ParsedArgs& p);
+// --frustum L,R,B,T and --reverse-z; throws InputError for unusable angles or --fov beside --frustum.
+Projection projectionOptions(const ParsedArgs& p);
 
 // --eye, --target, --fov over `base`; throws InputError when unusable.
 Camera cameraOptions(const ParsedArgs& p, Camera base);

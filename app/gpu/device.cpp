@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "gpu/owner.h"
+#include "gpu/resources.h"
 #include "gpu/vk_check.h"
 
 namespace tarmac {
@@ -189,6 +190,12 @@ std::string deviceIdentity(const Device& dev) {
     return std::string(dev.properties.deviceName) + " / " + dev.driver.driverName + " " + dev.driver.driverInfo;
 }
 
+void keepStaging(const Device& dev, Buffer& staging) {
+    if (!dev.deferred) return;
+    dev.deferred->staging.push_back(new Buffer(staging));
+    staging = Buffer{};
+}
+
 VkCommandBuffer beginOneShot(const Device& dev) {
     VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     ai.commandPool = dev.commandPool;
@@ -212,12 +219,12 @@ void endOneShot(const Device& dev, VkCommandBuffer cmd) {
     // Also when a call below throws: the queue is drained before the buffer is freed.
     ScopeExit release([&] {
         vkQueueWaitIdle(dev.queue);
-        vkDestroyFence(dev.device, fence, nullptr);
+        vkDestroyFence(dev.device, fence, dev.allocator);
         vkFreeCommandBuffers(dev.device, dev.commandPool, 1, &cmd);
     });
     VK_CHECK(vkEndCommandBuffer(cmd));
     VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VK_CHECK(vkCreateFence(dev.device, &fci, nullptr, &fence));
+    VK_CHECK(vkCreateFence(dev.device, &fci, dev.allocator, &fence));
     VK_CHECK(vkQueueSubmit2(dev.queue, 1, &si, fence));
     VK_CHECK(vkWaitForFences(dev.device, 1, &fence, VK_TRUE, UINT64_MAX));
 }

@@ -21,6 +21,19 @@ struct DeviceOptions {
     std::function<VkSurfaceKHR(VkInstance)> makeSurface;
 };
 
+struct Buffer;
+
+// Uploads recorded for later instead of submitted at once: a scene prepared off the
+// render thread records its copies into `commands` (a secondary command buffer), which
+// the host's frame executes; the staging buffers live until that frame is done.
+struct DeferredUploads {
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkCommandBuffer commands = VK_NULL_HANDLE; // recording while uploads are deferred
+    std::vector<Buffer*> staging;              // owned: destroyed with the uploads
+};
+
+// The device tarmac renders with: created by the CLI's own host (createDevice), or
+// wrapped around a host's handles by the library (tarmac::Context).
 struct Device {
     VkInstance instance = VK_NULL_HANDLE;
     VkSurfaceKHR surface = VK_NULL_HANDLE; // only with a window
@@ -36,6 +49,9 @@ struct Device {
     bool anisotropy = false;       // samplerAnisotropy is enabled (properties.limits.maxSamplerAnisotropy)
     bool validationActive = false; // the Khronos validation layer is loaded
     std::unique_ptr<ValidationStats> validation = std::make_unique<ValidationStats>();
+    const VkAllocationCallbacks* allocator = nullptr; // the host's, for every object tarmac makes
+    VkPipelineCache pipelineCache = VK_NULL_HANDLE;   // the host's, or none
+    DeferredUploads* deferred = nullptr;              // set while a scene is prepared off the frame
 };
 
 // Throws std::runtime_error when no Vulkan 1.3 device with the needed features exists.
@@ -45,12 +61,20 @@ void destroyDevice(Device& dev);
 // "llvmpipe (LLVM 15.0.6, 256 bits) / Mesa 22.3.6 (LLVM 15.0.6)"
 std::string deviceIdentity(const Device& dev);
 
-// Records and submits commands once, waiting for them to finish.
+// Records and submits commands once, waiting for them to finish; while dev.deferred is
+// set, records them into its command buffer instead (executed later by the host's frame).
+// keepStaging hands a staging buffer to the deferred uploads (or leaves it to the caller,
+// whose copy has then finished).
+void keepStaging(const Device& dev, Buffer& staging);
 template <typename F> void submitNow(const Device& dev, F&& record);
 VkCommandBuffer beginOneShot(const Device& dev);
 void endOneShot(const Device& dev, VkCommandBuffer cmd);
 
 template <typename F> void submitNow(const Device& dev, F&& record) {
+    if (dev.deferred) {
+        record(dev.deferred->commands);
+        return;
+    }
     VkCommandBuffer cmd = beginOneShot(dev);
     record(cmd);
     endOneShot(dev, cmd);

@@ -15,7 +15,7 @@ VkShaderModule createModule(const Device& dev, const uint32_t* words, size_t byt
     ci.codeSize = bytes;
     ci.pCode = words;
     VkShaderModule m;
-    VK_CHECK(vkCreateShaderModule(dev.device, &ci, nullptr, &m));
+    VK_CHECK(vkCreateShaderModule(dev.device, &ci, dev.allocator, &m));
     return m;
 }
 
@@ -26,7 +26,9 @@ struct PipelineDesc {
     size_t fragBytes;
     const VkPipelineVertexInputStateCreateInfo* vertexInput;
     bool depthTest;
-    bool alphaBlend = false; // straight alpha over the attachment (the text overlay)
+    bool depthWrite;
+    enum class Blend { None, Straight, Premultiplied } blend = Blend::None;
+    bool writeColor = true;
 };
 
 VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc& d, VkFormat format,
@@ -54,24 +56,32 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = samples;
     VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.colorWriteMask = 0xF;
-    if (d.alphaBlend) {
+    blendAttachment.colorWriteMask = d.writeColor ? 0xF : 0;
+    if (d.blend == PipelineDesc::Blend::Straight) { // the text overlay
         blendAttachment.blendEnable = VK_TRUE;
         blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
         blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
         blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
         blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    } else if (d.blend == PipelineDesc::Blend::Premultiplied) { // markings over the host's image
+        blendAttachment.blendEnable = VK_TRUE;
+        blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
+        blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
     }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = 1;
     blend.pAttachments = &blendAttachment;
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depth.depthTestEnable = d.depthTest;
-    depth.depthWriteEnable = d.depthTest;
-    depth.depthCompareOp = VK_COMPARE_OP_GREATER; // reversed Z: 1 at the near plane, 0 at infinity
-    VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    depth.depthTestEnable = d.depthTest && depthFormat != VK_FORMAT_UNDEFINED;
+    depth.depthWriteEnable = d.depthWrite && depth.depthTestEnable;
+    depth.depthCompareOp = VK_COMPARE_OP_GREATER; // set per view: the host's depth convention
+    // Core in Vulkan 1.3: the compare op follows each view's projection (reversed or not).
+    VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                      VK_DYNAMIC_STATE_DEPTH_COMPARE_OP};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = 2;
+    dynamic.dynamicStateCount = 3;
     dynamic.pDynamicStates = dynamicStates;
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     rendering.colorAttachmentCount = 1;
@@ -91,27 +101,28 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
     pci.pDynamicState = &dynamic;
     pci.layout = layout;
     VkPipeline pipeline;
-    VK_CHECK(vkCreateGraphicsPipelines(dev.device, VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline));
-    vkDestroyShaderModule(dev.device, frag, nullptr);
-    vkDestroyShaderModule(dev.device, vert, nullptr);
+    VK_CHECK(vkCreateGraphicsPipelines(dev.device, dev.pipelineCache, 1, &pci, dev.allocator, &pipeline));
+    vkDestroyShaderModule(dev.device, frag, dev.allocator);
+    vkDestroyShaderModule(dev.device, vert, dev.allocator);
     return pipeline;
 }
 } // namespace
 
-VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format, MarkingShader shader) {
+VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, const TargetFormat& target,
+                                 MarkingShader shader) {
     PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert, spv_markings_frag, sizeof spv_markings_frag,
-                   nullptr, false};
+                   nullptr, true, false};
+    if (target.output == PassOutput::BlendOver) d.blend = PipelineDesc::Blend::Premultiplied;
     switch (shader) {
     case MarkingShader::Tarmac: break;
     case MarkingShader::Seed: d.frag = spv_seed_frag, d.fragBytes = sizeof spv_seed_frag; break;
     case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;
     case MarkingShader::Bitmap: d.frag = spv_bitmap_frag, d.fragBytes = sizeof spv_bitmap_frag; break;
     }
-    return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
+    return build(dev, layout, d, target.color, target.samples, target.depth);
 }
 
-VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,
-                                VkSampleCountFlagBits samples, VkFormat depthFormat) {
+VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, const TargetFormat& target) {
     VkVertexInputBindingDescription binding{0, sizeof(gpu::GroundVertex), VK_VERTEX_INPUT_RATE_VERTEX};
     VkVertexInputAttributeDescription attributes[2] = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gpu::GroundVertex, position))},
@@ -121,9 +132,12 @@ VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, Grou
     input.pVertexBindingDescriptions = &binding;
     input.vertexAttributeDescriptionCount = 2;
     input.pVertexAttributeDescriptions = attributes;
-    PipelineDesc d{spv_ground_vert, sizeof spv_ground_vert, spv_ground_frag, sizeof spv_ground_frag, &input,
-                   kind == GroundKind::Raised};
-    return build(dev, layout, d, format, samples, depthFormat);
+    bool raised = kind == GroundKind::Raised;
+    PipelineDesc d{spv_ground_vert, sizeof spv_ground_vert, spv_ground_frag, sizeof spv_ground_frag, &input, raised,
+                   raised};
+    // Into a coverage target the ground writes depth only: what it hides reads 0.
+    d.writeColor = target.output != PassOutput::Coverage;
+    return build(dev, layout, d, target.color, target.samples, target.depth);
 }
 
 VkPipeline createOverlayPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format) {
@@ -134,7 +148,8 @@ VkPipeline createOverlayPipeline(const Device& dev, VkPipelineLayout layout, VkF
     input.pVertexBindingDescriptions = &binding;
     input.vertexAttributeDescriptionCount = 1;
     input.pVertexAttributeDescriptions = &attr;
-    PipelineDesc d{spv_overlay_vert, sizeof spv_overlay_vert, spv_overlay_frag, sizeof spv_overlay_frag, &input, false, true};
+    PipelineDesc d{spv_overlay_vert, sizeof spv_overlay_vert, spv_overlay_frag, sizeof spv_overlay_frag, &input, false,
+                   false, PipelineDesc::Blend::Straight};
     return build(dev, layout, d, format, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_UNDEFINED);
 }
 

@@ -14,13 +14,28 @@ enum class GroundKind { Flat, Raised };
 // textures).
 enum class MarkingShader { Tarmac, Seed, Bitmap, Empty };
 
-// The marking pass: a full-screen triangle into one colour attachment.
-VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format,
+// The host's target as a pass sees it: its attachments' formats and samples, and what
+// the marking pass writes into the colour attachment.
+enum class PassOutput {
+    BlendOver,     // premultiplied colour blended over what is there (ONE, ONE_MINUS_SRC_ALPHA)
+    Premultiplied, // premultiplied colour and alpha written as they are, for the host to compose
+    Coverage,      // coverage in the first channel, written; ground passes write no colour
+};
+struct TargetFormat {
+    VkFormat color = VK_FORMAT_UNDEFINED;
+    VkFormat depth = VK_FORMAT_UNDEFINED; // none: nothing the host drew hides the markings
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    PassOutput output = PassOutput::BlendOver;
+    bool operator==(const TargetFormat&) const = default;
+};
+
+// The marking pass: a full-screen triangle into one colour attachment, depth-tested (not
+// written) against the target's depth, with the compare op set per view.
+VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, const TargetFormat& target,
                                  MarkingShader shader = MarkingShader::Tarmac);
 // Ground triangles: flat ones paint in order without depth; raised ones test and write
-// reversed-Z depth.
-VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, VkFormat format,
-                                VkSampleCountFlagBits samples, VkFormat depthFormat);
+// depth (compare op set per view).
+VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, const TargetFormat& target);
 
 // Text quads in pixels, alpha-blended over a colour attachment.
 VkPipeline createOverlayPipeline(const Device& dev, VkPipelineLayout layout, VkFormat format);

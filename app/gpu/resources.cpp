@@ -26,13 +26,13 @@ Buffer makeBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage
         bi.size = b.size;
         bi.usage = usage;
         bi.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-        VK_CHECK(vkCreateBuffer(dev.device, &bi, nullptr, &b.buffer));
+        VK_CHECK(vkCreateBuffer(dev.device, &bi, dev.allocator, &b.buffer));
         VkMemoryRequirements req;
         vkGetBufferMemoryRequirements(dev.device, b.buffer, &req);
         VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         ai.allocationSize = req.size;
         ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, props);
-        VK_CHECK(vkAllocateMemory(dev.device, &ai, nullptr, &b.memory));
+        VK_CHECK(vkAllocateMemory(dev.device, &ai, dev.allocator, &b.memory));
         VK_CHECK(vkBindBufferMemory(dev.device, b.buffer, b.memory, 0));
         if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) VK_CHECK(vkMapMemory(dev.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
     } catch (...) {
@@ -72,6 +72,7 @@ Buffer createDeviceBuffer(const Device& dev, const void* data, size_t size, VkBu
                 stages |= VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, access |= VK_ACCESS_2_INDEX_READ_BIT;
             bufferBarrier(cmd, b.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, stages, access);
         });
+        keepStaging(dev, staging);
     } catch (...) {
         destroyBuffer(dev, b); // the caller never sees it
         throw;
@@ -81,8 +82,8 @@ Buffer createDeviceBuffer(const Device& dev, const void* data, size_t size, VkBu
 
 void destroyBuffer(const Device& dev, Buffer& b) {
     if (b.mapped) vkUnmapMemory(dev.device, b.memory);
-    vkDestroyBuffer(dev.device, b.buffer, nullptr);
-    vkFreeMemory(dev.device, b.memory, nullptr);
+    vkDestroyBuffer(dev.device, b.buffer, dev.allocator);
+    vkFreeMemory(dev.device, b.memory, dev.allocator);
     b = Buffer{};
 }
 
@@ -104,20 +105,20 @@ Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUs
         ii.tiling = VK_IMAGE_TILING_OPTIMAL;
         ii.usage = usage;
         ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        VK_CHECK(vkCreateImage(dev.device, &ii, nullptr, &img.image));
+        VK_CHECK(vkCreateImage(dev.device, &ii, dev.allocator, &img.image));
         VkMemoryRequirements req;
         vkGetImageMemoryRequirements(dev.device, img.image, &req);
         VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         ai.allocationSize = req.size;
         ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        VK_CHECK(vkAllocateMemory(dev.device, &ai, nullptr, &img.memory));
+        VK_CHECK(vkAllocateMemory(dev.device, &ai, dev.allocator, &img.memory));
         VK_CHECK(vkBindImageMemory(dev.device, img.image, img.memory, 0));
         VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         vi.image = img.image;
         vi.viewType = viewType;
         vi.format = format;
         vi.subresourceRange = {aspect, 0, mipLevels, 0, layers};
-        VK_CHECK(vkCreateImageView(dev.device, &vi, nullptr, &img.view));
+        VK_CHECK(vkCreateImageView(dev.device, &vi, dev.allocator, &img.view));
     } catch (...) {
         destroyImage(dev, img); // what was made before the failure
         throw;
@@ -142,9 +143,9 @@ Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, Vk
 }
 
 void destroyImage(const Device& dev, Image& img) {
-    vkDestroyImageView(dev.device, img.view, nullptr);
-    vkDestroyImage(dev.device, img.image, nullptr);
-    vkFreeMemory(dev.device, img.memory, nullptr);
+    vkDestroyImageView(dev.device, img.view, dev.allocator);
+    vkDestroyImage(dev.device, img.image, dev.allocator);
+    vkFreeMemory(dev.device, img.memory, dev.allocator);
     img = Image{};
 }
 

@@ -56,6 +56,11 @@ void uploadChains(const Device& dev, const Image& img, uint32_t levels, uint32_t
             vkCmdCopyBufferToImage(cmd, staging.buffer, img.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                    uint32_t(regions.size()), regions.data());
         });
+        if (dev.deferred) { // the copy runs later: the next batch needs a staging buffer of its own
+            VkDeviceSize bytes = staging.size;
+            keepStaging(dev, staging);
+            staging = createHostBuffer(dev, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+        }
     }
     submitNow(dev, [&](VkCommandBuffer cmd) {
         transition(cmd, {{img.image, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -96,7 +101,7 @@ void createDescriptors(const Device& dev, Bitmap& b) {
     VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     li.bindingCount = 4;
     li.pBindings = bindings;
-    VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, nullptr, &b.layout));
+    VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &b.layout));
     VkDescriptorPoolSize sizes[3] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
                                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
                                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
@@ -104,7 +109,7 @@ void createDescriptors(const Device& dev, Bitmap& b) {
     dpi.maxSets = 1;
     dpi.poolSizeCount = 3;
     dpi.pPoolSizes = sizes;
-    VK_CHECK(vkCreateDescriptorPool(dev.device, &dpi, nullptr, &b.pool));
+    VK_CHECK(vkCreateDescriptorPool(dev.device, &dpi, dev.allocator, &b.pool));
     VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     ai.descriptorPool = b.pool;
     ai.descriptorSetCount = 1;
@@ -160,7 +165,7 @@ void createBitmap(const Device& dev, const PreparedScene& scene, double texel, B
     si.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
     si.anisotropyEnable = VK_FALSE; // bitmap.frag filters anisotropically itself (16 probes)
     si.maxLod = VK_LOD_CLAMP_NONE;
-    VK_CHECK(vkCreateSampler(dev.device, &si, nullptr, &b.sampler));
+    VK_CHECK(vkCreateSampler(dev.device, &si, dev.allocator, &b.sampler));
     createDescriptors(dev, b);
 
     b.bytes = size_t(b.layers) * layerBytes(p) + coarseBytes(p) + baked.tileLayer.size() * sizeof(uint32_t);
@@ -168,9 +173,9 @@ void createBitmap(const Device& dev, const PreparedScene& scene, double texel, B
 }
 
 void destroyBitmap(const Device& dev, Bitmap& b) {
-    vkDestroyDescriptorPool(dev.device, b.pool, nullptr);
-    vkDestroyDescriptorSetLayout(dev.device, b.layout, nullptr);
-    vkDestroySampler(dev.device, b.sampler, nullptr);
+    vkDestroyDescriptorPool(dev.device, b.pool, dev.allocator);
+    vkDestroyDescriptorSetLayout(dev.device, b.layout, dev.allocator);
+    vkDestroySampler(dev.device, b.sampler, dev.allocator);
     destroyBuffer(dev, b.table);
     destroyBuffer(dev, b.info);
     destroyImage(dev, b.coarse);

@@ -3,6 +3,7 @@
 #include "gpu/owner.h"
 #include "render/frame_loop.h"
 #include "render/readback.h"
+#include "render/view.h"
 
 namespace tarmac {
 
@@ -38,7 +39,12 @@ BakedBitmap bakeBitmap(const Device& dev, const PreparedScene& scene, const Bitm
     createRenderer(dev, scene, *renderer);
     Owned<FrameLoop, destroyFrameLoop> loop(dev);
     VkExtent2D extent{L, L};
-    createFrameLoop(dev, *renderer, extent, kCoverageFormat, *loop);
+    FrameLoopSettings settings;
+    settings.extent = extent;
+    settings.outputFormat = kCoverageFormat;
+    createFrameLoop(dev, settings, *loop);
+    Owned<PassPipelines, destroyPassPipelines> pipes(dev);
+    *pipes = createPassPipelines(dev, *renderer, {kCoverageFormat, kDepthFormat, VK_SAMPLE_COUNT_1_BIT, PassOutput::Coverage});
     ReadbackPresenter take(true, [&](uint64_t frame, HeadlessFrame&& f, const PassTimes&) {
         uint32_t tile = plan.candidates[frame];
         std::vector<uint8_t> layer(size_t(L) * L);
@@ -59,8 +65,17 @@ BakedBitmap bakeBitmap(const Device& dev, const PreparedScene& scene, const Bitm
         out.layers.push_back(std::move(layer));
         out.tileLayer[tile] = uint32_t(out.layers.size());
     });
-    for (uint32_t tile : plan.candidates)
-        renderFrame(*loop, take, frameUniforms(*renderer, bakeCamera(plan, tile), extent, gpu::kOutputCoverage));
+    // Inside the library, below its API: the renderer's own passes, as the API records them.
+    for (uint32_t tile : plan.candidates) {
+        ViewSetup view = viewSetup(*renderer, cameraView(bakeCamera(plan, tile), extent, false), gpu::kOutputCoverage,
+                                   gpu::kVariantGrid, false);
+        renderFrame(*loop, take, [&](VkCommandBuffer cmd, uint32_t slot, FramePhase phase) {
+            if (phase == FramePhase::Begin) return beginSlot(*renderer, slot);
+            if (phase == FramePhase::Markings)
+                recordMarkingPass(cmd, *renderer, *pipes, slot, writeView(dev, *renderer, slot, view.uniforms),
+                                  {{0, 0}, extent}, false);
+        });
+    }
     finishFrames(*loop, take);
 
     out.coarse.resize(coarseSum.size());

@@ -1,26 +1,55 @@
-// The one frame loop, for headless rendering and the window alike. It owns
-// kFramesInFlight frame slots (command buffer, fence, offscreen target, readback buffer).
-// A frame waits for its slot, hands the slot's previous frame to the presenter, records
-// recordFrame and the presenter's commands, and submits; so while one frame is on the
-// GPU the CPU records the next one, or writes the last one's PNG. Presenters say where a
-// frame goes: read back to the host (readback.h) or to the window's swapchain.
+// The one frame loop of tarmac's own hosts (the command line, the window, the bitmap's
+// bake). It owns kFramesInFlight frame slots (command buffer, fence, offscreen target,
+// readback buffer, timestamps). A frame waits for its slot, hands the slot's previous
+// frame to the presenter, and records: the caller's begin (outside any rendering), a
+// ground rendering (cleared colour and depth) with the caller's ground draws, a marking
+// rendering (loaded, resolved when multisampled) with the caller's marking draws, then
+// the presenter's commands; so while one frame is on the GPU the CPU records the next,
+// or writes the last one's PNG. The caller's draws go through tarmac's API, like any
+// host's.
 #pragma once
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 
-#include "render/frame.h"
-#include "render/renderer.h"
+#include <glm/glm.hpp>
+
+#include "gpu/resources.h"
 
 namespace tarmac {
+
+constexpr uint32_t kFramesInFlight = 2;
+constexpr uint32_t kTimestampsPerSlot = 3; // start, ground rendering done, marking rendering done
+
+// The images one frame renders through: colour (multisampled, or the output itself) and
+// depth, resolved into the output (colour or coverage).
+struct FrameTarget {
+    VkExtent2D extent{};
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    Image msaa, depth, output;
+};
+
+struct FrameLoopSettings {
+    VkExtent2D extent{};
+    VkFormat outputFormat = VK_FORMAT_UNDEFINED; // an 8-bit sRGB colour or a 16-bit coverage format
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    bool reversedDepth = false;     // clear depth to 0 (reversed Z) or 1
+    glm::vec4 clearColor{0, 0, 0, 1}; // linear
+};
 
 struct FrameLoopSlot {
     VkCommandBuffer commands = VK_NULL_HANDLE;
     VkFence finished = VK_NULL_HANDLE; // signalled once the slot's last submission is done
-    FrameTarget target;                // bound to the renderer's slot of the same index
-    Buffer readback;                   // host copy of the output, when a presenter records one
-    bool inFlight = false;             // submitted and not yet handed back to the presenter
-    uint64_t frame = 0;                // number of the frame last submitted from this slot
+    FrameTarget target;
+    Buffer readback;       // host copy of the output, when a presenter records one
+    bool inFlight = false; // submitted and not yet handed back to the presenter
+    uint64_t frame = 0;    // number of the frame last submitted from this slot
+};
+
+struct PassTimes {
+    double groundMs, markingMs;
 };
 
 struct SubmitSemaphores {
@@ -30,7 +59,7 @@ struct SubmitSemaphores {
     VkPipelineStageFlags2 signalStage = VK_PIPELINE_STAGE_2_NONE;
 };
 
-// Where frames go. The loop calls, per frame: acquire, record, semaphores, presented;
+// Where frames go. The loop calls, per frame: acquire, record, semaphores, submitted;
 // and finished once the GPU is done with it (oldest frame first).
 class Presenter {
 public:
@@ -38,7 +67,7 @@ public:
     // Before recording into `slot`; false skips the frame (the window's swapchain was out
     // of date). The slot's previous frame has been handed back by then.
     virtual bool acquire(uint32_t /*slot*/) { return true; }
-    // Commands after recordFrame (which leaves the output in TRANSFER_SRC_OPTIMAL).
+    // Commands after the frame (which leaves the output in TRANSFER_SRC_OPTIMAL).
     virtual void record(VkCommandBuffer cmd, uint32_t slot, const FrameLoopSlot& s) = 0;
     virtual SubmitSemaphores semaphores(uint32_t /*slot*/) { return {}; }
     // Right after the submit (the window presents here).
@@ -47,30 +76,37 @@ public:
     virtual void finished(uint32_t slot, const FrameLoopSlot& s, const PassTimes& times) = 0;
 };
 
+// What the caller records into a frame, at each of its points: before the renderings,
+// inside the ground one, inside the marking one, after them.
+enum class FramePhase { Begin, Ground, Markings, End };
+using FrameRecorder = std::function<void(VkCommandBuffer cmd, uint32_t slot, FramePhase phase)>;
+
 struct FrameLoop {
     const Device* dev = nullptr;
-    Renderer* renderer = nullptr;
-    VkFormat outputFormat = VK_FORMAT_UNDEFINED;
+    FrameLoopSettings settings;
     FrameLoopSlot slots[kFramesInFlight];
-    uint32_t next = 0;       // the slot the next frame uses: the oldest one
-    uint64_t submitted = 0;  // frames submitted so far
+    VkQueryPool timestamps = VK_NULL_HANDLE;
+    uint32_t next = 0;      // the slot the next frame uses: the oldest one
+    uint64_t submitted = 0; // frames submitted so far
 };
 
-// Slots with targets of `extent` whose output has `outputFormat`.
-void createFrameLoop(const Device& dev, Renderer& r, VkExtent2D extent, VkFormat outputFormat, FrameLoop& loop);
-// The GPU must be idle (Owned waits); frames still in flight are dropped, not presented.
+void createFrameLoop(const Device& dev, const FrameLoopSettings& settings, FrameLoop& loop);
+// Waits for the frames in flight (bounded by the loop's own fences), then destroys.
 void destroyFrameLoop(const Device& dev, FrameLoop& loop);
 
-// One frame with `uniforms`; false when the presenter skipped it.
-bool renderFrame(FrameLoop& loop, Presenter& presenter, const gpu::FrameUniforms& uniforms);
+// One frame; false when the presenter skipped it.
+bool renderFrame(FrameLoop& loop, Presenter& presenter, const FrameRecorder& record);
 // Waits for every frame in flight and hands each to the presenter, oldest first.
 void finishFrames(FrameLoop& loop, Presenter& presenter);
 // New targets of `extent`, after finishing the frames in flight.
 void resizeFrameLoop(FrameLoop& loop, Presenter& presenter, VkExtent2D extent);
 
-inline VkExtent2D frameExtent(const FrameLoop& loop) { return loop.slots[0].target.extent; }
-// The slot of the frame submitted last (its renderer slot holds that frame's PassStats
-// once finished).
+inline VkExtent2D frameExtent(const FrameLoop& loop) { return loop.settings.extent; }
+// The slot of the frame submitted last.
 inline uint32_t lastSlot(const FrameLoop& loop) { return (loop.next + kFramesInFlight - 1) % kFramesInFlight; }
+
+// 4 samples where the device has them for colour and depth, else 1 (multisampling is for
+// the silhouettes of raised geometry).
+VkSampleCountFlagBits multisampleCount(const Device& dev);
 
 } // namespace tarmac

@@ -70,6 +70,7 @@ GpuTexture uploadTexture(const Device& dev, const Texture& t, bool mipmapped) {
                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     });
+    keepStaging(dev, staging); // deferred uploads own it until the host's frame ran them
     destroyBuffer(dev, staging);
 
     bool mipFilter = t.minFilter == gl::kLinearMipmapLinear || t.minFilter == gl::kNearestMipmapLinear;
@@ -82,7 +83,7 @@ GpuTexture uploadTexture(const Device& dev, const Texture& t, bool mipmapped) {
     si.addressModeV = wrapOf(t.wrapT);
     si.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
     si.maxLod = usesMips ? float(levels) : 0.25f;
-    VK_CHECK(vkCreateSampler(dev.device, &si, nullptr, &out.sampler));
+    VK_CHECK(vkCreateSampler(dev.device, &si, dev.allocator, &out.sampler));
     return out;
 }
 
@@ -119,7 +120,7 @@ void createGround(const Device& dev, const PreparedScene& scene, VkDescriptorSet
     pi.maxSets = sets;
     pi.poolSizeCount = 1;
     pi.pPoolSizes = &size;
-    VK_CHECK(vkCreateDescriptorPool(dev.device, &pi, nullptr, &g.pool));
+    VK_CHECK(vkCreateDescriptorPool(dev.device, &pi, dev.allocator, &g.pool));
     for (uint32_t i = 0; i < sets; ++i) {
         bool none = i == materials.size();
         int texture = none ? -1 : materials[i].texture;
@@ -147,9 +148,9 @@ void createGround(const Device& dev, const PreparedScene& scene, VkDescriptorSet
 }
 
 void destroyGround(const Device& dev, GroundResources& g) {
-    vkDestroyDescriptorPool(dev.device, g.pool, nullptr);
+    vkDestroyDescriptorPool(dev.device, g.pool, dev.allocator);
     for (GpuTexture& t : g.textures) {
-        vkDestroySampler(dev.device, t.sampler, nullptr);
+        vkDestroySampler(dev.device, t.sampler, dev.allocator);
         destroyImage(dev, t.image);
     }
     g.textures.clear();

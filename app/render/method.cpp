@@ -25,10 +25,11 @@ std::optional<Method> parseMethod(const std::string& name) {
 }
 
 void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method method, const MethodOptions& options,
-                          MethodRenderer& m) {
+                          MethodRenderer& m, uint32_t framesInFlight) {
     m.method = method;
     m.scene = &scene;
     RendererOptions ro;
+    ro.framesInFlight = framesInFlight;
     auto start = std::chrono::steady_clock::now();
     switch (method) {
     case Method::Tarmac: break;

@@ -36,7 +36,7 @@ struct MethodRenderer {
 };
 
 void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method method, const MethodOptions& options,
-                          MethodRenderer& m);
+                          MethodRenderer& m, uint32_t framesInFlight = 2);
 void destroyMethodRenderer(const Device& dev, MethodRenderer& m);
 
 } // namespace tarmac

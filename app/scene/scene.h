@@ -6,12 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "tarmac/errors.h"
+
 namespace tarmac {
 
-// Bad input from the user (file or command line): exit code 2 with this one line.
-struct InputError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+// InputError (tarmac/errors.h): bad input from the user, exit code 2 with its one line.
 
 enum class Cap { Round, Butt };
 

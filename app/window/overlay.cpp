@@ -31,7 +31,7 @@ void createOverlay(const Device& dev, Overlay& o) {
     li.pushConstantRangeCount = 1;
     li.pPushConstantRanges = &range;
     VK_CHECK(vkCreatePipelineLayout(dev.device, &li, nullptr, &o.layout));
-    o.pipeline = createOverlayPipeline(dev, o.layout, kColorFormat);
+    o.pipeline = createOverlayPipeline(dev, o.layout, VK_FORMAT_R8G8B8A8_SRGB);
     for (Buffer& b : o.vertices) b = createHostBuffer(dev, kMaxVertices * 2 * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
 }
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "render/renderer.h"
+#include "render/frame_loop.h"
 #include "gpu/resources.h"
 
 namespace tarmac {

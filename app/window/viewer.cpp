@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "camera/flight.h"
+#include "api/bridge.h"
 #include "gpu/owner.h"
 #include "gpu/session.h"
 #include "gpu/vk_check.h"
@@ -115,7 +116,7 @@ std::string status(const Flight& f, double frameMs, double gpuMs) {
 }
 
 // The frames until Esc, or the script's frames.
-void run(GLFWwindow* window, const ViewOptions& options, const Device& dev, Renderer& renderer, FrameLoop& loop,
+void run(GLFWwindow* window, const ViewOptions& options, const Device& dev, Context& ctx, TargetId target, FrameLoop& loop,
          SwapchainPresenter& presenter, WindowInput& in) {
     auto last = std::chrono::steady_clock::now();
     double titleAge = 1;
@@ -149,7 +150,8 @@ void run(GLFWwindow* window, const ViewOptions& options, const Device& dev, Rend
             resizeFrameLoop(loop, presenter, presenter.extent());
         }
         VkExtent2D extent = frameExtent(loop);
-        if (!renderFrame(loop, presenter, frameUniforms(renderer, cam, extent, gpu::kOutputColor))) {
+        ViewDesc view = cameraViewDesc(cam, extent, options.projection);
+        if (!renderFrame(loop, presenter, recordViews(ctx, target, {view}))) {
             --frame; // the swapchain was out of date: the same frame again once re-created
             continue;
         }
@@ -186,7 +188,8 @@ bool displayAvailable(std::string& why) {
     return true;
 }
 
-int runViewer(const PreparedScene& scene, const ViewOptions& options) {
+int runViewer(const ReadyScene& ready, const ViewOptions& options) {
+    const PreparedScene& scene = preparedOf(ready);
     // Every owner below cleans up on every way out, in reverse order: the frame loop and
     // presenter (after the GPU is idle), overlay, renderer, device, window, GLFW.
     glfwSetErrorCallback(onGlfwError);
@@ -224,8 +227,8 @@ int runViewer(const PreparedScene& scene, const ViewOptions& options) {
     Session session(deviceOptions);
     const Device& dev = session.dev;
     {
-        Owned<Renderer, destroyRenderer> renderer(dev);
-        createRenderer(dev, scene, *renderer);
+        std::unique_ptr<Context> ctx = createHostedContext(dev);
+        ctx->setScene(ready);
         Owned<Overlay, destroyOverlay> overlay(dev);
         createOverlay(dev, *overlay);
         for (uint32_t slot = 0; slot < kFramesInFlight; ++slot) setOverlayText(*overlay, slot, kHelp);
@@ -234,9 +237,12 @@ int runViewer(const PreparedScene& scene, const ViewOptions& options) {
         SwapchainPresenter presenter(dev, *overlay, {uint32_t(std::max(fw, 1)), uint32_t(std::max(fh, 1))}, options.vsync);
         in.presenter = &presenter;
         ScopeExit detach([&] { in.presenter = nullptr; }); // no callback reaches a destroyed presenter
+        FrameLoopSettings settings =
+            hostedLoopSettings(dev, *ctx, presenter.extent(), false, options.projection.reversedDepth);
+        TargetId target = ctx->addTarget(hostedTarget(settings, false));
         Owned<FrameLoop, destroyFrameLoop> loop(dev);
-        createFrameLoop(dev, *renderer, presenter.extent(), kColorFormat, *loop);
-        run(window, options, dev, *renderer, *loop, presenter, in);
+        createFrameLoop(dev, settings, *loop);
+        run(window, options, dev, *ctx, target, *loop, presenter, in);
     }
     return session.finish(0); // counts what the owners' destruction reported as well
 }

@@ -1,12 +1,12 @@
 // `tarmac view`: a GLFW window presenting the same offscreen frame that headless
-// rendering produces (recordFrame), blitted to the swapchain.
+// rendering produces (the same frame loop, through tarmac's API), blitted to the swapchain.
 #pragma once
 #include <optional>
 #include <string>
 
 #include "camera/camera.h"
 #include "camera/camera_path.h"
-#include "marking/prepared_scene.h"
+#include "host/hosting.h"
 
 namespace tarmac {
 
@@ -21,6 +21,7 @@ struct ViewOptions {
     std::optional<Camera> fixed;
     std::string screenshot;
     std::optional<glm::uvec2> resizeTo;
+    Projection projection; // --frustum, --reverse-z
 };
 
 // Whether a window can be opened at all (a display is set and GLFW can reach it); on
@@ -28,6 +29,6 @@ struct ViewOptions {
 bool displayAvailable(std::string& why);
 
 // Runs the window until Esc (or the script ends). Returns the exit code.
-int runViewer(const PreparedScene& scene, const ViewOptions& options);
+int runViewer(const ReadyScene& scene, const ViewOptions& options);
 
 } // namespace tarmac

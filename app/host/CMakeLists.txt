@@ -1,0 +1,1 @@
+tarmac_layer(host SOURCES hosting.cpp LAYERS api)

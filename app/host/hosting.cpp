@@ -1,0 +1,90 @@
+#include "host/hosting.h"
+
+#include <cmath>
+
+namespace tarmac {
+
+const char* methodName(MarkingMethod m) {
+    switch (m) {
+    case MarkingMethod::Seed: return "seed";
+    case MarkingMethod::Tarmac: return "tarmac";
+    case MarkingMethod::Brute: return "brute";
+    case MarkingMethod::Bitmap: return "bitmap";
+    case MarkingMethod::Empty: return "empty";
+    }
+    return "?";
+}
+
+std::optional<MarkingMethod> parseMarkingMethod(const std::string& name) {
+    for (MarkingMethod m : kAllMarkingMethods)
+        if (name == methodName(m)) return m;
+    return std::nullopt;
+}
+
+std::unique_ptr<Context> createHostedContext(const Device& dev) {
+    // What gpu/device.cpp's createDevice enabled, as a host states it.
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    f13.dynamicRendering = VK_TRUE;
+    f13.synchronization2 = VK_TRUE;
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    features.features.fragmentStoresAndAtomics = VK_TRUE;
+    features.features.samplerAnisotropy = dev.anisotropy ? VK_TRUE : VK_FALSE;
+    HostDevice host;
+    host.instance = dev.instance;
+    host.physicalDevice = dev.physical;
+    host.device = dev.device;
+    host.queueFamily = dev.queueFamily;
+    host.queue = dev.queue;
+    host.apiVersion = VK_API_VERSION_1_3;
+    host.enabledFeatures = &features;
+    host.framesInFlight = kFramesInFlight;
+    return Context::create(host);
+}
+
+ViewDesc cameraViewDesc(const Camera& cam, VkExtent2D extent, const Projection& p, bool paintSky) {
+    ViewDesc v;
+    v.view = lookAt({cam.eye.x, cam.eye.y, cam.eye.z}, {cam.target.x, cam.target.y, cam.target.z});
+    double aspect = double(extent.width) / extent.height;
+    v.projection = p.offAxis ? frustum(p.left, p.right, p.bottom, p.top, 0.05, p.reversedDepth)
+                             : perspective(cam.fovDeg, aspect, 0.05, p.reversedDepth);
+    v.viewport = {{0, 0}, extent};
+    v.paintSky = paintSky;
+    return v;
+}
+
+FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkExtent2D extent, bool coverage,
+                                     bool reversedDepth) {
+    FrameLoopSettings s;
+    s.extent = extent;
+    s.outputFormat = coverage ? VK_FORMAT_R16_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
+    s.depthFormat = VK_FORMAT_D32_SFLOAT;
+    // Multisampling is for the silhouettes of raised geometry (buildings), which hide
+    // markings and stand out against the sky. Flat polygons lie under the markings; drawn
+    // single-sampled the ground pass costs a quarter of what it did with 4 samples.
+    s.samples = ctx.sceneInfo().raisedGeometry ? multisampleCount(dev) : VK_SAMPLE_COUNT_1_BIT;
+    s.reversedDepth = reversedDepth;
+    std::array<float, 3> g = ctx.groundColor();
+    s.clearColor = coverage ? glm::vec4(0, 0, 0, 1) : glm::vec4(g[0], g[1], g[2], 1);
+    return s;
+}
+
+TargetDesc hostedTarget(const FrameLoopSettings& s, bool coverage) {
+    return {s.outputFormat, s.depthFormat, s.samples, coverage ? OutputMode::Coverage : OutputMode::BlendOver};
+}
+
+FrameRecorder recordViews(Context& ctx, TargetId target, std::vector<ViewDesc> views) {
+    return [&ctx, target, views = std::move(views)](VkCommandBuffer cmd, uint32_t slot, FramePhase phase) {
+        switch (phase) {
+        case FramePhase::Begin: ctx.beginFrame(cmd, slot); break;
+        case FramePhase::Ground:
+            for (const ViewDesc& v : views) ctx.recordGround(cmd, target, v);
+            break;
+        case FramePhase::Markings:
+            for (const ViewDesc& v : views) ctx.recordMarkings(cmd, target, v);
+            break;
+        case FramePhase::End: ctx.endFrame(cmd); break;
+        }
+    };
+}
+
+} // namespace tarmac

@@ -1,0 +1,311 @@
+// The library's public API in process, as a host calls it, on lavapipe under the
+// validation layer: what it refuses and how, and the lifetimes a host relies on (scenes
+// swapped with frames in flight, a scene prepared off the frame, a context destroyed
+// with frames in flight). Every test also fails on any validation error.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "example_device.h"
+#include "tarmac/tarmac.h"
+
+namespace {
+
+// Before the first instance: lavapipe, the validation layer, poisoned memory.
+const bool kEnvironment = [] {
+    setenv("VK_DRIVER_FILES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 1);
+    setenv("VK_INSTANCE_LAYERS", "VK_LAYER_KHRONOS_validation", 1);
+    setenv("NODEVICE_SELECT", "1", 1);
+    setenv("LVP_POISON_MEMORY", "true", 1);
+    return true;
+}();
+
+constexpr uint32_t kWidth = 160, kHeight = 120;
+
+// A device of the test's own whose validation errors fail the test.
+struct ApiHost : ::testing::Test {
+    example::Device d;
+    void SetUp() override {
+        ASSERT_TRUE(kEnvironment);
+        example::createDevice(d);
+        ASSERT_TRUE(d.validationLoaded) << "the Khronos validation layer is not loaded: install vulkan-validationlayers";
+    }
+    void TearDown() override {
+        EXPECT_EQ(d.validationErrors.load(), 0);
+        example::destroyDevice(d);
+    }
+};
+
+// A 10 m line, 1 m wide, across the view of `camera` below.
+tarmac::SceneData lineScene() {
+    tarmac::Polyline line;
+    line.points = {{-5, 20}, {5, 20}};
+    line.style.width = 1;
+    line.style.cap = tarmac::LineCap::Butt;
+    return tarmac::SceneData::fromPolylines({line}, "test line");
+}
+
+tarmac::ViewDesc camera() {
+    tarmac::ViewDesc v;
+    v.view = tarmac::lookAt({0, 0, 10}, {0, 20, 0});
+    v.projection = tarmac::perspective(40, double(kWidth) / kHeight, 0.05, true);
+    v.viewport = {{0, 0}, {kWidth, kHeight}};
+    return v;
+}
+
+// Frames in flight as a host runs them: per slot a command buffer, a fence and a colour
+// image (premultiplied output: alpha is the markings' coverage).
+struct Frames {
+    example::Device& d;
+    tarmac::Context& ctx;
+    tarmac::TargetId target;
+    uint32_t slots;
+    std::vector<example::Image> images;
+    std::vector<VkCommandBuffer> commands;
+    std::vector<VkFence> fences;
+    uint64_t frame = 0;
+
+    Frames(example::Device& dev, tarmac::Context& c, uint32_t n) : d(dev), ctx(c), slots(n) {
+        target = ctx.addTarget({VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_UNDEFINED, VK_SAMPLE_COUNT_1_BIT,
+                                tarmac::OutputMode::Premultiplied});
+        for (uint32_t i = 0; i < n; ++i) {
+            images.push_back(example::createImage(d, kWidth, kHeight, VK_FORMAT_R8G8B8A8_UNORM,
+                                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+            VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+            ai.commandPool = d.pool;
+            ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+            ai.commandBufferCount = 1;
+            commands.emplace_back();
+            vkAllocateCommandBuffers(d.device, &ai, &commands.back());
+            VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+            fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+            fences.emplace_back();
+            vkCreateFence(d.device, &fi, nullptr, &fences.back());
+        }
+    }
+    ~Frames() {
+        vkWaitForFences(d.device, slots, fences.data(), VK_TRUE, 60'000'000'000ull);
+        for (uint32_t i = 0; i < slots; ++i) {
+            vkDestroyFence(d.device, fences[i], nullptr);
+            vkFreeCommandBuffers(d.device, d.pool, 1, &commands[i]);
+            example::destroyImage(d, images[i]);
+        }
+    }
+    // Records and submits one frame; waits only for the slot's frame before it.
+    uint32_t render(const tarmac::ViewDesc& view) {
+        uint32_t s = uint32_t(frame++ % slots);
+        vkWaitForFences(d.device, 1, &fences[s], VK_TRUE, 60'000'000'000ull);
+        vkResetFences(d.device, 1, &fences[s]);
+        VkCommandBuffer cmd = commands[s];
+        vkResetCommandBuffer(cmd, 0);
+        VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        vkBeginCommandBuffer(cmd, &bi);
+        ctx.beginFrame(cmd, s);
+        const auto attach = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+        example::transition(cmd, images[s], VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                            VK_PIPELINE_STAGE_2_COPY_BIT, 0, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+        VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        c.imageView = images[s].view;
+        c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        c.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        ri.renderArea = {{0, 0}, {kWidth, kHeight}};
+        ri.layerCount = 1;
+        ri.colorAttachmentCount = 1;
+        ri.pColorAttachments = &c;
+        vkCmdBeginRendering(cmd, &ri);
+        ctx.recordMarkings(cmd, target, view);
+        vkCmdEndRendering(cmd);
+        ctx.endFrame(cmd);
+        example::transition(cmd, images[s], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                            attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                            VK_ACCESS_2_TRANSFER_READ_BIT);
+        vkEndCommandBuffer(cmd);
+        VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cbi.commandBuffer = cmd;
+        VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        si.commandBufferInfoCount = 1;
+        si.pCommandBufferInfos = &cbi;
+        EXPECT_EQ(vkQueueSubmit2(d.queue, 1, &si, fences[s]), VK_SUCCESS);
+        return s;
+    }
+    // The frame being recorded threw at beginFrame: drop it, leaving its fence signalled.
+    void abandon() {
+        uint32_t s = uint32_t((frame - 1) % slots);
+        vkEndCommandBuffer(commands[s]);
+        VkSubmitInfo2 empty{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        vkQueueSubmit2(d.queue, 1, &empty, fences[s]);
+    }
+    // The summed alpha (coverage) of the slot's last frame, in pixels.
+    double ink(uint32_t s) {
+        vkWaitForFences(d.device, 1, &fences[s], VK_TRUE, 60'000'000'000ull);
+        std::vector<uint8_t> px = example::readPixels(d, images[s]);
+        double sum = 0;
+        for (size_t i = 3; i < px.size(); i += 4) sum += px[i] / 255.0;
+        return sum;
+    }
+};
+
+template <typename E, typename F> std::string messageOf(F&& f) {
+    try {
+        f();
+    } catch (const E& e) {
+        return e.what();
+    }
+    return "(nothing thrown)";
+}
+
+} // namespace
+
+TEST(Api, DeviceWithoutFragmentStoresIsRefusedByName) {
+    ASSERT_TRUE(kEnvironment);
+    example::Device d;
+    example::createDevice(d, false);
+    std::string msg = messageOf<tarmac::UnsupportedError>([&] { tarmac::Context::create(example::hostDevice(d)); });
+    EXPECT_NE(msg.find("fragmentStoresAndAtomics"), std::string::npos) << msg;
+    tarmac::HostDevice old = example::hostDevice(d);
+    old.apiVersion = VK_API_VERSION_1_2;
+    msg = messageOf<tarmac::UnsupportedError>([&] { tarmac::Context::create(old); });
+    EXPECT_NE(msg.find("Vulkan 1.3"), std::string::npos) << msg;
+    tarmac::HostDevice unknown = example::hostDevice(d);
+    unknown.enabledFeatures = nullptr;
+    msg = messageOf<tarmac::InputError>([&] { tarmac::Context::create(unknown); });
+    EXPECT_NE(msg.find("enabledFeatures"), std::string::npos) << msg;
+    EXPECT_EQ(d.validationErrors.load(), 0);
+    example::destroyDevice(d);
+}
+
+TEST_F(ApiHost, UnsupportedTargetsAreRefused) {
+    auto ctx = tarmac::Context::create(example::hostDevice(d));
+    // Integer formats cannot be blended into; 3 and 16 samples are not 1 to 8.
+    EXPECT_THROW(ctx->addTarget({VK_FORMAT_R8G8B8A8_SINT}), tarmac::InputError);
+    EXPECT_THROW(ctx->addTarget({VK_FORMAT_UNDEFINED}), tarmac::InputError);
+    EXPECT_THROW(ctx->addTarget({VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, VkSampleCountFlagBits(3)}), tarmac::InputError);
+    EXPECT_THROW(ctx->addTarget({VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, VK_SAMPLE_COUNT_16_BIT}), tarmac::InputError);
+    EXPECT_THROW(ctx->addTarget({VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM}), tarmac::InputError);
+    // What the issue names: UNORM, SRGB and half-float colour, 1 to 8 samples.
+    ctx->setScene(tarmac::prepareScene(lineScene()));
+    for (VkFormat f : {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R16G16B16A16_SFLOAT})
+        for (VkSampleCountFlagBits s : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT})
+            EXPECT_NO_THROW(ctx->addTarget({f, VK_FORMAT_D32_SFLOAT, s}));
+}
+
+TEST_F(ApiHost, BadViewsAndPolylinesAreRefused) {
+    tarmac::Polyline one;
+    one.points = {{0, 0}};
+    EXPECT_THROW(tarmac::SceneData::fromPolylines({one}), tarmac::InputError);
+    tarmac::Polyline thin;
+    thin.points = {{0, 0}, {1, 0}};
+    thin.style.width = 0;
+    EXPECT_THROW(tarmac::SceneData::fromPolylines({thin}), tarmac::InputError);
+    EXPECT_THROW(tarmac::frustum(10, -10, -5, 5), tarmac::InputError);
+    auto ctx = tarmac::Context::create(example::hostDevice(d));
+    ctx->setScene(tarmac::prepareScene(lineScene()));
+    Frames frames(d, *ctx, 1);
+    EXPECT_THROW(ctx->recordMarkings(VK_NULL_HANDLE, frames.target, camera()), tarmac::InputError); // outside a frame
+    tarmac::ViewDesc ortho = camera();
+    ortho.projection = {1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // orthographic
+    VkCommandBuffer cmd = example::beginCommands(d);
+    ctx->beginFrame(cmd, 0);
+    std::string msg = messageOf<tarmac::InputError>([&] { ctx->recordMarkings(cmd, frames.target, ortho); });
+    EXPECT_NE(msg.find("perspective"), std::string::npos) << msg;
+    ctx->endFrame(cmd);
+    example::endSubmitWait(d, cmd);
+}
+
+// The host's polylines render where they lie: the line across the view covers the
+// pixels at its middle, and nothing far from it.
+TEST_F(ApiHost, HostPolylinesRenderWhereTheyLie) {
+    auto ctx = tarmac::Context::create(example::hostDevice(d));
+    ctx->setScene(tarmac::prepareScene(lineScene()));
+    Frames frames(d, *ctx, 1);
+    uint32_t s = frames.render(camera());
+    vkWaitForFences(d.device, 1, &frames.fences[s], VK_TRUE, 60'000'000'000ull);
+    std::vector<uint8_t> px = example::readPixels(d, frames.images[s]);
+    auto alpha = [&](uint32_t x, uint32_t y) { return px[(size_t(y) * kWidth + x) * 4 + 3]; };
+    EXPECT_GT(alpha(kWidth / 2, kHeight / 2), 250); // the target point (0, 20) is on the line
+    EXPECT_EQ(alpha(kWidth / 2, 5), 0);
+    EXPECT_EQ(alpha(kWidth / 2, kHeight - 5), 0);
+    // 1 m x 10 m seen from 22 m: a few hundred pixels of ink.
+    EXPECT_GT(frames.ink(s), 100);
+    EXPECT_LT(frames.ink(s), 3000);
+}
+
+// A scene replaced before every frame while the frames before are still on the GPU:
+// each replaced scene lives until the frames that used it are done (the validation
+// layer reports a destroyed buffer or descriptor set in use), and each frame draws the
+// scene that was current when it was recorded.
+TEST_F(ApiHost, ScenesSwappedWhileFramesAreInFlight) {
+    tarmac::HostDevice host = example::hostDevice(d, 2);
+    auto ctx = tarmac::Context::create(host);
+    tarmac::ReadyScene line = tarmac::prepareScene(lineScene());
+    tarmac::Polyline far;
+    far.points = {{-5, 2000}, {5, 2000}}; // beyond the view's ground
+    tarmac::ReadyScene empty = tarmac::prepareScene(tarmac::SceneData::fromPolylines({far}));
+    Frames frames(d, *ctx, 2);
+    std::vector<uint32_t> slots;
+    for (int i = 0; i < 12; ++i) {
+        ctx->setScene(i % 2 ? line : empty);
+        slots.push_back(frames.render(camera()));
+    }
+    // Frames 10 (empty) and 11 (line) are the last in their slots.
+    EXPECT_EQ(frames.ink(slots[10]), 0);
+    EXPECT_GT(frames.ink(slots[11]), 100);
+}
+
+// A scene made on a worker thread: frames go on meanwhile, drawing the scene before
+// (here none); the new one arrives at a later beginFrame, and a worker's failure is
+// rethrown there.
+TEST_F(ApiHost, SceneMadeOffTheFrameArrivesWhileFramesGoOn) {
+    auto ctx = tarmac::Context::create(example::hostDevice(d, 2));
+    Frames frames(d, *ctx, 2);
+    ctx->setSceneAsync(lineScene());
+    EXPECT_TRUE(ctx->scenePending());
+    auto start = std::chrono::steady_clock::now();
+    uint32_t s = 0;
+    int framesBefore = 0;
+    while (!ctx->hasScene() && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+        s = frames.render(camera());
+        if (!ctx->hasScene()) EXPECT_EQ(frames.ink(s), 0) << "a frame before the scene arrived drew markings";
+        ++framesBefore;
+    }
+    ASSERT_TRUE(ctx->hasScene());
+    EXPECT_GT(frames.ink(frames.render(camera())), 100);
+    std::printf("%d frames rendered while the scene was prepared\n", framesBefore);
+
+    tarmac::PrepareOptions bad;
+    bad.cellSize = 0.001; // refused by the preparation, on the worker
+    ctx->setSceneAsync(lineScene(), bad);
+    std::string msg;
+    for (int i = 0; i < 10000 && msg.empty(); ++i) {
+        try {
+            frames.render(camera());
+        } catch (const tarmac::InputError& e) {
+            msg = e.what();
+            frames.abandon(); // the host drops the frame it was recording
+
+        }
+        if (msg.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_NE(msg.find("cell size"), std::string::npos) << msg;
+    EXPECT_GT(frames.ink(frames.render(camera())), 100); // the scene before stays
+}
+
+// Destroying the context while its frames are in flight waits for them (at teardown,
+// not in a frame): no object is destroyed in use.
+TEST_F(ApiHost, ContextDestroyedWithFramesInFlight) {
+    auto ctx = tarmac::Context::create(example::hostDevice(d, 2));
+    ctx->setScene(tarmac::prepareScene(tarmac::SceneData::defaultAirport()));
+    {
+        Frames frames(d, *ctx, 2);
+        frames.render(camera());
+        frames.render(camera());
+        ctx.reset(); // both frames may still run
+    }
+    EXPECT_EQ(d.validationErrors.load(), 0);
+}
+
+TEST(Api, VersionMatchesTheHeader) { EXPECT_STREQ(tarmac::version(), TARMAC_VERSION_STRING); }
