@@ -14,8 +14,13 @@
 #   camera    camera, camera paths, the viewer's flight model        -> scene
 #   marking   curves, the grid, GPU-ready scene data (no Vulkan)      -> scene
 #   airport   default airport, runway markings, apt.dat import (GLU)   -> scene
+#   compare   the screenshot gate: image comparison, diff images, renderer stamps -> scene
 #   scene     scene model, glTF loader and writer, image and file I/O
-set(TARMAC_LAYERS scene airport marking camera reference gpu render api host window bench cli)
+set(TARMAC_LAYERS scene compare airport marking camera reference gpu render api host window bench cli)
+# The command line's layers are a host of the library: they may use its frame loop and
+# readback (render/frame_loop.h, render/readback.h), never these.
+set(TARMAC_HOST_LAYERS host window bench cli)
+set(TARMAC_RENDERER_HEADERS "render/renderer.h|render/method.h|render/view.h|render/ground.h|render/bitmap[a-z_]*.h|api/context.h")
 
 function(tarmac_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;LAYERS;LINK" ${ARGN})
@@ -48,6 +53,10 @@ function(tarmac_layer name)
       string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" layer "${line}")
       if(layer IN_LIST TARMAC_LAYERS AND NOT layer IN_LIST allowed)
         message(FATAL_ERROR "${f}: includes ${layer}/, which layer ${name} does not depend on (it may use: ${allowed})")
+      endif()
+      # The library's hosts reach the renderer through its public API alone.
+      if(name IN_LIST TARMAC_HOST_LAYERS AND line MATCHES "^#include \"(${TARMAC_RENDERER_HEADERS})\"")
+        message(FATAL_ERROR "${f}: includes ${CMAKE_MATCH_1}, the renderer's inside: a host draws through tarmac/tarmac.h")
       endif()
     endforeach()
   endforeach()

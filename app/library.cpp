@@ -1,8 +1,3 @@
-// libtarmac.so's own source: the version it was built as (the rest is the API layer's).
+// libtarmac.so is the API layer whole (app/api, with every layer below it it uses); a
+// shared library needs a source of its own, and this is it. Nothing else belongs here.
 #include "tarmac/tarmac.h"
-
-namespace tarmac {
-
-const char* version() { return TARMAC_VERSION_STRING; }
-
-} // namespace tarmac

@@ -22,6 +22,7 @@ commands:
   bench    speed against error: every marking method on the same views, against
            the CPU reference, with scaling runs; a table, CSV files and plots
   convert  write a scene (an X-Plane apt.dat airport) as glTF
+  compare  screenshot regression: two PNGs, or two folders of them, against a gate
 
 SCENE is a glTF file (.gltf, .glb) or an X-Plane apt.dat file (.dat) with --airport ICAO.
 
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
         if (command == "demo") return tarmac::runDemo(args);
         if (command == "convert") return tarmac::runConvert(args);
         if (command == "bench") return tarmac::runBench(args);
+        if (command == "compare") return tarmac::runCompare(args);
         std::fprintf(stderr, "tarmac: unknown command '%s' (see tarmac --help)\n", command.c_str());
         return 2;
     } catch (const tarmac::InputError& e) {

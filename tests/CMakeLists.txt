@@ -9,7 +9,7 @@ set(TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # the validation layer in runTarmac, so they hold however the test binary is started.
 add_library(tarmac_test_support STATIC test_support.cpp scene_fixtures.cpp)
 target_include_directories(tarmac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tarmac_test_support PUBLIC tarmac_scene GTest::gtest)
+target_link_libraries(tarmac_test_support PUBLIC tarmac_scene tarmac_compare GTest::gtest)
 target_compile_definitions(tarmac_test_support PUBLIC
   TARMAC_EXE="$<TARGET_FILE:tarmac>"
   TARMAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -30,7 +30,7 @@ add_dependencies(tarmac_accuracy tarmac)
 # airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
   test_camera_path.cpp test_pyramid.cpp test_cell_split.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
-  test_coverage_error.cpp test_seed_grid.cpp)
+  test_coverage_error.cpp test_seed_grid.cpp test_compare.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_unit_tests tarmac)
@@ -86,13 +86,14 @@ add_custom_target(update-goldens
 # read past a buffer or hit undefined behaviour.
 get_property(scene_sources GLOBAL PROPERTY TARMAC_LAYER_scene_SOURCES)
 get_property(marking_sources GLOBAL PROPERTY TARMAC_LAYER_marking_SOURCES)
+get_property(compare_sources GLOBAL PROPERTY TARMAC_LAYER_compare_SOURCES)
 set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 # The apt.dat reader and import (airport layer) join them; not the generated default airport.
 set(apt_sanitized_sources)
 foreach(f apt_dat apt_lines apt_scene bezier_fit local_frame tessellate runway_markings stroke_font)
   list(APPEND apt_sanitized_sources ${PROJECT_SOURCE_DIR}/app/airport/${f}.cpp)
 endforeach()
-add_library(tarmac_loader_sanitized STATIC ${scene_sources} ${marking_sources} ${apt_sanitized_sources})
+add_library(tarmac_loader_sanitized STATIC ${scene_sources} ${marking_sources} ${compare_sources} ${apt_sanitized_sources})
 target_include_directories(tarmac_loader_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/app/include)
 target_compile_definitions(tarmac_loader_sanitized PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY)
 target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})

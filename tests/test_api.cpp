@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <functional>
 #include <cstdlib>
 #include <thread>
 
@@ -38,18 +39,18 @@ struct ApiHost : ::testing::Test {
     }
 };
 
-// A 10 m line, 1 m wide, across the view of `camera` below.
-tarmac::SceneData lineScene() {
+// A 10 m line, 1 m wide, across the view of `camera` below (both moved by `offset`).
+tarmac::SceneData lineScene(double offset = 0) {
     tarmac::Polyline line;
-    line.points = {{-5, 20}, {5, 20}};
+    line.points = {{offset - 5, offset + 20}, {offset + 5, offset + 20}};
     line.style.width = 1;
     line.style.cap = tarmac::LineCap::Butt;
     return tarmac::SceneData::fromPolylines({line}, "test line");
 }
 
-tarmac::ViewDesc camera() {
+tarmac::ViewDesc camera(double offset = 0) {
     tarmac::ViewDesc v;
-    v.view = tarmac::lookAt({0, 0, 10}, {0, 20, 0});
+    v.view = tarmac::lookAt({offset, offset, 10}, {offset, offset + 20, 0});
     v.projection = tarmac::perspective(40, double(kWidth) / kHeight, 0.05, true);
     v.viewport = {{0, 0}, {kWidth, kHeight}};
     return v;
@@ -94,7 +95,8 @@ struct Frames {
         }
     }
     // Records and submits one frame; waits only for the slot's frame before it.
-    uint32_t render(const tarmac::ViewDesc& view) {
+    // `midFrame` runs inside the rendering, after the markings were recorded.
+    uint32_t render(const tarmac::ViewDesc& view, const std::function<void()>& midFrame = {}) {
         uint32_t s = uint32_t(frame++ % slots);
         vkWaitForFences(d.device, 1, &fences[s], VK_TRUE, 60'000'000'000ull);
         vkResetFences(d.device, 1, &fences[s]);
@@ -118,6 +120,7 @@ struct Frames {
         ri.pColorAttachments = &c;
         vkCmdBeginRendering(cmd, &ri);
         ctx.recordMarkings(cmd, target, view);
+        if (midFrame) midFrame();
         vkCmdEndRendering(cmd);
         ctx.endFrame(cmd);
         example::transition(cmd, images[s], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
@@ -254,6 +257,10 @@ TEST_F(ApiHost, ScenesSwappedWhileFramesAreInFlight) {
     // Frames 10 (empty) and 11 (line) are the last in their slots.
     EXPECT_EQ(frames.ink(slots[10]), 0);
     EXPECT_GT(frames.ink(slots[11]), 100);
+    // Swapped in the middle of frames: the scene a frame recorded with outlives it.
+    for (int i = 0; i < 8; ++i) frames.render(camera(), [&] { ctx->setScene(i % 2 ? line : empty); });
+    uint32_t last = frames.render(camera());
+    EXPECT_GT(frames.ink(last), 100); // the last one set mid-frame (line) is drawn from the next frame
 }
 
 // A scene made on a worker thread: frames go on meanwhile, drawing the scene before
@@ -269,7 +276,9 @@ TEST_F(ApiHost, SceneMadeOffTheFrameArrivesWhileFramesGoOn) {
     int framesBefore = 0;
     while (!ctx->hasScene() && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
         s = frames.render(camera());
-        if (!ctx->hasScene()) EXPECT_EQ(frames.ink(s), 0) << "a frame before the scene arrived drew markings";
+        if (!ctx->hasScene()) {
+            EXPECT_EQ(frames.ink(s), 0) << "a frame before the scene arrived drew markings";
+        }
         ++framesBefore;
     }
     ASSERT_TRUE(ctx->hasScene());
@@ -306,6 +315,29 @@ TEST_F(ApiHost, ContextDestroyedWithFramesInFlight) {
         ctx.reset(); // both frames may still run
     }
     EXPECT_EQ(d.validationErrors.load(), 0);
+}
+
+// The host's world may be large (a simulator's ECEF-like frame): a scene and camera 1e6 m
+// from the origin render as they do at it, since tarmac works relative to the eye in
+// double before anything reaches float.
+TEST_F(ApiHost, WorldCoordinatesOf1e6mStayExact) {
+    std::vector<std::vector<uint8_t>> images;
+    for (double offset : {0.0, 1e6}) {
+        auto ctx = tarmac::Context::create(example::hostDevice(d));
+        ctx->setScene(tarmac::prepareScene(lineScene(offset)));
+        Frames frames(d, *ctx, 1);
+        uint32_t s = frames.render(camera(offset));
+        vkWaitForFences(d.device, 1, &frames.fences[s], VK_TRUE, 60'000'000'000ull);
+        images.push_back(example::readPixels(d, frames.images[s]));
+    }
+    int worst = 0;
+    size_t ink = 0;
+    for (size_t i = 3; i < images[0].size(); i += 4) {
+        worst = std::max(worst, std::abs(int(images[0][i]) - int(images[1][i])));
+        ink += images[0][i] > 0;
+    }
+    EXPECT_GT(ink, 100u);
+    EXPECT_LE(worst, 1) << "alpha differs by up to " << worst << "/255 at 1e6 m";
 }
 
 TEST(Api, VersionMatchesTheHeader) { EXPECT_STREQ(tarmac::version(), TARMAC_VERSION_STRING); }

@@ -38,8 +38,10 @@ Errors against(const std::vector<double>& truth, const PngImage& img) {
 }
 
 PngImage renderCoverage(const std::string& method, const std::string& out) {
-    test::RunResult r = test::runTarmac({"render", "--method", method, "--texel", "0.2", "--coverage", "--size",
-                                         std::to_string(kWidth) + "x" + std::to_string(kHeight), "--out", out});
+    std::vector<std::string> args = {"render", "--method", method, "--coverage", "--size",
+                                     std::to_string(kWidth) + "x" + std::to_string(kHeight), "--out", out};
+    if (method == "bitmap") args.insert(args.end(), {"--texel", "0.2"});
+    test::RunResult r = test::runTarmac(args);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     test::expectValidated(r);
     return readPng(out);

@@ -67,6 +67,8 @@ TEST(Cli, BadOptionsAreRefused) {
     expectRefused({"render", "--fov", "200", "--out", out}, "--fov", dir);
     expectRefused({"render", "--eye", "0,0,5", "--target", "0,0,5", "--out", out}, "same point", dir);
     expectRefused({"render", "--frobnicate", "--out", out}, "unknown option --frobnicate", dir);
+    expectRefused({"render", "--out", dir + "/x.jpg"}, "x.jpg: render writes PNG images only", dir);
+    expectRefused({"render", "--texel", "0.2", "--out", out}, "--texel is the bitmap's", dir);
     expectRefused({"render"}, "--out", dir);
     expectRefused({"render", "--out", dir + "/no/such/dir/x.png"}, "does not exist", dir);
     expectRefused({"render", "a.gltf", "b.gltf", "--out", out}, "at most one SCENE", dir);

@@ -35,10 +35,17 @@ void checkGolden(const std::string& name, std::vector<std::string> args) {
     std::string goldenPath = test::sourcePath("tests/goldens/" + name + ".png");
     std::string driverPath = test::sourcePath("tests/goldens/DRIVER.txt");
     if (const char* update = std::getenv("TARMAC_UPDATE_GOLDENS"); update && std::string(update) == "1") {
+        // Through the same gate: say how far the new image is from the old one, and do not
+        // count the run as a pass (it compared nothing).
+        std::string was = "new";
+        if (fs::exists(goldenPath)) {
+            test::ImageDiff old = test::compareImages(readPng(goldenPath), readPng(actualPath));
+            was = std::to_string(old.differing) + " pixels beyond the tolerance, worst " + std::to_string(old.worst);
+        }
         fs::copy_file(actualPath, goldenPath, fs::copy_options::overwrite_existing);
         std::ofstream(driverPath) << deviceLine(r.err) << "\n";
-        std::printf("updated %s\n", goldenPath.c_str());
-        return;
+        std::printf("rewrote %s (%s)\n", goldenPath.c_str(), was.c_str());
+        GTEST_SKIP() << "rewrote " << goldenPath << " (" << was << "): an update run checks nothing";
     }
     ASSERT_TRUE(fs::exists(goldenPath)) << "missing golden " << goldenPath
                                         << " (run the tests with TARMAC_UPDATE_GOLDENS=1 to create it)";

@@ -4,11 +4,14 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "compare/image_compare.h"
 
 namespace tarmac::test {
 
@@ -35,24 +38,16 @@ std::string outputDir(const std::string& name) {
 
 std::string sourcePath(const std::string& relative) { return std::string(TARMAC_SOURCE_DIR) + "/" + relative; }
 
-ImageDiff compareImages(const PngImage& a, const PngImage& b, PngImage* diffImage) {
+ImageDiff compareImages(const PngImage& a, const PngImage& b, PngImage* diff) {
+    // The gate `tarmac compare` applies (compare/image_compare.h): one gate for both.
     ImageDiff d;
-    if (a.width != b.width || a.height != b.height || a.channels != b.channels || a.channels < 3) return d;
-    size_t pixels = size_t(a.width) * a.height;
-    d.worst = 0;
-    if (diffImage) *diffImage = PngImage{a.width, a.height, 4, 8, {}};
-    for (size_t i = 0; i < pixels; ++i) {
-        int delta = 0;
-        for (int c = 0; c < 3; ++c)
-            delta = std::max(delta, std::abs(int(a.samples[i * a.channels + c]) - int(b.samples[i * b.channels + c])));
-        d.worst = std::max(d.worst, delta);
-        d.differing += delta > kChannelTolerance;
-        if (diffImage) {
-            uint16_t v = uint16_t(std::min(255, delta * 16));
-            diffImage->samples.insert(diffImage->samples.end(), {v, uint16_t(delta > kChannelTolerance ? 255 : 0), v, 255});
-        }
-    }
-    d.fraction = double(d.differing) / double(pixels);
+    if (a.width != b.width || a.height != b.height || a.channels != b.channels || a.bitDepth != b.bitDepth) return d;
+    CompareGate gate{kChannelTolerance, kAllowedFraction};
+    ImageComparison c = tarmac::compareImages(a, b, gate);
+    d.differing = c.differing;
+    d.fraction = c.fraction;
+    d.worst = int(std::ceil(c.worst));
+    if (diff) *diff = diffImage(a, b, gate);
     return d;
 }
 

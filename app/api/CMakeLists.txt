@@ -1,1 +1,1 @@
-tarmac_layer(api SOURCES context.cpp scene_data.cpp LAYERS render airport)
+tarmac_layer(api SOURCES context.cpp scene_data.cpp version.cpp LAYERS render airport)

@@ -157,8 +157,9 @@ struct Context::Impl {
 
     void retire(std::unique_ptr<SceneGpu> s) {
         if (!s) return;
-        // The frame being recorded (if any) or the last one begun may have used it.
-        retired.push_back({frames == 0 ? 0 : frames - 1, std::move(s)});
+        // The frame being recorded (if any), else the last one ended, may have used it.
+        uint64_t last = slot >= 0 ? frames : (frames == 0 ? 0 : frames - 1);
+        retired.push_back({last, std::move(s)});
     }
 
     // Scenes whose last frame is done: beginFrame of frame `frames` (0-based) promises
@@ -185,10 +186,12 @@ struct Context::Impl {
         current = std::move(s);
     }
 
-    const SceneGpu& drawable(uint32_t target, const char* call) const {
+    // The scene a draw in a frame records, or none (no scene yet, or one set in this
+    // frame, drawn from the next); refuses a draw outside a frame or to an unknown target.
+    const SceneGpu* drawable(uint32_t target, const char* call) const {
         if (slot < 0) throw InputError(std::string(call) + ": outside beginFrame/endFrame");
         if (target >= targets.size()) throw InputError(std::string(call) + ": unknown target " + std::to_string(target));
-        return *current;
+        return current && current->uploaded ? current.get() : nullptr;
     }
 
     ViewMatrices matrices(const ViewDesc& v) const {
@@ -312,7 +315,7 @@ void Context::setSceneAsync(SceneData scene, PrepareOptions prepare, SceneOption
     Impl& m = *impl_;
     if (options.method == MarkingMethod::Bitmap)
         throw InputError("setSceneAsync: the bitmap method bakes on the GPU with submissions of its own; use setScene");
-    if (m.pending.valid()) { // a newer scene replaces the one still being made
+    if (m.pending.valid()) { // a newer scene replaces the one still being made (waits for it)
         if (auto s = m.pending.get()) m.retire(std::move(s));
     }
     m.pending = std::async(std::launch::async, [&m, scene = std::move(scene), prepare, options, targets = m.targets] {
@@ -374,18 +377,18 @@ void recordView(Context::Impl& m, const SceneGpu& s, TargetId target, const View
 
 void Context::recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc& view) {
     Impl& m = *impl_;
-    if (!m.current) return;
-    const SceneGpu& s = m.drawable(target, "recordGround");
-    recordView(m, s, target, view, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
+    const SceneGpu* s = m.drawable(target, "recordGround");
+    if (!s) return;
+    recordView(m, *s, target, view, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
         recordGroundPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);
     });
 }
 
 void Context::recordMarkings(VkCommandBuffer cmd, TargetId target, const ViewDesc& view) {
     Impl& m = *impl_;
-    if (!m.current) return;
-    const SceneGpu& s = m.drawable(target, "recordMarkings");
-    recordView(m, s, target, view, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
+    const SceneGpu* s = m.drawable(target, "recordMarkings");
+    if (!s) return;
+    recordView(m, *s, target, view, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
         recordMarkingPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);
     });
 }

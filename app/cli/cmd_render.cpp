@@ -8,6 +8,7 @@
 #include "cli/command_setup.h"
 #include "api/bridge.h"
 #include "cli/commands.h"
+#include "compare/image_compare.h"
 #include "gpu/owner.h"
 #include "gpu/session.h"
 #include "host/hosting.h"
@@ -59,8 +60,11 @@ Limits: files up to 256 MiB, and 4194304 line points and triangle indices.
 Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
 )";
 
-PngImage toPng(HeadlessFrame&& f, bool coverage) {
-    return PngImage{int(f.width), int(f.height), int(f.channels), coverage ? 16 : 8, std::move(f.samples)};
+// The frame as a PNG, stamped with what rendered it (tarmac compare warns on a mismatch).
+PngImage toPng(HeadlessFrame&& f, bool coverage, const std::string& renderer) {
+    PngImage img{int(f.width), int(f.height), int(f.channels), coverage ? 16 : 8, std::move(f.samples), {}};
+    stampRenderer(img, version(), renderer);
+    return img;
 }
 
 } // namespace
@@ -84,6 +88,9 @@ int runRender(const std::vector<std::string>& args) {
     int repeats = p.value("--repeat") ? parseCount("--repeat", *p.value("--repeat"), 1, 1000) : (p.has("--time") ? 5 : 1);
     int frames = p.value("--frames") ? parseCount("--frames", *p.value("--frames"), 1, 1000000) : 1;
     if (out) {
+        std::string ext = std::filesystem::path(*out).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (ext != ".png") throw InputError(*out + ": render writes PNG images only (name the file .png)");
         std::filesystem::path dir = std::filesystem::path(*out).parent_path();
         if (!dir.empty() && !std::filesystem::is_directory(dir)) throw InputError(*out + ": directory does not exist");
     }
@@ -112,6 +119,7 @@ int runRender(const std::vector<std::string>& args) {
     SceneOptions sceneOptions;
     sceneOptions.method = method;
     if (auto t = p.value("--texel")) {
+        if (method != MarkingMethod::Bitmap) throw InputError("render: --texel is the bitmap's: add --method bitmap");
         sceneOptions.bitmapTexel = parseNumber("--texel", *t);
         if (!(sceneOptions.bitmapTexel >= 0.01 && sceneOptions.bitmapTexel <= 100))
             throw InputError("--texel: must be 0.01 to 100 m");
@@ -135,21 +143,26 @@ int runRender(const std::vector<std::string>& args) {
     if (!sequence) {
         HeadlessFrame last;
         std::vector<double> ms, ground;
-        ReadbackPresenter keepLast(coverage, [&](uint64_t, HeadlessFrame&& f, const PassTimes& t) {
-            ms.push_back(t.markingMs);
-            ground.push_back(t.groundMs);
+        // Timed, a warm-up frame goes first (the cold one pays the uploads and first touches).
+        const bool timed = p.has("--time");
+        ReadbackPresenter keepLast(coverage, [&](uint64_t frame, HeadlessFrame&& f, const PassTimes& t) {
+            if (!timed || frame > 0) ms.push_back(t.markingMs), ground.push_back(t.groundMs);
             last = std::move(f);
         });
         ViewDesc view = cameraViewDesc(cam, extent, projection, !coverage);
-        for (int i = 0; i < repeats; ++i) renderFrame(*loop, keepLast, recordViews(*ctx, target, {view}));
+        for (int i = 0; i < repeats + (timed ? 1 : 0); ++i) renderFrame(*loop, keepLast, recordViews(*ctx, target, {view}));
         finishFrames(*loop, keepLast);
-        if (p.has("--time")) {
-            std::sort(ms.begin(), ms.end());
-            std::sort(ground.begin(), ground.end());
-            std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames at %ux%u (%s, %zu segments)\n",
-                        ms[ms.size() / 2], ms.front(), ms.size(), size.x, size.y,
+        if (timed) {
+            auto median = [](std::vector<double> v) {
+                std::sort(v.begin(), v.end());
+                size_t n = v.size();
+                return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+            };
+            std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames after a warm-up at %ux%u (%s, %zu "
+                        "segments)\n",
+                        median(ms), *std::min_element(ms.begin(), ms.end()), ms.size(), size.x, size.y,
                         methodName(method), info.segments);
-            std::printf("ground pass: median %.3f ms (%zu triangles)\n", ground[ground.size() / 2], info.groundTriangles);
+            std::printf("ground pass: median %.3f ms (%zu triangles)\n", median(ground), info.groundTriangles);
             if (!info.setting.empty())
                 std::printf("%s: %s, preprocessing %.0f ms, GPU bytes %zu\n", methodName(method), info.setting.c_str(),
                             info.preprocessMs, info.gpuBytes);
@@ -170,7 +183,7 @@ int runRender(const std::vector<std::string>& args) {
                         st.pixels ? double(st.listed) / double(st.pixels) : 0.0, st.maxListedPerPixel);
         }
         code = session.finish(0);
-        if (code == 0) writePng(*out, toPng(std::move(last), coverage)); // nothing from a faulted run
+        if (code == 0) writePng(*out, toPng(std::move(last), coverage, ctx->deviceName())); // nothing from a faulted run
     } else {
         auto start = std::chrono::steady_clock::now();
         int digits = std::min(9, std::max(4, int(std::to_string(frames - 1).size())));
@@ -178,7 +191,7 @@ int runRender(const std::vector<std::string>& args) {
             if (!clean()) return; // nothing from a faulted run
             char name[64];
             std::snprintf(name, sizeof name, "frame_%0*d.png", digits, int(i));
-            writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(f), coverage));
+            writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(f), coverage, ctx->deviceName()));
             printProgress(int(i) + 1, frames, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                           "frames");
         });

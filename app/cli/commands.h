@@ -11,5 +11,6 @@ int runView(const std::vector<std::string>& args);
 int runDemo(const std::vector<std::string>& args);
 int runConvert(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
+int runCompare(const std::vector<std::string>& args);
 
 } // namespace tarmac

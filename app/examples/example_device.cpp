@@ -166,6 +166,42 @@ void transition(VkCommandBuffer cmd, const Image& img, VkImageLayout from, VkIma
     vkCmdPipelineBarrier2(cmd, &di);
 }
 
+void beginRendering(VkCommandBuffer cmd, const Image& color, const Image& depth, const std::array<float, 3>& clear,
+                    float clearDepth) {
+    const auto attach = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    const auto tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    transition(cmd, color, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+               attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    transition(cmd, depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+               tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    c.imageView = color.view;
+    c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    c.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    c.clearValue.color = {{clear[0], clear[1], clear[2], 1}};
+    VkRenderingAttachmentInfo z{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    z.imageView = depth.view;
+    z.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    z.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    z.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    z.clearValue.depthStencil = {clearDepth, 0};
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {color.width, color.height}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &c;
+    ri.pDepthAttachment = &z;
+    vkCmdBeginRendering(cmd, &ri);
+}
+
+void endRendering(VkCommandBuffer cmd, const Image& color) {
+    vkCmdEndRendering(cmd);
+    transition(cmd, color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+               VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+}
+
 VkCommandBuffer beginCommands(const Device& d) {
     VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     ai.commandPool = d.pool;

@@ -4,6 +4,7 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <string>
@@ -48,6 +49,13 @@ void destroyImage(const Device& d, Image& img);
 void transition(VkCommandBuffer cmd, const Image& img, VkImageLayout from, VkImageLayout to,
                 VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                 VkAccessFlags2 dstAccess);
+
+// The host's frame around tarmac: colour and depth made attachments, cleared, and a
+// dynamic rendering begun over the whole image; then ended, and the colour made ready to
+// be read back.
+void beginRendering(VkCommandBuffer cmd, const Image& color, const Image& depth, const std::array<float, 3>& clear,
+                    float clearDepth);
+void endRendering(VkCommandBuffer cmd, const Image& color);
 
 // Records into a fresh command buffer with `record`, submits it, waits for it.
 template <typename F> void submitAndWait(const Device& d, F&& record);

@@ -132,31 +132,7 @@ int main(int argc, char** argv) {
 
             example::submitAndWait(d, [&](VkCommandBuffer cmd) {
                 ctx->beginFrame(cmd, 0); // outside rendering: tarmac's uploads
-                const auto attach = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-                const auto tests = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-                example::transition(cmd, color, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                    VK_PIPELINE_STAGE_2_NONE, 0, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-                example::transition(cmd, depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                    VK_PIPELINE_STAGE_2_NONE, 0, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-                VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-                c.imageView = color.view;
-                c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-                c.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-                c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-                c.clearValue.color = {{sky[0], sky[1], sky[2], 1}};
-                VkRenderingAttachmentInfo z{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-                z.imageView = depth.view;
-                z.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-                z.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-                z.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-                z.clearValue.depthStencil = {0, 0}; // reversed Z: infinitely far
-                VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-                ri.renderArea = {{0, 0}, {width, height}};
-                ri.layerCount = 1;
-                ri.colorAttachmentCount = 1;
-                ri.pColorAttachments = &c;
-                ri.pDepthAttachment = &z;
-                vkCmdBeginRendering(cmd, &ri);
+                example::beginRendering(cmd, color, depth, sky, 0); // reversed Z: 0 is infinitely far
                 VkViewport vp{0, 0, float(width), float(height), 0, 1};
                 vkCmdSetViewport(cmd, 0, 1, &vp);
                 vkCmdSetScissor(cmd, 0, 1, &view.viewport);
@@ -167,11 +143,8 @@ int main(int argc, char** argv) {
                     vkCmdDraw(cmd, 36, 1, 0, 0);
                 }
                 ctx->recordMarkings(cmd, target, view); // blended over, hidden behind the box
-                vkCmdEndRendering(cmd);
+                example::endRendering(cmd, color);
                 ctx->endFrame(cmd);
-                example::transition(cmd, color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
             });
             std::printf("%s: %s\n", out.c_str(), ctx->deviceName().c_str());
         } // the context goes before the device

@@ -226,7 +226,10 @@ void endOneShot(const Device& dev, VkCommandBuffer cmd) {
     VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VK_CHECK(vkCreateFence(dev.device, &fci, dev.allocator, &fence));
     VK_CHECK(vkQueueSubmit2(dev.queue, 1, &si, fence));
-    VK_CHECK(vkWaitForFences(dev.device, 1, &fence, VK_TRUE, UINT64_MAX));
+    // Bounded: a hung GPU is an error the run reports, not a process that never ends.
+    VkResult waited = vkWaitForFences(dev.device, 1, &fence, VK_TRUE, 120'000'000'000ull);
+    if (waited == VK_TIMEOUT) throw std::runtime_error("a one-time submission did not finish within 120 s (GPU hang)");
+    VK_CHECK(waited);
 }
 
 } // namespace tarmac

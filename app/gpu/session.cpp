@@ -5,7 +5,12 @@
 namespace tarmac {
 
 Session::Session(const DeviceOptions& options) {
-    createDevice(dev, options);
+    try {
+        createDevice(dev, options);
+    } catch (...) {
+        destroyDevice(dev); // a constructor that throws runs no destructor: the instance and messenger go here
+        throw;
+    }
     std::fprintf(stderr, "device: %s\n", deviceIdentity(dev).c_str());
     std::fprintf(stderr, "validation layer: %s\n", dev.validationActive ? "active" : "not loaded");
 }

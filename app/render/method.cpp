@@ -7,23 +7,6 @@
 
 namespace tarmac {
 
-const char* methodName(Method m) {
-    switch (m) {
-    case Method::Seed: return "seed";
-    case Method::Tarmac: return "tarmac";
-    case Method::Brute: return "brute";
-    case Method::Bitmap: return "bitmap";
-    case Method::Empty: return "empty";
-    }
-    return "?";
-}
-
-std::optional<Method> parseMethod(const std::string& name) {
-    for (Method m : kAllMethods)
-        if (name == methodName(m)) return m;
-    return std::nullopt;
-}
-
 void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method method, const MethodOptions& options,
                           MethodRenderer& m, uint32_t framesInFlight) {
     m.method = method;

@@ -12,10 +12,7 @@
 namespace tarmac {
 
 enum class Method { Seed, Tarmac, Brute, Bitmap, Empty };
-constexpr Method kAllMethods[] = {Method::Seed, Method::Tarmac, Method::Brute, Method::Bitmap, Method::Empty};
-
-const char* methodName(Method m);
-std::optional<Method> parseMethod(const std::string& name);
+// (Named and parsed where hosts choose them: tarmac::MarkingMethod, host/hosting.h.)
 
 struct MethodOptions {
     double texelSize = 0.1; // metres, the bitmap's finest texel

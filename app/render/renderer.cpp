@@ -13,6 +13,19 @@ namespace tarmac {
 
 void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, const RendererOptions& options) {
     const VkBufferUsageFlags ssbo = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    // Each buffer is bound whole: refuse, before anything is made, a scene this device
+    // cannot bind (the limit is 128 MiB on some devices, 2^27 bytes the least Vulkan allows).
+    const std::pair<const char*, size_t> bound[] = {
+        {"segments", scene.gpuSegments.size() * sizeof(gpu::Segment)},
+        {"markings", scene.gpuMarkings.size() * sizeof(gpu::Marking)},
+        {"cell table", scene.grid.table.size() * sizeof(glm::uvec2)},
+        {"cell lists", scene.grid.lists.size() * sizeof(uint32_t)},
+        {"grid levels", scene.gpuLevels.size() * sizeof(gpu::GridLevel)}};
+    for (const auto& [what, bytes] : bound)
+        if (bytes > dev.properties.limits.maxStorageBufferRange)
+            throw InputError(scene.scene.source + ": its " + what + " take " + std::to_string(bytes) +
+                             " bytes, over this device's maxStorageBufferRange of " +
+                             std::to_string(dev.properties.limits.maxStorageBufferRange) + " bytes");
     r.segments = createDeviceBuffer(dev, scene.gpuSegments.data(), scene.gpuSegments.size() * sizeof(gpu::Segment), ssbo);
     r.markings = createDeviceBuffer(dev, scene.gpuMarkings.data(), scene.gpuMarkings.size() * sizeof(gpu::Marking), ssbo);
     r.cellTable = createDeviceBuffer(dev, scene.grid.table.data(), scene.grid.table.size() * sizeof(glm::uvec2), ssbo);

@@ -42,9 +42,11 @@ struct PngRead {
     ~PngRead() { png_destroy_read_struct(&png, &info, nullptr); }
 };
 
-bool writeRows(png_structp png, png_infop info, FILE* f, const PngImage& img, unsigned char* row) {
+bool writeRows(png_structp png, png_infop info, FILE* f, const PngImage& img, unsigned char* row, png_text* text,
+               int textCount) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_init_io(png, f);
+    if (textCount > 0) png_set_text(png, info, text, textCount);
     png_set_IHDR(png, info, png_uint_32(img.width), png_uint_32(img.height), img.bitDepth,
                  img.channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -73,7 +75,13 @@ bool encode(FILE* f, const PngImage& img, std::string& err) {
         return false;
     }
     std::vector<unsigned char> row(size_t(img.width) * img.channels * (img.bitDepth / 8));
-    return writeRows(w.png, w.info, f, img, row.data());
+    std::vector<png_text> text(img.text.size());
+    for (size_t i = 0; i < text.size(); ++i) {
+        text[i].compression = PNG_TEXT_COMPRESSION_NONE;
+        text[i].key = const_cast<char*>(img.text[i].first.c_str());
+        text[i].text = const_cast<char*>(img.text[i].second.c_str());
+    }
+    return writeRows(w.png, w.info, f, img, row.data(), text.data(), int(text.size()));
 }
 
 // What the decoded image will be, from the header, once the expansions are set up.
@@ -122,6 +130,10 @@ bool decode(FILE* f, PngImage& img, std::string& err) {
     }
     PngLayout layout;
     if (!readHeader(r.png, r.info, f, layout)) return false;
+    png_textp text = nullptr;
+    int count = png_get_text(r.png, r.info, &text, nullptr);
+    for (int i = 0; i < count; ++i)
+        if (text[i].key && text[i].text) img.text.emplace_back(text[i].key, text[i].text);
     img.width = layout.width;
     img.height = layout.height;
     img.channels = layout.channels;
@@ -132,6 +144,12 @@ bool decode(FILE* f, PngImage& img, std::string& err) {
 }
 
 } // namespace
+
+std::string pngText(const PngImage& image, const std::string& key) {
+    for (const auto& [k, v] : image.text)
+        if (k == key) return v;
+    return "";
+}
 
 void writePng(const std::string& path, const PngImage& img) {
     writeFileAtomically(path, [&](FILE* f, std::string& err) { return encode(f, img, err); });

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tarmac {
@@ -10,7 +11,12 @@ namespace tarmac {
 struct PngImage {
     int width = 0, height = 0, channels = 0, bitDepth = 0; // bitDepth 8 or 16
     std::vector<uint16_t> samples; // row-major, interleaved channels, at bitDepth's range
+    // tEXt chunks (keyword, text), written before the pixels: who made the image.
+    std::vector<std::pair<std::string, std::string>> text;
 };
+
+// The text chunk's value for `key`, or "" when the image has none.
+std::string pngText(const PngImage& image, const std::string& key);
 
 // 8-bit sRGB RGBA (channels = 4) or 16-bit greyscale (channels = 1). Throws InputError
 // naming the file when it cannot be written.

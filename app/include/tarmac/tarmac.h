@@ -203,12 +203,14 @@ public:
     // render to as asked.
     TargetId addTarget(const TargetDesc& target);
 
-    // The scene to draw from the next beginFrame on. Its GPU objects are made here; their
-    // uploads are recorded by that beginFrame into the host's command buffer. The scene
-    // before is destroyed once the frames that used it are done.
+    // The scene to draw from the next beginFrame on (set within a frame, that frame draws
+    // nothing). Its GPU objects are made here; their uploads are recorded by that
+    // beginFrame into the host's command buffer. The scene before is destroyed once the
+    // frames that used it are done.
     void setScene(const ReadyScene& scene, const SceneOptions& options = {});
     // The same, prepared and made on a worker thread; until it is ready, frames draw the
-    // scene before (or nothing). Rethrows the worker's error at the beginFrame that finds it.
+    // scene before (or nothing). Rethrows the worker's error at the beginFrame that finds it
+    // (that frame is then not begun). A second call while one is pending waits for the first.
     void setSceneAsync(SceneData scene, PrepareOptions prepare = {}, SceneOptions options = {});
     bool scenePending() const;
     bool hasScene() const;

@@ -1,0 +1,7 @@
+#include "tarmac/tarmac.h"
+
+namespace tarmac {
+
+const char* version() { return TARMAC_VERSION_STRING; }
+
+} // namespace tarmac

@@ -1,0 +1,1 @@
+tarmac_layer(compare SOURCES image_compare.cpp LAYERS scene)
