@@ -4,7 +4,9 @@
 // with frames in flight). Every test also fails on any validation error.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <cstring>
 #include <functional>
 #include <cstdlib>
 #include <thread>
@@ -338,6 +340,51 @@ TEST_F(ApiHost, WorldCoordinatesOf1e6mStayExact) {
     }
     EXPECT_GT(ink, 100u);
     EXPECT_LE(worst, 1) << "alpha differs by up to " << worst << "/255 at 1e6 m";
+}
+
+// A host with a loader of its own: tarmac gets every function through the host's
+// vkGetInstanceProcAddr. The host's hook wraps vkCmdDraw to count what tarmac records.
+namespace {
+std::atomic<int> hookedLookups{0}, hookedDraws{0};
+PFN_vkCmdDraw realCmdDraw = nullptr;
+PFN_vkGetDeviceProcAddr realGetDeviceProcAddr = nullptr;
+VKAPI_ATTR void VKAPI_CALL countingCmdDraw(VkCommandBuffer cmd, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+    ++hookedDraws;
+    realCmdDraw(cmd, a, b, c, d);
+}
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL hostGetDeviceProcAddr(VkDevice device, const char* name) {
+    ++hookedLookups;
+    PFN_vkVoidFunction f = realGetDeviceProcAddr(device, name);
+    if (std::strcmp(name, "vkCmdDraw") == 0) {
+        realCmdDraw = reinterpret_cast<PFN_vkCmdDraw>(f);
+        return reinterpret_cast<PFN_vkVoidFunction>(&countingCmdDraw);
+    }
+    return f;
+}
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL hostGetInstanceProcAddr(VkInstance instance, const char* name) {
+    ++hookedLookups;
+    PFN_vkVoidFunction f = vkGetInstanceProcAddr(instance, name);
+    if (std::strcmp(name, "vkGetDeviceProcAddr") == 0) {
+        realGetDeviceProcAddr = reinterpret_cast<PFN_vkGetDeviceProcAddr>(f);
+        return reinterpret_cast<PFN_vkVoidFunction>(&hostGetDeviceProcAddr);
+    }
+    return f;
+}
+} // namespace
+
+TEST_F(ApiHost, HostsOwnLoaderIsUsedForEveryCall) {
+    tarmac::HostDevice host = example::hostDevice(d);
+    host.getInstanceProcAddr = &hostGetInstanceProcAddr;
+    auto ctx = tarmac::Context::create(host);
+    EXPECT_GT(hookedLookups.load(), 50); // every function tarmac uses, looked up through the host
+    ctx->setScene(tarmac::prepareScene(lineScene()));
+    Frames frames(d, *ctx, 1);
+    int before = hookedDraws.load();
+    uint32_t s = frames.render(camera());
+    EXPECT_EQ(hookedDraws.load() - before, 1); // the marking pass's one full-screen draw
+    EXPECT_GT(frames.ink(s), 100);
+    // Back to the linked loader for the contexts after this one on the same device.
+    tarmac::Context::create(example::hostDevice(d));
 }
 
 TEST(Api, VersionMatchesTheHeader) { EXPECT_STREQ(tarmac::version(), TARMAC_VERSION_STRING); }

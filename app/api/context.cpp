@@ -7,6 +7,7 @@
 
 #include "api/bridge.h"
 #include "gpu/vk_check.h"
+#include "gpu/vk_dispatch.h"
 #include "render/method.h"
 #include "render/view.h"
 
@@ -212,6 +213,10 @@ std::unique_ptr<Context> Context::create(const HostDevice& host) {
         throw InputError("tarmac::HostDevice: framesInFlight must be 1 to " + std::to_string(kMaxFramesInFlight));
     if (host.apiVersion < VK_API_VERSION_1_3)
         throw UnsupportedError("tarmac needs a Vulkan 1.3 instance (HostDevice.apiVersion is older)");
+    // From here on every Vulkan call on the host's instance and device goes through the
+    // functions its getInstanceProcAddr gives (gpu/vk_dispatch.h).
+    vkd::registerInstance(host.instance, host.getInstanceProcAddr);
+    vkd::registerDevice(host.instance, host.device);
     auto impl = std::make_unique<Impl>();
     Device& dev = impl->dev;
     dev.driver.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES;

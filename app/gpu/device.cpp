@@ -7,6 +7,7 @@
 #include "gpu/owner.h"
 #include "gpu/resources.h"
 #include "gpu/vk_check.h"
+#include "gpu/vk_dispatch.h"
 
 namespace tarmac {
 
@@ -95,6 +96,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     ici.ppEnabledExtensionNames = exts.data();
     VkResult r = vkCreateInstance(&ici, nullptr, &dev.instance);
     if (r != VK_SUCCESS) throw std::runtime_error(std::string("cannot create a Vulkan instance: ") + vkResultName(r));
+    vkd::registerInstance(dev.instance, nullptr); // the linked loader's functions
     if (debugUtils) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(dev.instance, "vkCreateDebugUtilsMessengerEXT"));
@@ -160,6 +162,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     dci.enabledExtensionCount = uint32_t(devExts.size());
     dci.ppEnabledExtensionNames = devExts.data();
     VK_CHECK(vkCreateDevice(dev.physical, &dci, nullptr, &dev.device));
+    vkd::registerDevice(dev.instance, dev.device);
     vkGetDeviceQueue(dev.device, dev.queueFamily, 0, &dev.queue);
 
     VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};

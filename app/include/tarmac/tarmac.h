@@ -51,6 +51,10 @@ struct HostDevice {
     const VkPhysicalDeviceFeatures2* enabledFeatures = nullptr;
     const VkAllocationCallbacks* allocator = nullptr;
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;
+    // Where tarmac gets its Vulkan functions: the host's loader (volk, a layer of its own,
+    // a loader it ships), or null for the Vulkan loader tarmac links. Every call tarmac
+    // makes on the instance and device goes through what this returns.
+    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
     // The host's frames in flight (1 to 4): the `slot` of beginFrame runs 0..n-1, and
     // beginFrame(slot) promises that the frame last begun with that slot has finished.
     uint32_t framesInFlight = 2;
