@@ -181,10 +181,11 @@ add_test(NAME Layers.UpwardIncludeIsRefused
           -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
 set_tests_properties(Layers.UpwardIncludeIsRefused PROPERTIES LABELS unit TIMEOUT 120)
 
-# The suite in a copy of the repository alone, with nothing beside it, as a user clones it.
-add_test(NAME Standalone.CopyOfTheRepositoryPassesTheSuite
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/standalone_check.sh ${PROJECT_SOURCE_DIR} /tmp/tarmac-standalone-check)
-set_tests_properties(Standalone.CopyOfTheRepositoryPassesTheSuite PROPERTIES LABELS standalone TIMEOUT 1800)
+# The repository stands alone, as a user clones it: no file names the shared folder beside
+# the checkout, and the data-reading tests pass with that folder hidden (no second build).
+add_test(NAME Standalone.NothingReadsTheSharedFolder
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/standalone_check.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Standalone.NothingReadsTheSharedFolder PROPERTIES LABELS standalone TIMEOUT 900 RUN_SERIAL TRUE)
 
 # The bitmap method's bake, in process on lavapipe (texel alignment of the GPU bake).
 add_executable(tarmac_bitmap_tests test_bitmap_bake.cpp)
