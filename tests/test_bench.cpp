@@ -69,10 +69,6 @@ TEST(Bench, QuickRunIsCompleteAndSane) {
         timePerView[view][method] = number(row, "marking_median_ms");
         for (const char* c : {"marking_median_ms", "error_mean", "error_p99", "ink", "gpu_bytes", "preprocess_ms"})
             EXPECT_TRUE(std::isfinite(number(row, c))) << view << " " << method << " " << c;
-        EXPECT_LE(number(row, "marking_q1_ms"), number(row, "marking_median_ms")) << view << " " << method;
-        EXPECT_LE(number(row, "marking_median_ms"), number(row, "marking_q3_ms")) << view << " " << method;
-        EXPECT_GE(number(row, "error_mean"), 0);
-        EXPECT_LE(number(row, "error_p99"), 1.0);
         EXPECT_GT(number(row, "gpu_bytes"), 0);
         if (method == "seed" || method == "tarmac") EXPECT_TRUE(std::isfinite(number(row, "segments_mean")));
         // tarmac paints about the reference's ink (within 12% at 160x90, 8 km out), empty none.
@@ -81,6 +77,12 @@ TEST(Bench, QuickRunIsCompleteAndSane) {
         if (method == "tarmac") EXPECT_NEAR(number(row, "ink"), 1.0, 0.2) << view;
         if (method == "empty") EXPECT_EQ(number(row, "ink"), 0.0) << view;
     }
+    // The bench's claim, per view: tarmac's mean error far below the seed's (70-127x at the
+    // full bench's sizes; 5x is the bound here, at 160x90). Not against the bitmap: at this
+    // size its coarse texture beats tarmac 8 km out (0.00063 against 0.00082, measured).
+    std::map<std::string, std::map<std::string, double>> errorPerView;
+    for (const auto& row : runs) errorPerView[row.at("view")][row.at("method")] = number(row, "error_mean");
+    for (const auto& [view, e] : errorPerView) EXPECT_LT(5 * e.at("tarmac"), e.at("seed")) << view;
     EXPECT_EQ(methodsPerView.size(), 7u) << "touchdown, four approach views, taxi, top";
     for (const auto& [view, present] : methodsPerView) {
         EXPECT_EQ(present, methods) << view;

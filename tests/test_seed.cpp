@@ -88,4 +88,8 @@ TEST(Seed, NearlyStraightSegmentRendersWithoutNaN) {
         renderHardCase("seed-nearly-straight", g, {{0.3, -6, 24}, {0, 0, 0}, 45}, 128, 96, "", {"--method", "seed", "--cell-size", "64"}),
         "seed nearly straight");
     std::printf("seed, nearly straight: mean |error| %.4f  p99 %.4f  ink %.3f\n", f.mean, f.p99, f.ink);
+    // Measured 0.168, 0.491 and 1.000 (binary edges, one sample a pixel): bounds at about
+    // twice the error, and the stroke's ink within 5% (it renders at all, and straight).
+    EXPECT_LE(f.mean, 0.34);
+    EXPECT_NEAR(f.ink, 1.0, 0.05);
 }
