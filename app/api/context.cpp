@@ -189,7 +189,7 @@ struct Context::Impl {
 
     // The scene a draw in a frame records, or none (no scene yet, or one set in this
     // frame, drawn from the next); refuses a draw outside a frame or to an unknown target.
-    const SceneGpu* drawable(uint32_t target, const char* call) const {
+    SceneGpu* drawable(uint32_t target, const char* call) const {
         if (slot < 0) throw InputError(std::string(call) + ": outside beginFrame/endFrame");
         if (target >= targets.size()) throw InputError(std::string(call) + ": unknown target " + std::to_string(target));
         return current && current->uploaded ? current.get() : nullptr;
@@ -367,14 +367,14 @@ void Context::beginFrame(VkCommandBuffer cmd, uint32_t slot) {
 namespace {
 
 template <typename Record>
-void recordView(Context::Impl& m, const SceneGpu& s, TargetId target, const ViewDesc& v, Record record) {
+void recordView(Context::Impl& m, SceneGpu& s, TargetId target, const ViewDesc& v, Record record) {
     const TargetFormat& t = m.targets[target];
     uint32_t kind = t.output == PassOutput::Coverage ? gpu::kOutputCoverage : gpu::kOutputColor;
     ViewSetup setup = viewSetup(s.method.renderer, m.matrices(v), kind, s.method.variant, v.paintSky);
     setup.uniforms.collectStats = v.collectStats ? 1u : 0u;
     m.statsThisFrame |= v.collectStats;
-    auto& renderer = const_cast<Renderer&>(s.method.renderer); // its slot's uniforms are the frame's
-    uint32_t offset = writeView(m.dev, renderer, uint32_t(m.slot), setup.uniforms);
+    Renderer& renderer = s.method.renderer; // its slot's uniforms are the frame's
+    uint32_t offset = writeView(renderer, uint32_t(m.slot), setup.uniforms);
     record(renderer, s.pipelines[target], offset, setup.reversedDepth);
 }
 
@@ -382,7 +382,7 @@ void recordView(Context::Impl& m, const SceneGpu& s, TargetId target, const View
 
 void Context::recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc& view) {
     Impl& m = *impl_;
-    const SceneGpu* s = m.drawable(target, "recordGround");
+    SceneGpu* s = m.drawable(target, "recordGround");
     if (!s) return;
     recordView(m, *s, target, view, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
         recordGroundPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);
@@ -391,7 +391,7 @@ void Context::recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc&
 
 void Context::recordMarkings(VkCommandBuffer cmd, TargetId target, const ViewDesc& view) {
     Impl& m = *impl_;
-    const SceneGpu* s = m.drawable(target, "recordMarkings");
+    SceneGpu* s = m.drawable(target, "recordMarkings");
     if (!s) return;
     recordView(m, *s, target, view, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
         recordMarkingPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);

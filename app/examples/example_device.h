@@ -6,6 +6,7 @@
 
 #include <array>
 #include <atomic>
+#include <cstdio>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -74,5 +75,19 @@ void writePng(const Device& d, const Image& img, const std::string& path);
 
 // Prints the device, driver and validation state; 1 when the layer reported errors.
 int finish(const Device& d);
+
+// A host program's exit code: what `body` returns, 2 on tarmac's InputError (bad input),
+// 1 on any other error, each said in one line prefixed with `program`.
+template <typename F> int run(const char* program, F&& body) {
+    try {
+        return body();
+    } catch (const tarmac::InputError& e) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: %s\n", program, e.what());
+        return 1;
+    }
+}
 
 } // namespace example

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
         else if (scenePath.empty()) scenePath = argv[i];
         else airport = argv[i];
     }
-    try {
+    return example::run("tarmac_minimal_host", [&] {
         example::Device d;
         example::createDevice(d);
         const uint32_t width = 960, height = 540;
@@ -156,11 +156,5 @@ int main(int argc, char** argv) {
         int code = example::finish(d);
         example::destroyDevice(d);
         return code;
-    } catch (const tarmac::InputError& e) {
-        std::fprintf(stderr, "tarmac_minimal_host: %s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "tarmac_minimal_host: %s\n", e.what());
-        return 1;
-    }
+    });
 }

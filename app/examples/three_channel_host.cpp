@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
         std::fprintf(argc < 2 ? stderr : stdout, "usage: tarmac_three_channel_host OUT.png [SCENE.glb | SCENE.dat ICAO]\n");
         return argc < 2 ? 2 : 0;
     }
-    try {
+    return example::run("tarmac_three_channel_host", [&] {
         example::Device d;
         example::createDevice(d);
         const uint32_t channelWidth = 480, height = 320, width = 3 * channelWidth;
@@ -65,11 +65,5 @@ int main(int argc, char** argv) {
         int code = example::finish(d);
         example::destroyDevice(d);
         return code;
-    } catch (const tarmac::InputError& e) {
-        std::fprintf(stderr, "tarmac_three_channel_host: %s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "tarmac_three_channel_host: %s\n", e.what());
-        return 1;
-    }
+    });
 }

@@ -172,8 +172,7 @@ void beginSlot(Renderer& r, uint32_t slot) {
     std::memset(s.stats.mapped, 0, sizeof(gpu::PassStats)); // the slot is idle: host order suffices
 }
 
-uint32_t writeView(const Device& dev, Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniforms) {
-    (void)dev;
+uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniforms) {
     FrameSlot& s = r.slots.at(slot);
     if (s.views >= kMaxViewsPerFrame)
         throw InputError("more than " + std::to_string(kMaxViewsPerFrame) + " views in one frame slot");

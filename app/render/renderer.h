@@ -69,7 +69,7 @@ void destroyPassPipelines(const Device& dev, PassPipelines& p);
 // The slot's previous frame is done: its views start over and its statistics are zeroed.
 void beginSlot(Renderer& r, uint32_t slot);
 // Writes one view's uniforms into the slot; returns the dynamic offset its passes bind.
-uint32_t writeView(const Device& dev, Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniforms);
+uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniforms);
 
 // Inside a rendering whose attachments match p.target: the scene's ground triangles, and
 // the marking pass over them. `viewport` is the view's rectangle in the attachments;
