@@ -54,9 +54,22 @@ TM_CONST kSegRoundEnd = 8u;   // open end at p2 with a round cap
 // A join at either end turns sharply: the strokes of the two segments overlap beyond the
 // cut, so close up they combine by max rather than add.
 TM_CONST kSegSharpJoin = 16u;
+// Beyond this half turn (radians; 30 degrees, a 60 degree turn) a join is sharp: its cut is
+// not applied, both ends keep their round discs and the marking pass combines them by
+// max close up. The GPU compares the half-float Segment.joinTurns against it, so the CPU
+// sets kSegSharpJoin from those same half floats (marking/curve.cpp, setJoinCut).
+#ifdef __cplusplus
+constexpr float kSharpHalfTurn = 0.5235988f;
+#else
+const float kSharpHalfTurn = 0.5235988;
+#endif
 // The upper 16 bits scale the segment's coverage: 0 for scene segments (density 1), else
 // the IEEE half-float bits of a stand-in's density, the painted fraction of its area.
 TM_CONST kSegDensityShift = 16u;
+
+// Parallel copies of one marking at most (scene.h's kMaxParallelLines): the shader's
+// bound on Marking.lines, whatever the buffer says.
+TM_CONST kMaxLinesPerMarking = 8u;
 
 // A pixel's footprint is cut into at most this many slices along its long screen axis,
 // each looked up and filtered on its own (bounded work per pixel).
@@ -140,16 +153,28 @@ struct GridLevel {
     uint pad0, pad1, pad2;
 };
 
-// Filled by the marking pass when FrameUniforms.collectStats is set.
+// Filled by the marking pass when FrameUniforms.collectStats is set. The totals are 64-bit
+// (a brute-force frame exceeds 2^32 evaluations) from 32-bit atomics, which every device
+// has: each is a low word and a high word, and the add that wraps the low word carries
+// one into the high word (TM_ATOMIC_ADD64 in the shaders; passStatTotal on the CPU).
 struct PassStats {
-    uint evaluated;   // segment evaluations, all pixels
-    uint maxPerPixel; // the most in one pixel
-    uint pixels;      // pixels that looked anything up
-    uint slices;      // footprint slices looked up
-    uint listed;      // list entries read, all pixels (each costs a segment load)
+    uint evaluatedLo, evaluatedHi; // segment evaluations, all pixels
+    uint pixelsLo, pixelsHi;       // pixels that looked anything up
+    uint slicesLo, slicesHi;       // footprint slices looked up
+    uint listedLo, listedHi;       // list entries read, all pixels (each costs a segment load)
+    uint maxPerPixel;              // the most evaluations in one pixel
     uint maxListedPerPixel;
     uint pad0, pad1;
 };
+#ifdef __cplusplus
+inline uint64_t passStatTotal(uint lo, uint hi) { return uint64_t(hi) << 32 | lo; }
+#else
+#define TM_ATOMIC_ADD64(lo, hi, value)                                                             \
+    {                                                                                              \
+        uint tmAdded = (value);                                                                    \
+        if (atomicAdd(lo, tmAdded) > 0xFFFFFFFFu - tmAdded) atomicAdd(hi, 1u);                     \
+    }
+#endif
 
 struct Marking {
     vec4 color;    // linear RGB, alpha = opacity
@@ -182,7 +207,7 @@ struct FrameUniforms {
     uint sceneList;    // offset in the cell lists of every scene segment (brute force)
     uint paintSky;     // 1: rays that miss the ground paint skyColor at depthFar; 0: leave them
     float depthFar;    // the view's depth at infinity: 0 with reversed Z, 1 with standard
-    uint pad0;
+    uint longestCellList; // the longest list a cell lookup can return: a count read past it is not believed
 };
 
 // The bitmap's geometry (std140). Fine texel (i, j) covers scene-local
@@ -227,7 +252,7 @@ static_assert(sizeof(GroundVertex) == 20, "GroundVertex is tightly packed");
 static_assert(sizeof(GroundPush) == 32, "GroundPush must match std430");
 static_assert(sizeof(Segment) == 56, "Segment must match std430");
 static_assert(sizeof(GridLevel) == 48, "GridLevel must match std430");
-static_assert(sizeof(PassStats) == 32, "PassStats must match std430");
+static_assert(sizeof(PassStats) == 48, "PassStats must match std430");
 static_assert(sizeof(Marking) == 32, "Marking must match std430");
 static_assert(sizeof(FrameUniforms) == 224, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");

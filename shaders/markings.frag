@@ -73,7 +73,11 @@ void flushMarking(inout Accum a) {
 }
 
 void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) {
+    // Ids come from a buffer: one past its end is skipped, never read (robustBufferAccess
+    // may be off on the host's device).
+    if (id >= uint(segments.length())) return;
     Segment s = segments[id];
+    if (s.marking >= uint(markings.length())) return;
     vec2 rel = p0 - s.mid;
     vec2 n = vec2(-s.dir.y, s.dir.x);
     vec2 p = vec2(dot(rel, s.dir), dot(rel, n));
@@ -90,7 +94,7 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
         a.marking = s.marking;
         a.markingCoverage = 0.0;
         Marking m = markings[s.marking];
-        a.style.lines = m.lines;
+        a.style.lines = clamp(m.lines, 1u, kMaxLinesPerMarking);
         a.style.spacing = m.spacing;
         a.style.dashOn = m.dashOn;
         a.style.dashOff = m.dashOff;
@@ -130,6 +134,16 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
                               : a.markingCoverage + scale * near;
 }
 
+// The list whose head is at cellLists[at]: (first id's offset, count). Offsets and counts
+// come from a buffer, so both are bounded: a head past it is an empty list, a count is
+// clamped to the buffer's end and to `longest` (the longest list the CPU built), so a bad
+// count costs at most the worst real pixel, never 2^31 iterations.
+uvec2 listAt(uint at, uint longest) {
+    uint words = uint(cellLists.length());
+    if (at >= words) return uvec2(0u);
+    return uvec2(at + 1u, min(min(cellLists[at], words - at - 1u), longest));
+}
+
 // The list of the level's cell holding p0: (first id's offset, count), or an empty one.
 uvec2 cellRange(uint level, vec2 p0) {
     GridLevel l = levels[level];
@@ -137,17 +151,28 @@ uvec2 cellRange(uint level, vec2 p0) {
     if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < float(l.columns) && g.y < float(l.rows))) return uvec2(0u);
     uint key = tm_cellKey(uint(g.x), uint(g.y));
     uint slot = tm_cellHash(key) & l.hashMask;
-    for (uint probe = 0u; probe <= l.maxProbe; ++probe) {
+    uint slots = uint(cellTable.length());
+    if (l.tableOffset >= slots || l.hashMask >= slots - l.tableOffset) return uvec2(0u);
+    uint words = uint(cellLists.length());
+    for (uint probe = 0u; probe <= min(l.maxProbe, l.hashMask); ++probe) {
         uvec2 e = cellTable[l.tableOffset + slot];
         if (e.x == key) {
             // A dense cell is split into n x n children: the one holding p0.
-            uint at = e.y, head = cellLists[at];
+            uint at = e.y;
+            if (at >= words) return uvec2(0u);
+            uint head = cellLists[at];
             if (head >= kCellSplit) {
+                if ((head & 0xFu) > kMaxSplitLog2) return uvec2(0u);
                 uint n = 1u << (head & 0xFu);
                 uvec2 c = min(uvec2((g - floor(g)) * float(n)), uvec2(n - 1u));
-                at += cellLists[at + 1u + c.y * n + c.x];
+                uint child = 1u + c.y * n + c.x;
+                if (child >= words - at) return uvec2(0u);
+                uint offset = cellLists[at + child];
+                if (offset >= words - at) return uvec2(0u);
+                at += offset;
+                if (cellLists[at] >= kCellSplit) return uvec2(0u); // children are not split
             }
-            return uvec2(at + 1u, cellLists[at]);
+            return listAt(at, frame.longestCellList);
         }
         if (e.x == kEmptyCellKey) break;
         slot = (slot + 1u) & l.hashMask;
@@ -158,7 +183,8 @@ uvec2 cellRange(uint level, vec2 p0) {
 // The finest level whose margin covers `reach`, or levelCount when none does.
 uint levelFor(float reach) {
     uint level = 0u;
-    while (level < frame.levelCount && levels[level].margin < reach) ++level;
+    uint count = min(frame.levelCount, uint(levels.length()));
+    while (level < count && levels[level].margin < reach) ++level;
     return level;
 }
 
@@ -166,12 +192,12 @@ uint levelFor(float reach) {
 // finest level whose margin covers it, else (larger than the coarsest margin) all of the
 // coarsest level, when the footprint meets the scene at all.
 uvec2 footprintList(vec2 p0, vec2 jx, vec2 jy, float reach) {
-    if (frame.variant == kVariantBruteForce) return uvec2(frame.sceneList + 1u, cellLists[frame.sceneList]);
+    if (frame.variant == kVariantBruteForce) return listAt(frame.sceneList, frame.segmentCount);
     uint level = levelFor(reach);
-    if (level < frame.levelCount) return cellRange(level, p0);
+    if (level < min(frame.levelCount, uint(levels.length()))) return cellRange(level, p0);
     vec2 extent = 0.5 * (abs(jx) + abs(jy));
     if (any(lessThan(p0 + extent, frame.sceneLo)) || any(greaterThan(p0 - extent, frame.sceneHi))) return uvec2(0u);
-    return uvec2(frame.coarsestList + 1u, cellLists[frame.coarsestList]);
+    return listAt(frame.coarsestList, frame.longestCellList);
 }
 
 void main() {
@@ -251,11 +277,11 @@ void main() {
         coverage *= inv;
     }
     if (frame.collectStats != 0u && sliceCount > 0u) {
-        atomicAdd(stats.evaluated, evaluated);
+        TM_ATOMIC_ADD64(stats.evaluatedLo, stats.evaluatedHi, evaluated)
         atomicMax(stats.maxPerPixel, evaluated);
-        atomicAdd(stats.pixels, 1u);
-        atomicAdd(stats.slices, sliceCount);
-        atomicAdd(stats.listed, listed);
+        TM_ATOMIC_ADD64(stats.pixelsLo, stats.pixelsHi, 1u)
+        TM_ATOMIC_ADD64(stats.slicesLo, stats.slicesHi, sliceCount)
+        TM_ATOMIC_ADD64(stats.listedLo, stats.listedHi, listed)
         atomicMax(stats.maxListedPerPixel, listed);
     }
     // Premultiplied: blended over what the host drew (ONE, ONE_MINUS_SRC_ALPHA), or

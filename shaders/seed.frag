@@ -46,9 +46,12 @@ uvec2 cellRange(uint level, vec2 p0) {
     if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < float(l.columns) && g.y < float(l.rows))) return uvec2(0u);
     uint key = tm_cellKey(uint(g.x), uint(g.y));
     uint slot = tm_cellHash(key) & l.hashMask;
-    for (uint probe = 0u; probe <= l.maxProbe; ++probe) {
+    // Offsets and counts from the buffers are bounded by them (markings.frag's reasons).
+    uint slots = uint(cellTable.length()), words = uint(cellLists.length());
+    if (l.tableOffset >= slots || l.hashMask >= slots - l.tableOffset) return uvec2(0u);
+    for (uint probe = 0u; probe <= min(l.maxProbe, l.hashMask); ++probe) {
         uvec2 e = cellTable[l.tableOffset + slot];
-        if (e.x == key) return uvec2(e.y + 1u, cellLists[e.y]);
+        if (e.x == key) return e.y < words ? uvec2(e.y + 1u, min(min(cellLists[e.y], words - e.y - 1u), frame.longestCellList)) : uvec2(0u);
         if (e.x == kEmptyCellKey) break;
         slot = (slot + 1u) & l.hashMask;
     }
@@ -90,7 +93,7 @@ bool insideSegment(Segment s, Marking m, vec2 p) {
     bool disc1 = (s.flags & kSegButtStart) == 0u, disc2 = (s.flags & kSegButtEnd) == 0u;
     float first = -0.5 * float(m.lines - 1u) * m.spacing;
     bool inside = false;
-    for (uint k = 0u; k < m.lines; ++k) {
+    for (uint k = 0u; k < min(m.lines, kMaxLinesPerMarking); ++k) {
         float o = first + float(k) * m.spacing;
         if (slab && abs(y - yCurve - o) < s.halfWidth) inside = true;
         if (disc1 && length(p - (p1 + o * n1)) < s.halfWidth) inside = true;
@@ -121,7 +124,12 @@ void main() {
         // marking covers the point if any of its segments does.
         for (uint j = 0u; j <= range.y; ++j) {
             Segment s;
-            if (j < range.y) s = segments[cellLists[range.x + j]];
+            if (j < range.y) {
+                uint id = cellLists[range.x + j];
+                if (id >= uint(segments.length())) continue;
+                s = segments[id];
+                if (s.marking >= uint(markings.length())) continue;
+            }
             if (j == range.y || s.marking != current) {
                 if (covered) {
                     float a = markings[current].color.a;
@@ -140,11 +148,11 @@ void main() {
         }
     }
     if (frame.collectStats != 0u && looked) {
-        atomicAdd(stats.evaluated, evaluated);
+        TM_ATOMIC_ADD64(stats.evaluatedLo, stats.evaluatedHi, evaluated)
         atomicMax(stats.maxPerPixel, evaluated);
-        atomicAdd(stats.pixels, 1u);
-        atomicAdd(stats.slices, 1u);
-        atomicAdd(stats.listed, evaluated);
+        TM_ATOMIC_ADD64(stats.pixelsLo, stats.pixelsHi, 1u)
+        TM_ATOMIC_ADD64(stats.slicesLo, stats.slicesHi, 1u)
+        TM_ATOMIC_ADD64(stats.listedLo, stats.listedHi, evaluated)
         atomicMax(stats.maxListedPerPixel, evaluated);
     }
     outColor = passOutput(frame, color, alpha, coverage); // premultiplied, as markings.frag

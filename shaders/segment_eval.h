@@ -76,6 +76,9 @@ TM_FN TM_Nearest tm_nearest(TM_Shape sh, tm_real2 p) {
 
 // CDF at s of the footprint's extent along a direction: the sum of two uniform variables
 // of widths a and b (the pixel square's edges projected on that direction), a trapezoid.
+// Piecewise, so float keeps its absolute error near epsilon for any lo / hi: the single
+// expression (r1^2 - r2^2 - r3^2) / (2 hi lo) cancels hi^2-sized squares and loses
+// epsilon * hi / lo (54% of a thin line's band at lo / hi = 1e-3).
 TM_FN tm_real tm_footprintCdf(tm_real s, tm_real a, tm_real b) {
     tm_real hi = max(a, b);
     tm_real lo = min(a, b);
@@ -84,10 +87,15 @@ TM_FN tm_real tm_footprintCdf(tm_real s, tm_real a, tm_real b) {
     if (s <= -reach) return tm_real(0);
     if (lo <= tm_real(1e-4) * hi) return clamp(s / hi + tm_real(0.5), tm_real(0), tm_real(1));
     tm_real inner = tm_real(0.5) * (hi - lo);
-    tm_real r1 = s + reach;
-    tm_real r2 = max(s + inner, tm_real(0));
-    tm_real r3 = max(s - inner, tm_real(0));
-    return clamp((r1 * r1 - r2 * r2 - r3 * r3) / (tm_real(2) * hi * lo), tm_real(0), tm_real(1));
+    if (s <= -inner) {
+        tm_real r = s + reach; // in [0, lo]: the rising ramp
+        return r * r / (tm_real(2) * hi * lo);
+    }
+    if (s >= inner) {
+        tm_real r = reach - s; // the falling ramp, mirrored
+        return tm_real(1) - r * r / (tm_real(2) * hi * lo);
+    }
+    return s / hi + tm_real(0.5);
 }
 
 // A marking's style as the coverage needs it.
@@ -104,10 +112,9 @@ struct TM_Style {
 
 // A join whose cut turns less than this from the end's normal is smooth (C1).
 #define TM_SMOOTH_JOIN tm_real(1e-4)
-// Beyond this half turn (30 degrees: marking/curve.h's kSharpJoinDeg) a join is not cut:
-// a bisector that far from the normal would run along the strokes instead of across.
-// Both ends keep their round discs, and the marking pass combines them by max close up.
-#define TM_SHARP_HALF_TURN tm_real(0.5235988)
+// Beyond kSharpHalfTurn (layout.h) a join is not cut: a bisector that far from the normal
+// would run along the strokes instead of across.
+#define TM_SHARP_HALF_TURN tm_real(kSharpHalfTurn)
 
 // Coverage by a round cap's half disc (radius r, centre at -rel from p) of the part of the
 // footprint beyond the cut. The disc's edge is curved on the scale of the footprint, so

@@ -28,7 +28,7 @@ add_dependencies(tarmac_accuracy tarmac)
 
 # Unit tests link the layers below the GPU only: math, grid, loaders, paths, flight model,
 # airport.
-add_executable(tarmac_unit_tests test_curve.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
+add_executable(tarmac_unit_tests test_curve.cpp test_gpu_image_check.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
   test_camera_path.cpp test_pyramid.cpp test_cell_split.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
   test_coverage_error.cpp test_seed_grid.cpp test_compare.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
@@ -211,3 +211,10 @@ set_tests_properties(Embedding.InstalledPackageBuildsAndRenders PROPERTIES LABEL
 add_test(NAME Readme.EmbeddingCodeIsTheMinimalHost
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_check.cmake)
 set_tests_properties(Readme.EmbeddingCodeIsTheMinimalHost PROPERTIES LABELS unit)
+
+# The marking pass on corrupted buffers, in process (the CLI's own host, a prepared scene
+# changed after the CPU's check).
+add_executable(tarmac_gpu_hostile_tests test_gpu_hostile.cpp)
+target_link_libraries(tarmac_gpu_hostile_tests PRIVATE tarmac_host tarmac_airport GTest::gtest_main)
+target_compile_options(tarmac_gpu_hostile_tests PRIVATE ${TARMAC_WARNINGS})
+gtest_discover_tests(tarmac_gpu_hostile_tests PROPERTIES LABELS render)

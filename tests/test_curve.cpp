@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include <glm/gtc/packing.hpp>
+
 #include "marking/curve.h"
 #include "marking/segment_math.h"
 
@@ -228,4 +230,50 @@ TEST(Coverage, ButtEndCutsFlush) {
     EXPECT_NEAR(cov({10.6, 0}, butt), 0.0, 1e-12);
     EXPECT_NEAR(cov({10, 0.5}, butt), 0.25, 1e-12); // corner: half times half
     EXPECT_GT(cov({10.4, 0}, gpu::kSegRoundEnd), 0.3); // a round cap reaches past the end
+}
+
+TEST(Coverage, FootprintCdfBandIsStableInFloat) {
+    // A 15 cm line's band under a footprint whose projected edges differ by up to 10^6:
+    // thin footprints far away. The band is a difference of two CDFs, so the float CDF
+    // must carry absolute error near float epsilon, not epsilon times hi / lo.
+    const float halfWidth = 0.075f, hi = 2.0f;
+    const double peak = 2.0 * halfWidth / hi;
+    double worst = 0;
+    for (double ratio : {1.0, 0.3, 1e-1, 1e-2, 1e-3, 3e-4, 1.01e-4, 1e-5, 1e-6}) {
+        float lo = float(hi * ratio);
+        for (int i = -200; i <= 200; ++i) {
+            float d = float(i) * 0.006f;
+            double band64 = eval64::tm_footprintCdf(double(halfWidth) - double(d), hi, lo) -
+                            eval64::tm_footprintCdf(-double(halfWidth) - double(d), hi, lo);
+            float band32 = eval32::tm_footprintCdf(halfWidth - d, hi, lo) - eval32::tm_footprintCdf(-halfWidth - d, hi, lo);
+            // Relative to the band, with a floor of a few float steps at 0.5 where it is 0.
+            double error = std::abs(double(band32) - band64);
+            if (band64 > 1e-3 * peak) worst = std::max(worst, error / band64);
+            EXPECT_LT(error, 1e-3 * band64 + 2.5e-7) << "lo/hi " << ratio << " d " << d;
+        }
+    }
+    std::printf("worst relative error of a 15 cm band in float: %.2e\n", worst);
+}
+
+TEST(Curve, SharpJoinFlagAgreesWithTheHalfFloatsTheGpuReads) {
+    // Turns within a few half-float steps (0.028 degrees at 30) of 60 degrees: the flag
+    // the CPU sets must be what the shader's per-end test on the packed turns decides.
+    int sharp = 0, smooth = 0;
+    for (int i = -200; i <= 200; ++i) {
+        double turn = (60.0 + i * 0.0005) * M_PI / 180.0;
+        CurveSegment before = makeSegment({-10, 0}, {1, 0}, {0, 0}, {1, 0});
+        glm::dvec2 dir{std::cos(turn), std::sin(turn)};
+        CurveSegment after = makeSegment({0, 0}, dir, 10.0 * dir, dir);
+        setJoinCut(before, after);
+        glm::vec2 onGpuBefore = glm::unpackHalf2x16(glm::packHalf2x16(glm::vec2(float(before.joinTurn1), float(before.joinTurn2))));
+        glm::vec2 onGpuAfter = glm::unpackHalf2x16(glm::packHalf2x16(glm::vec2(float(after.joinTurn1), float(after.joinTurn2))));
+        bool gpuCutsBefore = std::abs(onGpuBefore.y) <= gpu::kSharpHalfTurn;
+        bool gpuCutsAfter = std::abs(onGpuAfter.x) <= gpu::kSharpHalfTurn;
+        ASSERT_EQ(gpuCutsBefore, gpuCutsAfter) << "turn " << turn;
+        EXPECT_EQ((before.flags & gpu::kSegSharpJoin) != 0, !gpuCutsBefore) << "turn " << turn;
+        EXPECT_EQ((after.flags & gpu::kSegSharpJoin) != 0, !gpuCutsAfter) << "turn " << turn;
+        (gpuCutsBefore ? smooth : sharp)++;
+    }
+    EXPECT_GT(sharp, 0);
+    EXPECT_GT(smooth, 0);
 }

@@ -114,6 +114,9 @@ struct Context::Impl {
         auto s = std::make_unique<SceneGpu>();
         s->ready = std::move(ready);
         const PreparedScene& scene = s->ready->prepared;
+        if (options.method == MarkingMethod::Brute && scene.segments.size() > kMaxBruteForceSegments)
+            throw InputError("brute force evaluates every segment at every pixel: " + std::to_string(scene.segments.size()) +
+                             " segments are more than its " + std::to_string(kMaxBruteForceSegments) + " (use tarmac)");
         MethodOptions mo;
         mo.texelSize = options.bitmapTexel;
         Method method = internalMethod(options.method);
@@ -421,10 +424,10 @@ PassStats Context::passStats(uint32_t slot) const {
     PassStats out;
     if (!m.current || slot >= m.framesInFlight) return out;
     gpu::PassStats s = tarmac::passStats(m.current->method.renderer, slot);
-    out.evaluated = s.evaluated;
-    out.pixels = s.pixels;
-    out.slices = s.slices;
-    out.listed = s.listed;
+    out.evaluated = gpu::passStatTotal(s.evaluatedLo, s.evaluatedHi);
+    out.pixels = gpu::passStatTotal(s.pixelsLo, s.pixelsHi);
+    out.slices = gpu::passStatTotal(s.slicesLo, s.slicesHi);
+    out.listed = gpu::passStatTotal(s.listedLo, s.listedHi);
     out.maxEvaluatedPerPixel = s.maxPerPixel;
     out.maxListedPerPixel = s.maxListedPerPixel;
     return out;

@@ -48,7 +48,8 @@ default airport when omitted) headless.
   --repeat N        render N times and report the median GPU time (default 5 with --time)
   --method NAME     how markings are painted: tarmac (default); seed, the published
                     method as written; brute, tarmac's evaluation of every segment for
-                    every pixel; bitmap, a baked mipmapped texture; empty, a constant
+                    every pixel (scenes up to 20,000 segments); bitmap, a baked
+                    mipmapped texture; empty, a constant
   --texel M         the bitmap's finest texel, metres (default 0.1)
   --brute-force     the same as --method brute
   --cell-size M     grid cell size in metres (default: chosen from the scene)

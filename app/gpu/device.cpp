@@ -122,6 +122,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     VkPhysicalDeviceFeatures features;
     vkGetPhysicalDeviceFeatures(dev.physical, &features);
     dev.anisotropy = features.samplerAnisotropy == VK_TRUE;
+    dev.robustBufferAccess = features.robustBufferAccess == VK_TRUE;
 
     vkGetPhysicalDeviceQueueFamilyProperties(dev.physical, &n, nullptr);
     std::vector<VkQueueFamilyProperties> families(n);
@@ -156,6 +157,9 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     f2.features.fragmentStoresAndAtomics = VK_TRUE;
     // The bitmap method samples its texture with anisotropic filtering where the device has it.
     f2.features.samplerAnisotropy = dev.anisotropy ? VK_TRUE : VK_FALSE;
+    // The shaders bound every index they read from a buffer themselves; robust access is
+    // the device's guard behind them, for a mistake they do not anticipate.
+    f2.features.robustBufferAccess = dev.robustBufferAccess ? VK_TRUE : VK_FALSE;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;

@@ -47,6 +47,7 @@ struct Device {
     VkPhysicalDeviceDriverProperties driver{};
     VkPhysicalDeviceMemoryProperties memory{};
     bool anisotropy = false;       // samplerAnisotropy is enabled (properties.limits.maxSamplerAnisotropy)
+    bool robustBufferAccess = false; // enabled where the device has it: a bad read is bounded, not undefined
     bool validationActive = false; // the Khronos validation layer is loaded
     std::unique_ptr<ValidationStats> validation = std::make_unique<ValidationStats>();
     const VkAllocationCallbacks* allocator = nullptr; // the host's, for every object tarmac makes

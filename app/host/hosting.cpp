@@ -29,6 +29,7 @@ std::unique_ptr<Context> createHostedContext(const Device& dev) {
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
     features.features.fragmentStoresAndAtomics = VK_TRUE;
     features.features.samplerAnisotropy = dev.anisotropy ? VK_TRUE : VK_FALSE;
+    features.features.robustBufferAccess = dev.robustBufferAccess ? VK_TRUE : VK_FALSE;
     HostDevice host;
     host.instance = dev.instance;
     host.physicalDevice = dev.physical;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/packing.hpp>
+
 #include "layout.h"
 #include "marking/segment_math.h"
 
@@ -127,7 +129,11 @@ void setJoinCut(CurveSegment& before, CurveSegment& after) {
     glm::dvec2 ta = endTangent(before, 1), tb = endTangent(after, 0);
     double turn = std::atan2(ta.x * tb.y - ta.y * tb.x, glm::dot(ta, tb));
     double half = std::clamp(0.5 * turn, -85.0 * M_PI / 180.0, 85.0 * M_PI / 180.0);
-    if (std::abs(turn) > kSharpJoinDeg * M_PI / 180.0) {
+    // Decided on the half float the GPU reads (Segment.joinTurns), not on the double: within
+    // a half float's step of 60 degrees the two could disagree, and the shader would then
+    // drop the cut of a join the grid and the max-combining treat as smooth, or keep it.
+    float halfOnGpu = glm::unpackHalf2x16(glm::packHalf2x16(glm::vec2(float(half), 0.0f))).x;
+    if (std::abs(halfOnGpu) > gpu::kSharpHalfTurn) {
         before.flags |= gpu::kSegSharpJoin;
         after.flags |= gpu::kSegSharpJoin;
     }

@@ -53,9 +53,9 @@ CurveSegment makeSegment(glm::dvec2 p1, glm::dvec2 t1, glm::dvec2 p2, glm::dvec2
 // Joins split the stroke between two consecutive segments along the bisector of their
 // tangents, so the segments of one marking partition it and their coverages add up: at a
 // C1 join that is the common normal, at a corner it halves the round join.
-// A join turning more than kSharpJoinDeg marks both segments gpu::kSegSharpJoin.
+// A join turning more than twice gpu::kSharpHalfTurn (60 degrees), as the GPU reads the
+// half turn, marks both segments gpu::kSegSharpJoin.
 void setJoinCut(CurveSegment& before, CurveSegment& after);
-constexpr double kSharpJoinDeg = 60.0;
 
 // Every marking's segments, in marking order.
 std::vector<CurveSegment> buildSegments(const Scene& scene);

@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+
 #include <glm/gtc/packing.hpp>
 
+#include "marking/gpu_image_check.h"
 #include "marking/parallel.h"
 
 namespace tarmac {
+
+static_assert(kMaxParallelLines == int(gpu::kMaxLinesPerMarking), "the shader bounds a marking's lines by the scene's limit");
 
 namespace {
 
@@ -117,6 +122,10 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     for (const Marking& m : p.scene.markings)
         p.gpuMarkings.push_back({m.color, float(m.dashOn), float(m.dashOff), float(m.spacing), uint32_t(m.lines)});
     for (glm::vec4 colour : p.grid.paints) p.gpuMarkings.push_back({colour, 0.0f, 0.0f, 0.0f, 1u});
+    // A builder's mistake here would be read by the GPU: an internal failure, named.
+    GpuImageCheck check = checkGpuImages(p);
+    if (!check.problem.empty()) throw std::logic_error("the prepared scene's GPU buffers are inconsistent: " + check.problem);
+    p.longestCellList = check.longestCellList;
     clock.mark("GPU images");
     prepareGround(p);
     clock.mark("ground");

@@ -24,6 +24,7 @@ struct PreparedScene {
     std::vector<gpu::Segment> gpuSegments;
     std::vector<gpu::Marking> gpuMarkings;
     std::vector<gpu::GridLevel> gpuLevels; // the pyramid's levels, scene-local
+    uint32_t longestCellList = 0;          // the longest list a cell lookup returns (the coarsest set included)
     glm::dvec2 strokeLo{0}, strokeHi{0};   // world bounds of every stroke with its reach
     std::vector<gpu::GroundVertex> groundVertices; // scene-local
     std::vector<uint32_t> groundIndices;

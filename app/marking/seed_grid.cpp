@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+
+#include "marking/gpu_image_check.h"
 
 namespace tarmac {
 
@@ -98,6 +101,9 @@ PreparedScene prepareSeedScene(const PreparedScene& scene) {
     l.hashMask = uint32_t(g.table.size() - 1);
     l.maxProbe = g.maxProbe;
     p.gpuLevels = {l};
+    GpuImageCheck check = checkGpuImages(p);
+    if (!check.problem.empty()) throw std::logic_error("the seed's GPU buffers are inconsistent: " + check.problem);
+    p.longestCellList = check.longestCellList;
     p.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return p;
 }

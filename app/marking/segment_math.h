@@ -14,6 +14,7 @@
     using gpu::kSegButtStart;                                                                                   \
     using gpu::kSegRoundEnd;                                                                                    \
     using gpu::kSegRoundStart;                                                                                  \
+    using gpu::kSharpHalfTurn;                                                                                  \
     using gpu::uint;                                                                                            \
     using glm::clamp;                                                                                           \
     using glm::dot;                                                                                             \

@@ -120,6 +120,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     u.coarsestList = scene.grid.coarsestList;
     u.sceneList = scene.grid.sceneList;
     u.segmentCount = uint32_t(scene.gpuSegments.size());
+    u.longestCellList = scene.longestCellList;
 }
 
 void destroyRenderer(const Device& dev, Renderer& r) {

@@ -134,6 +134,11 @@ TARMAC_API std::future<ReadyScene> prepareSceneAsync(SceneData scene, PrepareOpt
 // evaluation without the grid, a baked bitmap texture, a constant pass).
 enum class MarkingMethod { Tarmac, Seed, Brute, Bitmap, Empty };
 
+// Brute force evaluates every segment at every pixel (up to 8 footprint slices each): a
+// reference for small scenes. Larger scenes are refused (InputError) rather than run a
+// frame that outlasts any fence wait.
+constexpr size_t kMaxBruteForceSegments = 20000;
+
 struct SceneOptions {
     MarkingMethod method = MarkingMethod::Tarmac;
     double bitmapTexel = 0.1; // metres, MarkingMethod::Bitmap's finest texel
