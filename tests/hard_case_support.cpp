@@ -112,15 +112,21 @@ CoverageFigures compareWithReference(const Rendered& r, const std::string& name)
     f.p99 = e.p99;
     f.max = e.max;
     f.ink = e.ink();
-    std::printf("[hard case] %-28s active %6zu px  mean |err| %.4f  p99 %.4f  max %.4f  ink %.4f  (%.1f s)\n",
-                name.c_str(), f.active, f.mean, f.p99, f.max, f.ink, r.seconds);
+    for (double v : r.reference) f.referencePixels += v > 0;
+    std::printf("[hard case] %-28s reference %6zu px  active %6zu px  mean |err| %.4f  p99 %.4f  max %.4f  ink %.4f  (%.1f s)\n",
+                name.c_str(), f.referencePixels, f.active, f.mean, f.p99, f.max, f.ink, r.seconds);
     return f;
 }
 
-void expectMatchesReference(const Rendered& r, const std::string& name, double maxMean, double maxP99,
-                            double inkTolerance) {
+void expectMatchesReference(const Rendered& r, const std::string& name, size_t referencePixels, double maxMean,
+                            double maxP99, double inkTolerance) {
     ASSERT_EQ(r.reference.size(), r.coverage.samples.size()) << name << ": no image to compare";
     CoverageFigures f = compareWithReference(r, name);
+    if (referencePixels == 0) {
+        EXPECT_EQ(f.active, 0u) << name << ": a view that shows no marking must show none in either image";
+        return;
+    }
+    EXPECT_GE(f.referencePixels, referencePixels) << name << ": the view must show its markings";
     EXPECT_LE(f.mean, maxMean) << name;
     EXPECT_LE(f.p99, maxP99) << name;
     EXPECT_NEAR(f.ink, 1.0, inkTolerance) << name;

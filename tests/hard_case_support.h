@@ -32,14 +32,17 @@ Rendered renderHardCase(const std::string& name, const std::string& gltf, const 
 
 struct CoverageFigures {
     size_t active = 0;
+    size_t referencePixels = 0; // pixels the reference covers at all
     double mean = 0, p99 = 0, max = 0, ink = 1;
 };
 CoverageFigures compareWithReference(const Rendered& r, const std::string& name);
 
-// The bounds of the near-field accuracy tests: mean |error|, p99, ink within 2%. A view
-// that shows no marking must show none in both.
-void expectMatchesReference(const Rendered& r, const std::string& name, double maxMean = 0.01, double maxP99 = 0.1,
-                            double inkTolerance = 0.02);
+// The bounds of the near-field accuracy tests: the reference covers at least
+// `referencePixels` pixels (two empty images would match with mean 0 and ink 1), mean
+// |error|, p99, ink within 2%. With referencePixels 0 the view must show no marking in
+// either image. The tests state about 90% of what the reference covered when written.
+void expectMatchesReference(const Rendered& r, const std::string& name, size_t referencePixels, double maxMean = 0.01,
+                            double maxP99 = 0.1, double inkTolerance = 0.02);
 
 std::string cameraArgument(glm::dvec3 v);
 

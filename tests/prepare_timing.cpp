@@ -5,13 +5,21 @@
 //
 //   tarmac_prepare_timing SEGMENTS [SIDE=1000] [RUNS=3]     synthetic scene
 //   tarmac_prepare_timing airport [RUNS=3]                   the built-in airport
+//   tarmac_prepare_timing apt FILE.dat [RUNS=3]              import and prepare every airport
+//                                                            of the file (wall and CPU time)
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <cstring>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "airport/apt_dat.h"
+#include "airport/apt_scene.h"
 #include "airport/builtin_scene.h"
 #include "airport/synthetic_scene.h"
 #include "marking/prepared_scene.h"
@@ -41,10 +49,54 @@ std::string vmHwm() {
     return out;
 }
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// CPU seconds of the whole process, every thread (preparation runs on several).
+double processCpu() {
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+// Every airport of an apt.dat file imported and prepared, RUNS times: the medians.
+int timeAptFile(const std::string& path, int runs) {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::string> codes = aptDatAirports(in, path);
+    std::vector<double> wall, import, cpu;
+    size_t segments = 0;
+    for (int r = 0; r < runs; ++r) {
+        using Clock = std::chrono::steady_clock;
+        double cpu0 = processCpu(), importS = 0;
+        auto start = Clock::now();
+        segments = 0;
+        for (const std::string& code : codes) {
+            auto t0 = Clock::now();
+            Scene scene = importAptDat(path, code).scene;
+            importS += std::chrono::duration<double>(Clock::now() - t0).count();
+            segments += prepareScene(std::move(scene)).segments.size();
+        }
+        wall.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        import.push_back(importS);
+        cpu.push_back(processCpu() - cpu0);
+    }
+    std::printf("%s: %zu airports, %zu segments, %d runs\n", path.c_str(), codes.size(), segments, runs);
+    std::printf("import + prepare (median): wall %.3f s (import %.3f s), CPU of all threads %.3f s\n", median(wall),
+                median(import), median(cpu));
+    std::printf("peak memory (VmHWM) %s\n", vmHwm().c_str());
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2) return std::fprintf(stderr, "usage: %s SEGMENTS|airport [SIDE] [RUNS]\n", argv[0]), 2;
+    if (argc < 2) return std::fprintf(stderr, "usage: %s SEGMENTS|airport|apt FILE [SIDE] [RUNS]\n", argv[0]), 2;
+    if (std::string(argv[1]) == "apt") {
+        if (argc < 3) return std::fprintf(stderr, "usage: %s apt FILE.dat [RUNS]\n", argv[0]), 2;
+        return timeAptFile(argv[2], argc > 3 ? std::stoi(argv[3]) : 3);
+    }
     bool airport = std::string(argv[1]) == "airport";
     int arg = 2;
     size_t n = airport ? 0 : std::stoul(argv[1]);
@@ -70,10 +122,6 @@ int main(int argc, char** argv) {
         hash = f.h;
         segments = p.segments.size(), levels = p.grid.levels.size(), entries = p.grid.lists.size();
     }
-    auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    };
     std::printf("%s: %zu segments, %zu levels, %zu list words, %d runs\n", airport ? "airport" : "synthetic", segments,
                 levels, entries, runs);
     for (const std::string& name : order) std::printf("  %-34s %10.2f ms\n", name.c_str(), median(times[name]));

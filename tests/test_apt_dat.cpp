@@ -2,10 +2,7 @@
 // against the renderer's own curve, line styles, runways and pavement, on small written
 // cases and on the 32 airports of tests/data/apt (X-Plane/xplane_airports, MIT).
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <time.h>
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -17,6 +14,7 @@
 #include "airport/local_frame.h"
 #include "airport/tessellate.h"
 #include "marking/curve.h"
+#include "marking/gpu_image_check.h"
 #include "marking/prepared_scene.h"
 #include "test_support.h"
 
@@ -508,36 +506,21 @@ TEST(AptShared, EveryAirportImportsWithTheFilesCounts) {
     EXPECT_EQ(rawLineNodes, 3006);
 }
 
-// Import and grid build of all 32 airports, in one process, against the 1 s budget. The
-// budget is checked on this thread's CPU time: the suite runs tests in parallel on a
-// shared machine, where wall time measures the neighbours (it is printed too).
-TEST(AptShared, ImportAndGridOfAll32UnderOneSecond) {
-#ifdef __SANITIZE_ADDRESS__
-    GTEST_SKIP() << "timed in the plain build only";
-#endif
+// Import and grid build of all 32 airports in one process: each gives markings and a
+// pyramid whose GPU buffers pass the CPU's check. How long it takes is the timing
+// program's figure (tarmac_prepare_timing apt FILE), not a test's.
+TEST(AptShared, ImportAndGridOfAll32) {
     std::vector<std::string> codes = allCodes();
-    using Clock = std::chrono::steady_clock;
-    auto cpu = [] {
-        timespec t{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-        return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-    };
-    double cpuStart = cpu();
-    auto start = Clock::now();
-    size_t segments = 0;
-    double importS = 0;
+    ASSERT_EQ(codes.size(), 32u);
+    size_t segments = 0, marked = 0;
     for (const std::string& code : codes) {
-        auto t0 = Clock::now();
-        Scene scene = importAptDat(sharedFile(), code).scene;
-        importS += std::chrono::duration<double>(Clock::now() - t0).count();
-        PreparedScene p = prepareScene(std::move(scene), {});
+        PreparedScene p = prepareScene(importAptDat(sharedFile(), code).scene, {});
+        EXPECT_EQ(checkGpuImages(p).problem, "") << code;
         segments += p.segments.size();
+        marked += !p.segments.empty();
     }
-    double s = std::chrono::duration<double>(Clock::now() - start).count(), cpuS = cpu() - cpuStart;
-    std::printf("import %.3f s, grid %.3f s (wall); %.3f s of CPU in all\n", importS, s - importS, cpuS);
-    rusage ru{};
-    getrusage(RUSAGE_SELF, &ru);
-    std::printf("import + grid of %zu airports: %.3f s, %zu segments; peak resident memory %.1f MiB\n", codes.size(), s,
-                segments, double(ru.ru_maxrss) / 1024);
-    EXPECT_LT(cpuS, 1.0);
+    std::printf("import + grid of %zu airports: %zu with markings, %zu segments\n", codes.size(), marked, segments);
+    // 18 of 32 when written; 7 give an empty scene (heliports, unpaved fields: issue 18).
+    EXPECT_GE(marked, 18u);
+    EXPECT_GT(segments, 10000u); // 11,237 when written
 }

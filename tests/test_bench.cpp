@@ -49,6 +49,22 @@ double number(const std::map<std::string, std::string>& row, const std::string& 
     return std::stod(it->second);
 }
 
+// tarmac's figures per view at --quick's 160x90 bound at about twice what they measured
+// (lavapipe, Mesa 22.3.6, 2026-12-17; ink off by at least 0.5%), so a regression of a few
+// times fails: {ink tolerance, mean error}, today's figures beside them.
+struct ViewBound {
+    double ink, mean;
+};
+const std::map<std::string, ViewBound> kTarmacBounds = {
+    {"touchdown", {0.005, 0.0036}},     // ink 1.0004, mean 0.00178
+    {"approach 8 km", {0.20, 0.0017}},  // ink 1.120 (1.7x: coarse stand-ins at 160x90), mean 0.00082
+    {"approach 3 km", {0.053, 0.0010}}, // ink 1.026, mean 0.00050
+    {"approach 1 km", {0.012, 0.0012}}, // ink 1.0057, mean 0.00057
+    {"approach 300 m", {0.005, 0.0026}}, // ink 1.0015, mean 0.00128
+    {"taxi", {0.005, 0.0036}},          // ink 1.0007, mean 0.00177
+    {"top", {0.008, 0.0024}},           // ink 1.0039, mean 0.00118
+};
+
 } // namespace
 
 TEST(Bench, QuickRunIsCompleteAndSane) {
@@ -71,10 +87,15 @@ TEST(Bench, QuickRunIsCompleteAndSane) {
             EXPECT_TRUE(std::isfinite(number(row, c))) << view << " " << method << " " << c;
         EXPECT_GT(number(row, "gpu_bytes"), 0);
         if (method == "seed" || method == "tarmac") EXPECT_TRUE(std::isfinite(number(row, "segments_mean")));
-        // tarmac paints about the reference's ink (within 12% at 160x90, 8 km out), empty none.
-        // (Brute force lacks the stand-ins' prefiltering: 1.38 at 8 km; the seed's binary
-        // samples miss thin lines altogether far away.)
-        if (method == "tarmac") EXPECT_NEAR(number(row, "ink"), 1.0, 0.2) << view;
+        // tarmac paints about the reference's ink, empty none. (Brute force lacks the
+        // stand-ins' prefiltering: 1.38 at 8 km; the seed's binary samples miss thin lines
+        // altogether far away.)
+        if (method == "tarmac") {
+            ASSERT_TRUE(kTarmacBounds.count(view)) << view;
+            const ViewBound& b = kTarmacBounds.at(view);
+            EXPECT_NEAR(number(row, "ink"), 1.0, b.ink) << view << ": about twice today's figure";
+            EXPECT_LE(number(row, "error_mean"), b.mean) << view << ": about twice today's figure";
+        }
         if (method == "empty") EXPECT_EQ(number(row, "ink"), 0.0) << view;
     }
     // The bench's claim, per view: tarmac's mean error far below the seed's (70-127x at the

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "airport/synthetic_scene.h"
 #include "scene/gltf_writer.h"
@@ -21,8 +22,19 @@ TEST(BigScene, MillionSegmentGltfRenders) {
                              "1", "--out", dir + "/million.png"},
                             "timeout 600");
     ASSERT_EQ(r.exitCode, 0) << r.err;
+    expectValidated(r);
     EXPECT_NE(r.out.find("(tarmac, 1000000 segments)"), std::string::npos) << r.out;
     PngImage img = readPng(dir + "/million.png");
     size_t inked = size_t(std::count_if(img.samples.begin(), img.samples.end(), [](uint16_t v) { return v > 0; }));
     EXPECT_GT(inked, img.samples.size() / 4) << "the square fills much of the view";
+}
+
+TEST(BigScene, BruteForceRefusesScenesPastItsLimit) {
+    // 30,000 segments: brute force would evaluate each at every pixel and slice.
+    std::string dir = outputDir("big-scene-brute");
+    writeGltf(dir + "/thirty.glb", syntheticScene(30000, 1000));
+    RunResult r = runTarmac({"render", dir + "/thirty.glb", "--size", "64x36", "--method", "brute", "--out", dir + "/x.png"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("more than its 20000"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }

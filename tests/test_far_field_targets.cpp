@@ -1,13 +1,10 @@
 // Issue 8's targets at a CI size, on the real renderer: frames of the default airport
 // along the approach (30 degrees of view, as the issue measures) and the taxi path (its
 // own 50 degrees: the only frames that reach the 2-10 m band), 160x90. Every band: mean
-// |error| <= 0.02, p99 <= 0.2, ink within 3%; flicker on 3 m moves at 300 m, 1 km and
-// 5 km before the threshold <= 1.2 times the reference's own.
-//
-// Written against the renderer before the far-field filtering, which failed all but the
-// 2-10 m band, so this program is built but registered with ctest only with
-// -DTARMAC_FAR_FIELD_TARGETS=ON: run it with `cmake --build build --target
-// far-field-targets` or build/tests/tarmac_far_field_targets.
+// |error| <= 0.02, p99 <= 0.2, ink within 3%, and about twice today's figures; flicker
+// on 3 m moves at 300 m, 1 km and 5 km before the threshold <= 1.2 times the
+// reference's own. ctest runs it as FarField.Targets; `cmake --build build --target
+// far-field-targets` runs it alone.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,7 +23,24 @@ namespace {
 
 const int kWidth = 160, kHeight = 90;
 const double kMaxMean = 0.02, kMaxP99 = 0.2, kMaxInk = 0.03, kMaxFlicker = 1.2;
+// The issue's targets are 10-20 times what tarmac measures, so a tenfold regression
+// would pass them: each band is also held to about twice its figures as measured
+// (lavapipe, Mesa 22.3.6, 2026-12-17; in brackets), ink to at least 0.2%.
+struct BandBound {
+    double mean, p99, ink;
+};
+const BandBound kBandBounds[] = {
+    {0.003, 0.085, 0.002}, // 2-10 m:      mean 0.0014, p99 0.0421, ink 1.0010
+    {0.005, 0.033, 0.0025}, // 10-100 m:   mean 0.0023, p99 0.0163, ink 1.0011
+    {0.003, 0.022, 0.002}, // 100 m-1 km:  mean 0.0014, p99 0.0110, ink 1.0003
+    {0.002, 0.025, 0.048}, // 1-10 km:     mean 0.0008, p99 0.0123, ink 1.0237
+};
+// Flicker runs: 3 m moves at each distance before the threshold, each through a lens whose
+// pixels span about as much ground across the view as 30 degrees do at 300 m, so the
+// markings cover enough pixels to flicker at all (at 30 degrees, 5 km out, tarmac's
+// change was 7.5e-8 per pixel, below one 16-bit step, and the reference's was its noise).
 const double kFlickerAt[] = {300, 1000, 5000};
+const double kFlickerFov[] = {30, 9, 1.8};
 const int kFlickerFrames = 4;
 
 struct Measured {
@@ -46,8 +60,8 @@ Measured measure() {
     std::vector<Shot> taxi = taxiShots(scene, 3, 0);
     shots.insert(shots.end(), taxi.begin(), taxi.end());
     size_t banded = shots.size();
-    for (double d : kFlickerAt) {
-        std::vector<Shot> f = flickerShots(scene, d, kFlickerFrames, 3.0, 30);
+    for (const double& d : kFlickerAt) {
+        std::vector<Shot> f = flickerShots(scene, kFlickerAt[&d - kFlickerAt], kFlickerFrames, 3.0, kFlickerFov[&d - kFlickerAt]);
         shots.insert(shots.end(), f.begin(), f.end());
     }
     RenderResult gpu = renderCoverage(shots, kWidth, kHeight, test::outputDir("far-field-targets"));
@@ -89,21 +103,27 @@ void checkBand(size_t k) {
     EXPECT_LE(f.meanError, kMaxMean);
     EXPECT_LE(f.p99Error, kMaxP99);
     EXPECT_NEAR(f.ink(), 1.0, kMaxInk);
+    EXPECT_LE(f.meanError, kBandBounds[k].mean) << "twice today's figure";
+    EXPECT_LE(f.p99Error, kBandBounds[k].p99) << "twice today's figure";
+    EXPECT_NEAR(f.ink(), 1.0, kBandBounds[k].ink) << "twice today's figure";
 }
 
-// Both measures where the reference's change is resolved (300 m, 1 km); at 5 km the true
-// change is below the reference's noise, only the mean absolute one is defined there (and
-// reads low: the reference's noise adds to its change).
+// Both measures, where the reference resolves the change: its true frame-to-frame change
+// (the RMS from two independent runs' cross products) must stand above its own noise.
 void checkFlicker(int r) {
     const Measured& m = measured();
     ASSERT_TRUE(m.error.empty()) << m.error;
     const Flicker& f = m.flicker[r];
-    std::printf("[targets] flicker %5.0f m: mean |change| ratio %.3f (tarmac %.4g, reference %.4g); RMS ratio %.3f\n",
-                kFlickerAt[r], f.ratio(), f.tarmacChange, f.referenceChange, f.rmsRatio());
+    std::printf("[targets] flicker %5.0f m (%.1f deg): mean |change| ratio %.3f (tarmac %.4g, reference %.4g); RMS ratio "
+                "%.3f (tarmac %.4g, reference %.4g, its noise %.4g)\n",
+                kFlickerAt[r], kFlickerFov[r], f.ratio(), f.tarmacChange, f.referenceChange, f.rmsRatio(), f.tarmacRms,
+                f.referenceRms, f.referenceNoise);
+    EXPECT_GT(f.referenceRms, 2 * f.referenceNoise) << "the reference does not resolve the change: nothing is measured";
     EXPECT_LE(f.ratio(), kMaxFlicker);
+    EXPECT_LE(f.rmsRatio(), kMaxFlicker);
     // An image without the markings does not flicker either: the frames must hold the ink.
+    std::printf("[targets] flicker %5.0f m: ink %.4f of the reference's\n", kFlickerAt[r], m.flickerInk[r]);
     EXPECT_NEAR(m.flickerInk[r], 1.0, kMaxInk) << "tarmac's ink over the reference's in these frames";
-    if (kFlickerAt[r] <= 1000) EXPECT_LE(f.rmsRatio(), kMaxFlicker);
 }
 
 } // namespace

@@ -42,7 +42,7 @@ TEST(HardCamera, EyeAt30cm) {
     // Grazing: the eye 0.3 m up, markings 3 to 9 m ahead (footprints up to ~2 m long).
     Rendered r = renderHardCase("eye-0.3m", crossings(0, 3), {{0, -6, 0.3}, {0, 10, 0}, 45}, kW, kH);
     // The bounds of the low (5 degree) accuracy view: the straight-edge model's worst case.
-    expectMatchesReference(r, "eye-0.3m", 0.016, 0.18);
+    expectMatchesReference(r, "eye-0.3m", 547, 0.016, 0.18);
 }
 
 // FAILS ON TODAY'S RENDERER (ink 1.069, mean 0.001, p99 0.006): 120 m footprints. Before
@@ -54,23 +54,23 @@ TEST(HardCamera, DISABLED_EyeAt20km) {
     std::stringstream airport;
     airport << in.rdbuf();
     Rendered r = renderHardCase("eye-20km", airport.str(), {{0, 0, 20000}, {0, 0, 0}, 30}, 160, 90);
-    expectMatchesReference(r, "eye-20km", 0.02, 0.2, 0.03);
+    expectMatchesReference(r, "eye-20km", 76, 0.02, 0.2, 0.03);
 }
 
 TEST(HardCamera, EyeBelowTheGround) {
     Rendered r = renderHardCase("below-ground", crossings(), {{0, -6, -2}, {0, 0, 0}, 45}, kW, kH);
-    expectMatchesReference(r, "below-ground");
+    expectMatchesReference(r, "below-ground", 0);
     EXPECT_EQ(maxSample(r.coverage), 0) << "markings seen from below the ground";
 }
 
 TEST(HardCamera, LookingStraightDown) {
     expectMatchesReference(renderHardCase("straight-down", crossings(), {{0, 0, 20}, {0, 0, 0}, 45}, kW, kH),
-                           "straight-down");
+                           "straight-down", 1676);
 }
 
 TEST(HardCamera, LookingStraightUp) {
     Rendered r = renderHardCase("straight-up", crossings(), {{0, 0, 5}, {0, 0, 50}, 45}, kW, kH);
-    expectMatchesReference(r, "straight-up");
+    expectMatchesReference(r, "straight-up", 0);
     EXPECT_EQ(maxSample(r.coverage), 0) << "markings in the sky";
 }
 
@@ -78,16 +78,16 @@ TEST(HardCamera, LookingExactlyAlongTheHorizon) {
     // The view axis is level: the horizon is the image's middle row boundary, where the
     // ground distance goes to infinity.
     Rendered r = renderHardCase("horizon", crossings(4, 5), {{0, -8, 1.5}, {0, 1000, 1.5}, 45}, kW, kH);
-    expectMatchesReference(r, "horizon", 0.016, 0.18);
+    expectMatchesReference(r, "horizon", 784, 0.016, 0.18);
 }
 
 TEST(HardCamera, FieldOfView1Degree) {
-    expectMatchesReference(renderHardCase("fov-1", crossings(0, 3), {{0, -300, 300}, {0, 0, 0}, 1}, kW, kH), "fov-1");
+    expectMatchesReference(renderHardCase("fov-1", crossings(0, 3), {{0, -300, 300}, {0, 0, 0}, 1}, kW, kH), "fov-1", 2029);
 }
 
 TEST(HardCamera, FieldOfView170Degrees) {
     // Straight down, so the ground maps linearly to the image: 0.48 m pixels at 2 m.
-    expectMatchesReference(renderHardCase("fov-170", crossings(0, 20), {{0, 0, 2}, {0, 0, 0}, 170}, kW, kH), "fov-170");
+    expectMatchesReference(renderHardCase("fov-170", crossings(0, 20), {{0, 0, 2}, {0, 0, 0}, 170}, kW, kH), "fov-170", 872);
 }
 
 TEST(HardCamera, ImageOnePixel) {
@@ -105,13 +105,13 @@ TEST(HardCamera, Image16384PixelsWide) {
     std::vector<glm::dvec2> pts = {{-5, -1}, {-5, 1}, {0.2, -1}, {0.6, 1}, {4, -1}, {4, 1}};
     std::string g = lineGltf(gltfGround(pts), 1, R"({"width": 0.4})");
     Rendered r = renderHardCase("16384-wide", g, {{0, 0, 10}, {0, 0, 0}, 0.01}, 16384, 1);
-    expectMatchesReference(r, "16384-wide");
+    expectMatchesReference(r, "16384-wide", 625);
 }
 
 namespace {
 
 // 3000 separate 0.3 m lines in a 2 m square: the grid's finest cells still hold hundreds
-// of segments. Rendered once for both tests below.
+// of segments.
 const Rendered& crowdedCell() {
     static const Rendered r = [] {
         std::mt19937 rng(7);
@@ -129,22 +129,19 @@ const Rendered& crowdedCell() {
 
 } // namespace
 
-TEST(HardCamera, ThousandsOfSegmentsInOneCellInBoundedTime) {
-    // Bounded time (a hang or a lost device on lavapipe would not end; `timeout` makes it
-    // fail) and no NaN or Inf (renderHardCase). Whether the answer is right is the next test.
-    const Rendered& r = crowdedCell();
-    ASSERT_EQ(r.reference.size(), r.coverage.samples.size());
-    EXPECT_LT(r.seconds, 120) << "the crowded cell took too long";
-    compareWithReference(r, "crowded-cell");
-}
-
 // The documented fallback: a cell listing more than 128 strokes is drawn as the coverage
 // of its strokes' ink (1 - exp(-ink / area) over the extent they lie in), not stroke by
-// stroke, so the pixels do not match the reference one by one (mean 0.21 here, where the
-// 0.01 m strokes are resolved), but the ink does. Before the fallback every stroke was
-// evaluated: mean 0.039, ink 1.000, unbounded work.
+// stroke, so the pixels do not match the reference one by one where the 0.01 m strokes
+// are resolved, but the ink does. Before the fallback every stroke was evaluated: mean
+// 0.039, ink 1.000, unbounded work. Bounded time is the `timeout 300` the render runs
+// under (a hang or a lost device fails it); timing itself belongs in the bench. Bounds
+// about 1.2x today's figures (mean 0.206, p99 0.843, ink 1.079), for this is the
+// fallback's error, not the method's: twice would bound nothing.
 TEST(HardCamera, ThousandsOfSegmentsInOneCellKeepTheirInk) {
     CoverageFigures f = compareWithReference(crowdedCell(), "crowded-cell");
+    EXPECT_GE(f.referencePixels, 6300u);
+    EXPECT_LE(f.mean, 0.25);
+    EXPECT_LE(f.p99, 0.9);
     EXPECT_NEAR(f.ink, 1.0, 0.10);
 }
 

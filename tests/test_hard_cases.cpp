@@ -42,7 +42,7 @@ void expectOnCircle(const std::string& gltf, glm::dvec2 centre, double radius) {
 } // namespace
 
 TEST(HardCase, StraightSegment) {
-    expectMatchesReference(renderHardCase("straight", strip({{-9, -2}, {8, 3}}), kAbove, kW, kH), "straight");
+    expectMatchesReference(renderHardCase("straight", strip({{-9, -2}, {8, 3}}), kAbove, kW, kH), "straight", 228);
 }
 
 TEST(HardCase, NearlyStraightSegment) {
@@ -51,7 +51,7 @@ TEST(HardCase, NearlyStraightSegment) {
     double a = 1e-9;
     glm::dvec2 n1{-std::sin(a), std::cos(a)}, n2{std::sin(a), std::cos(a)};
     std::string g = strip({{-10, 0}, {10, 0}}, R"({"width": 0.4})", {n1, n2});
-    expectMatchesReference(renderHardCase("nearly-straight", g, kAbove, kW, kH), "nearly-straight");
+    expectMatchesReference(renderHardCase("nearly-straight", g, kAbove, kW, kH), "nearly-straight", 245);
 }
 
 TEST(HardCase, SemicircularSegment) {
@@ -60,7 +60,7 @@ TEST(HardCase, SemicircularSegment) {
     // origin below the chord.
     std::string g = strip({{-6, 0}, {6, 0}}, R"({"width": 0.4})", {{1, 0}, {-1, 0}});
     expectOnCircle(g, {0, 0}, 6);
-    expectMatchesReference(renderHardCase("semicircle", g, kAbove, kW, kH), "semicircle");
+    expectMatchesReference(renderHardCase("semicircle", g, kAbove, kW, kH), "semicircle", 266);
 }
 
 TEST(HardCase, SegmentBeyond90Degrees) {
@@ -71,7 +71,7 @@ TEST(HardCase, SegmentBeyond90Degrees) {
     for (double a : {0.0, 30.0, 240.0}) pts.push_back(6.0 * dir(a));
     std::string g = strip(pts);
     expectOnCircle(g, {0, 0}, 6);
-    expectMatchesReference(renderHardCase("beyond-90", g, kAbove, kW, kH), "beyond-90");
+    expectMatchesReference(renderHardCase("beyond-90", g, kAbove, kW, kH), "beyond-90", 314);
 }
 
 TEST(HardCase, ZeroLengthSegmentsAndRepeatedPoints) {
@@ -81,10 +81,10 @@ TEST(HardCase, ZeroLengthSegmentsAndRepeatedPoints) {
     std::vector<glm::dvec2> repeated = {{-9, -3}, {-9, -3}, {-2, 4}, {-2, 4}, {-2, 4}, {5, -2}, {9, 3}, {9, 3}};
     Rendered a = renderHardCase("repeated-clean", strip(clean), kAbove, kW, kH);
     Rendered b = renderHardCase("repeated", strip(repeated), kAbove, kW, kH);
-    expectMatchesReference(b, "repeated");
+    expectMatchesReference(b, "repeated", 361);
     EXPECT_EQ(a.coverage.samples, b.coverage.samples);
     Rendered dot = renderHardCase("zero-length", lineGltf(gltfGround({{1, 1}, {1, 1}}), 1), kAbove, kW, kH);
-    expectMatchesReference(dot, "zero-length");
+    expectMatchesReference(dot, "zero-length", 0);
     EXPECT_EQ(*std::max_element(dot.coverage.samples.begin(), dot.coverage.samples.end()), 0);
 }
 
@@ -93,7 +93,7 @@ TEST(HardCase, ThreeCollinearPoints) {
     // the two-point one within the golden tolerance (the join changes coverage by < 0.01).
     Rendered three = renderHardCase("collinear", strip({{-9, -1}, {0, 2}, {9, 5}}), kAbove, kW, kH);
     Rendered two = renderHardCase("collinear-two", strip({{-9, -1}, {9, 5}}), kAbove, kW, kH);
-    expectMatchesReference(three, "collinear");
+    expectMatchesReference(three, "collinear", 236);
     ImageDiff d = compareImages(two.colour, three.colour);
     EXPECT_LE(d.fraction, kAllowedFraction) << d.differing << " pixels differ, worst by " << d.worst;
 }
@@ -101,14 +101,14 @@ TEST(HardCase, ThreeCollinearPoints) {
 TEST(HardCase, SCurveInflectionInsideASegment) {
     // The middle segment turns left at one end and right at the other.
     std::string g = strip({{-10, 0}, {-4, 3}, {4, -3}, {10, 0}});
-    expectMatchesReference(renderHardCase("s-curve", g, kAbove, kW, kH), "s-curve");
+    expectMatchesReference(renderHardCase("s-curve", g, kAbove, kW, kH), "s-curve", 308);
 }
 
 const std::vector<glm::dvec2> kHairpin = {{-9, -2}, {8, 0}, {-9, 2}}; // out and straight back
 
 TEST(HardCase, HairpinSmoothed) {
     // Tangents turned back past 120 degrees are clamped to 80: the curve loops, finitely.
-    expectMatchesReference(renderHardCase("hairpin-smooth", strip(kHairpin), kAbove, kW, kH), "hairpin-smooth");
+    expectMatchesReference(renderHardCase("hairpin-smooth", strip(kHairpin), kAbove, kW, kH), "hairpin-smooth", 654);
 }
 
 // FAILS ON TODAY'S RENDERER (mean 0.0049, p99 0.108, max 0.40 near the tip): the two straight
@@ -118,7 +118,7 @@ TEST(HardCase, HairpinSmoothed) {
 TEST(HardCase, DISABLED_HairpinPolyline) {
     expectMatchesReference(renderHardCase("hairpin-polyline", strip(kHairpin, R"({"width": 0.4, "smooth": false})"), kAbove,
                                           kW, kH),
-                           "hairpin-polyline");
+                           "hairpin-polyline", 412);
 }
 
 TEST(HardCase, MillimetreSegmentBesideThreeKilometres) {
@@ -126,5 +126,5 @@ TEST(HardCase, MillimetreSegmentBesideThreeKilometres) {
     std::vector<glm::dvec2> pts = {{0, 0}, {0.001, 0}, {-1500, -1}, {1500, -1}};
     std::string g = lineGltf(gltfGround(pts), 1, R"({"width": 0.6})");
     Camera cam{{0.2, -2, 6}, {0, -0.5, 0}, 45};
-    expectMatchesReference(renderHardCase("mm-beside-3km", g, cam, kW, kH), "mm-beside-3km");
+    expectMatchesReference(renderHardCase("mm-beside-3km", g, cam, kW, kH), "mm-beside-3km", 1548);
 }

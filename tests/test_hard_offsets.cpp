@@ -23,7 +23,7 @@ void expectSameImage(const std::string& name, const std::string& shiftedGltf, gl
     Camera moved = kView;
     moved.eye += glm::dvec3(shift, 0), moved.target += glm::dvec3(shift, 0);
     Rendered shifted = renderHardCase(name, shiftedGltf, moved, 128, 96);
-    expectMatchesReference(shifted, name);
+    expectMatchesReference(shifted, name, 831);
     ImageDiff d = compareImages(base.colour, shifted.colour);
     EXPECT_LE(d.fraction, kAllowedFraction) << name << ": " << d.differing << " pixels differ, worst by " << d.worst;
 }

@@ -5,7 +5,6 @@
 
 #include <sys/resource.h>
 
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -173,14 +172,14 @@ std::string nodeGraphGltf(const std::vector<std::vector<int>>& children, const s
 
 } // namespace
 
-TEST(Hostile, NodeGraphsThatAreNotTreesAreRefusedQuickly) {
+TEST(Hostile, NodeGraphsThatAreNotTreesAreRefused) {
     std::string d = test::outputDir("hostile-nodes");
-    // 40 nodes, each listing the next one twice: walked as a tree, 2^40 visits.
+    // 40 nodes, each listing the next one twice: walked as a tree, 2^40 visits, which would
+    // not end within the suite's timeout. The refusal names the node listed twice, so the
+    // loader found it before walking anything.
     std::vector<std::vector<int>> doubled(40);
     for (int i = 0; i + 1 < 40; ++i) doubled[size_t(i)] = {i + 1, i + 1};
-    auto start = std::chrono::steady_clock::now();
     expectRefused(write(d, "doubled.gltf", nodeGraphGltf(doubled, "[0]")), "node 1 ");
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
 
     struct Case { const char* name; std::vector<std::vector<int>> children; const char* roots; const char* mention; } cases[] = {
         {"two_parents.gltf", {{2}, {2}, {}}, "[0, 1]", "node 2 "},

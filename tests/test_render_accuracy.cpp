@@ -1,6 +1,7 @@
-// Lavapipe's --coverage output against the CPU reference (double precision, 16 x 16
-// stratified samples per pixel, exact distance to the curve), for top-down, oblique and
-// low views of straight, curved, round-capped and butt-capped markings.
+// Lavapipe's --coverage output against the CPU reference (double precision, stratified
+// jittered samples per pixel, at least 32 x 32 and more along long footprints:
+// reference/reference.h; exact distance to the curve), for top-down, oblique and low views
+// of straight, curved, round-capped and butt-capped markings, on the default grid.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +24,6 @@ namespace {
 struct View {
     const char* name;
     Camera cam;
-    double filterMargin; // wide enough that the footprint is never clamped in this view
     double maxMeanError, maxP99Error;
 };
 
@@ -35,9 +35,9 @@ const View kViews[] = {
     // weakest there (butt corners under skewed footprints, tight curves), so those
     // footprints are sliced along their long axis (p99 0.08-0.17 before slicing, 0.02-0.08
     // with it).
-    {"top", {{0.3, 0.2, 42}, {0.3, 0.2, 0}, 45}, 2, 0.008, 0.06},
-    {"oblique", {{-20, -28, 18}, {0, 0, 0}, 45}, 2, 0.010, 0.08},
-    {"low", {{2, -17, 1.6}, {0, 0, 0}, 45}, 16, 0.011, 0.11},
+    {"top", {{0.3, 0.2, 42}, {0.3, 0.2, 0}, 45}, 0.008, 0.06},
+    {"oblique", {{-20, -28, 18}, {0, 0, 0}, 45}, 0.010, 0.08},
+    {"low", {{2, -17, 1.6}, {0, 0, 0}, 45}, 0.011, 0.11},
 };
 
 // `looser` scales the view's error bounds for scenes with many more edges per stroke (dash
@@ -55,7 +55,7 @@ void checkScene(const std::string& name, const Scene& scene, double looser = 1.0
         std::snprintf(target, sizeof target, "%.17g,%.17g,%.17g", v.cam.target.x, v.cam.target.y, v.cam.target.z);
         test::RunResult r = test::runTarmac({"render", file, "--coverage", "--eye", eye, "--target", target,
                                              "--size", std::to_string(kWidth) + "x" + std::to_string(kHeight),
-                                             "--filter-margin", std::to_string(v.filterMargin), "--out", out});
+                                             "--out", out});
         ASSERT_EQ(r.exitCode, 0) << r.err;
         test::expectValidated(r);
         PngImage gpu = readPng(out);
@@ -95,7 +95,13 @@ TEST(Accuracy, BruteForceMatchesGrid) {
     std::vector<std::string> a = common, b = common;
     a.insert(a.end(), {"--out", dir + "/grid.png"});
     b.insert(b.end(), {"--brute-force", "--out", dir + "/brute.png"});
-    ASSERT_EQ(test::runTarmac(a).exitCode, 0);
-    ASSERT_EQ(test::runTarmac(b).exitCode, 0);
-    EXPECT_EQ(readPng(dir + "/grid.png").samples, readPng(dir + "/brute.png").samples);
+    for (const auto& args : {a, b}) {
+        test::RunResult r = test::runTarmac(args);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        test::expectValidated(r);
+    }
+    PngImage grid = readPng(dir + "/grid.png");
+    EXPECT_EQ(grid.samples, readPng(dir + "/brute.png").samples);
+    EXPECT_GT(std::count_if(grid.samples.begin(), grid.samples.end(), [](uint16_t v) { return v > 0; }), 500)
+        << "the view shows the curves (two empty images would be identical too)";
 }

@@ -95,6 +95,7 @@ void SwapchainPresenter::finished(uint32_t slot, const FrameLoopSlot& s, const P
     HeadlessFrame f = readbackFrame(s.readback, s.target.extent, false);
     writePng(path, PngImage{int(f.width), int(f.height), 4, 8, std::move(f.samples)});
     std::printf("screenshot: %s\n", path.c_str());
+    std::fflush(stdout); // a script driving the window waits for this line
 }
 
 } // namespace tarmac

@@ -63,8 +63,11 @@ Flicker flicker(const Frames& tarmac, const Frames& a, const Frames& b) {
     Flicker f;
     f.tarmacChange = meanFrameChange(tarmac);
     f.referenceChange = 0.5 * (meanFrameChange(a) + meanFrameChange(b));
-    double squares = 0, products = 0;
-    size_t n = 0;
+    double squares = 0, products = 0, noise = 0;
+    size_t n = 0, m = 0;
+    for (size_t k = 0; k < a.size(); ++k)
+        for (size_t i = 0; i < a[k].size(); ++i, ++m) noise += 0.5 * (a[k][i] - b[k][i]) * (a[k][i] - b[k][i]);
+    if (m) f.referenceNoise = std::sqrt(noise / double(m));
     for (size_t k = 1; k < tarmac.size(); ++k)
         for (size_t i = 0; i < tarmac[k].size(); ++i) {
             double dt = tarmac[k][i] - tarmac[k - 1][i];

@@ -52,6 +52,9 @@ double meanFrameChange(const std::vector<std::vector<double>>& frames);
 struct Flicker {
     double tarmacChange = 0, referenceChange = 0;
     double tarmacRms = 0, referenceRms = 0;
+    // The reference's own sampling noise per pixel (RMS of one run's error, from the two
+    // runs' difference): a change below it is not resolved.
+    double referenceNoise = 0;
     double ratio() const { return referenceChange > 0 ? tarmacChange / referenceChange : INFINITY; }
     double rmsRatio() const { return referenceRms > 0 ? tarmacRms / referenceRms : INFINITY; }
 };
