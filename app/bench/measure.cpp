@@ -1,6 +1,8 @@
 #include "bench/measure.h"
 
 #include <algorithm>
+#include <deque>
+#include <memory>
 
 #include "gpu/owner.h"
 #include "render/frame_loop.h"
@@ -18,38 +20,80 @@ Timing summarise(std::vector<double> ms) {
     return t;
 }
 
-PassFigures timePasses(const Device& dev, Context& ctx, MarkingMethod method, const Camera& cam,
-                       const FrameSettings& settings) {
-    PassFigures f;
-    FrameLoopSettings ls = hostedLoopSettings(dev, ctx, settings.size, false, false);
-    TargetId target = ctx.addTarget(hostedTarget(ls, false));
-    Owned<FrameLoop, destroyFrameLoop> loop(dev);
-    createFrameLoop(dev, ls, *loop);
+struct PassTimer::Impl {
+    const Device& dev;
+    Context& ctx;
+    MarkingMethod method;
+    ViewDesc view;
+    TargetId target = 0;
+    Owned<FrameLoop, destroyFrameLoop> loop;
+    std::deque<bool> timedInFlight; // frames are read back in the order they were rendered
     std::vector<double> marking, ground;
-    int frame = 0;
-    ReadbackPresenter keep(false, [&](uint64_t, HeadlessFrame&&, const PassTimes& t) {
-        if (frame++ < settings.warmup) return;
-        marking.push_back(t.markingMs);
-        ground.push_back(t.groundMs);
-    });
-    ViewDesc view = cameraViewDesc(cam, settings.size, {});
-    for (int i = 0; i < settings.warmup + settings.repeats; ++i) renderFrame(*loop, keep, recordViews(ctx, target, {view}));
-    finishFrames(*loop, keep);
-    f.marking = summarise(marking);
-    f.groundMs = summarise(ground).median;
+    ReadbackPresenter keep;
 
-    f.counted = method == MarkingMethod::Seed || method == MarkingMethod::Tarmac;
+    Impl(const Device& d, Context& c, MarkingMethod m, const Camera& cam, VkExtent2D size)
+        : dev(d), ctx(c), method(m), view(cameraViewDesc(cam, size, {})), loop(d),
+          keep(false, [this](uint64_t, HeadlessFrame&&, const PassTimes& t) {
+              bool timed = timedInFlight.front();
+              timedInFlight.pop_front();
+              if (!timed) return;
+              marking.push_back(t.markingMs);
+              ground.push_back(t.groundMs);
+          }) {
+        FrameLoopSettings ls = hostedLoopSettings(dev, ctx, size, false, false);
+        target = ctx.addTarget(hostedTarget(ls, false));
+        createFrameLoop(dev, ls, *loop);
+    }
+};
+
+PassTimer::PassTimer(const Device& dev, Context& ctx, MarkingMethod method, const Camera& cam, VkExtent2D size)
+    : impl_(std::make_unique<Impl>(dev, ctx, method, cam, size)) {}
+PassTimer::~PassTimer() = default;
+
+void PassTimer::frame(bool timed) {
+    Impl& m = *impl_;
+    m.timedInFlight.push_back(timed);
+    renderFrame(*m.loop, m.keep, recordViews(m.ctx, m.target, {m.view}));
+}
+
+PassFigures PassTimer::finish() {
+    Impl& m = *impl_;
+    finishFrames(*m.loop, m.keep);
+    PassFigures f;
+    f.marking = summarise(m.marking);
+    f.groundMs = summarise(m.ground).median;
+    f.counted = m.method == MarkingMethod::Seed || m.method == MarkingMethod::Tarmac;
     if (f.counted) {
+        ViewDesc view = m.view;
         view.collectStats = true;
         ReadbackPresenter discard(false, [](uint64_t, HeadlessFrame&&, const PassTimes&) {});
-        renderFrame(*loop, discard, recordViews(ctx, target, {view}));
-        finishFrames(*loop, discard);
-        PassStats st = ctx.passStats(lastSlot(*loop));
+        renderFrame(*m.loop, discard, recordViews(m.ctx, m.target, {view}));
+        finishFrames(*m.loop, discard);
+        PassStats st = m.ctx.passStats(lastSlot(*m.loop));
         f.segmentsMean = st.pixels ? double(st.evaluated) / double(st.pixels) : 0.0;
         f.segmentsMax = st.maxEvaluatedPerPixel;
         f.listedMean = st.pixels ? double(st.listed) / double(st.pixels) : 0.0;
     }
     return f;
+}
+
+std::vector<PassFigures> timeInterleaved(const Device& dev, const std::vector<Context*>& contexts,
+                                         const std::vector<MarkingMethod>& methods, const Camera& cam,
+                                         const FrameSettings& settings) {
+    std::vector<std::unique_ptr<PassTimer>> timers;
+    for (size_t i = 0; i < contexts.size(); ++i)
+        timers.push_back(std::make_unique<PassTimer>(dev, *contexts[i], methods[i], cam, settings.size));
+    for (int w = 0; w < settings.warmup; ++w)
+        for (auto& t : timers) t->frame(false);
+    for (int round = 0; round < settings.repeats; ++round)
+        for (size_t k = 0; k < timers.size(); ++k) {
+            size_t i = (k + size_t(round)) % timers.size();
+            if (methods[i] == MarkingMethod::Brute && round >= kBruteTimedFrames) continue;
+            timers[i]->frame(true);
+        }
+    std::vector<PassFigures> out;
+    for (auto& t : timers) out.push_back(t->finish());
+    return out;
 }
 
 std::vector<double> renderCoverage(const Device& dev, Context& ctx, const Camera& cam, VkExtent2D size) {

@@ -35,11 +35,36 @@ struct PassFigures {
     double listedMean = 0;   // list entries read per such pixel (each a segment load)
 };
 
-// Times the context's scene (set up with `method`) rendering `cam` at settings.size,
-// then counts its evaluations in a frame of their own (the counters' atomics would slow
-// the timed ones). Frames go through the public API, as any host's.
-PassFigures timePasses(const Device& dev, Context& ctx, MarkingMethod method, const Camera& cam,
-                       const FrameSettings& settings);
+// One method's frames of one view, rendered one at a time when asked, so that the bench
+// can interleave methods frame by frame (the machine's load then falls on all of them
+// alike). Frames go through the public API, as any host's.
+class PassTimer {
+public:
+    PassTimer(const Device& dev, Context& ctx, MarkingMethod method, const Camera& cam, VkExtent2D size);
+    ~PassTimer();
+    PassTimer(const PassTimer&) = delete;
+    PassTimer& operator=(const PassTimer&) = delete;
+    // One frame; a warm-up frame's times are not kept.
+    void frame(bool timed);
+    // Waits for the frames, summarises the timed ones, then counts the evaluations in a
+    // frame of their own (the counters' atomics would slow the timed ones).
+    PassFigures finish();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Brute force's frames take seconds: after the same warm-up as every method, it is timed
+// over at most this many frames (its noise is small against its time).
+constexpr int kBruteTimedFrames = 3;
+
+// Every method of `contexts` on one view: `settings.warmup` frames each, then
+// `settings.repeats` timed frames each (brute force at most kBruteTimedFrames), method
+// after method within each round and the order rotated by one each round.
+std::vector<PassFigures> timeInterleaved(const Device& dev, const std::vector<Context*>& contexts,
+                                         const std::vector<MarkingMethod>& methods, const Camera& cam,
+                                         const FrameSettings& settings);
 
 // The context's coverage of `cam` at `size`, row-major, row 0 at the top, in [0, 1].
 std::vector<double> renderCoverage(const Device& dev, Context& ctx, const Camera& cam, VkExtent2D size);

@@ -57,7 +57,7 @@ void printTable(FILE* out, const BenchResults& r) {
     }
     if (r.scaling.empty()) return;
     std::fprintf(out, "\n%-14s %-7s %9s %8s %10s %22s %18s %9s %9s %9s\n", "scaling", "method", "segments", "side m",
-                 "image", "marking ms [q1-q3]", "segs/px max listed", "GPU MiB", "prep ms", "peak MiB");
+                 "image", "marking ms [q1-q3]", "segs/px max listed", "GPU MiB", "prep ms", "scene MiB");
     for (const ScalingRun& s : r.scaling) {
         char timing[64], image[32], segs[32];
         std::snprintf(timing, sizeof timing, "%.2f [%.2f-%.2f]", s.passes.marking.median, s.passes.marking.q1,
@@ -65,8 +65,8 @@ void printTable(FILE* out, const BenchResults& r) {
         std::snprintf(image, sizeof image, "%ux%u", s.size.width, s.size.height);
         if (s.passes.counted) std::snprintf(segs, sizeof segs, "%.2f %u %.1f", s.passes.segmentsMean, s.passes.segmentsMax, s.passes.listedMean);
         else std::snprintf(segs, sizeof segs, "-");
-        std::fprintf(out, "%-14s %-7s %9zu %8.0f %10s %22s %18s %9.2f %9.1f %9.0f\n", s.series.c_str(), s.method.c_str(),
-                     s.segments, s.side, image, timing, segs, mib(s.gpuBytes), s.preprocessMs, s.peakRssMiB);
+        std::fprintf(out, "%-14s %-7s %9zu %8.0f %10s %22s %18s %9.2f %9.1f %9.1f\n", s.series.c_str(), s.method.c_str(),
+                     s.segments, s.side, image, timing, segs, mib(s.gpuBytes), s.preprocessMs, s.sceneMiB);
     }
 }
 
@@ -138,15 +138,15 @@ std::vector<std::string> writeCsv(const std::string& dir, const BenchResults& r)
         bench += line;
     }
     std::string scaling = "series,method,segments,side_m,width,height,pixels,marking_median_ms,marking_q1_ms,"
-                          "marking_q3_ms,segments_mean,segments_max,listed_mean,gpu_bytes,preprocess_ms,peak_rss_mib\n";
+                          "marking_q3_ms,segments_mean,segments_max,listed_mean,gpu_bytes,preprocess_ms,scene_mib\n";
     for (const ScalingRun& s : r.scaling) {
-        std::snprintf(line, sizeof line, "%s,%s,%zu,%.1f,%u,%u,%u,%.4f,%.4f,%.4f,%s,%s,%s,%zu,%.3f,%.1f\n",
+        std::snprintf(line, sizeof line, "%s,%s,%zu,%.1f,%u,%u,%u,%.4f,%.4f,%.4f,%s,%s,%s,%zu,%.3f,%.3f\n",
                       csvField(s.series).c_str(), s.method.c_str(), s.segments, s.side, s.size.width, s.size.height,
                       s.size.width * s.size.height, s.passes.marking.median, s.passes.marking.q1, s.passes.marking.q3,
                       s.passes.counted ? std::to_string(s.passes.segmentsMean).c_str() : "",
                       s.passes.counted ? std::to_string(s.passes.segmentsMax).c_str() : "",
                       s.passes.counted ? std::to_string(s.passes.listedMean).c_str() : "", s.gpuBytes, s.preprocessMs,
-                      s.peakRssMiB);
+                      s.sceneMiB);
         scaling += line;
     }
     std::string a = dir + "/bench.csv", b = dir + "/scaling.csv";

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <string>
 
 #include "bench/scaling.h"
@@ -12,14 +11,6 @@
 namespace tarmac {
 
 namespace {
-
-double peakRssMiB() {
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line))
-        if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0; // kB
-    return 0;
-}
 
 double msSince(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -75,48 +66,65 @@ BenchResults runBench(const Device& dev, const ReadyScene& ready, const BenchOpt
                                                int(o.errorSize.height), o.reference));
         progress(++done, total, "reference at " + v.name);
     }
+    // Every method's context at once, so that each view's frames interleave the methods.
+    std::vector<std::unique_ptr<Context>> contexts;
+    std::vector<Context*> ctxs;
+    std::vector<MarkingMethod> methods;
     for (const Setup& s : runs) {
-        std::unique_ptr<Context> m = methodContext(dev, ready, s.options);
-        SceneInfo info = m->sceneInfo();
-        for (size_t i = 0; i < views.size(); ++i) {
+        contexts.push_back(methodContext(dev, ready, s.options));
+        ctxs.push_back(contexts.back().get());
+        methods.push_back(s.method);
+    }
+    std::vector<std::vector<MethodRun>> perSetup(runs.size());
+    for (size_t i = 0; i < views.size(); ++i) {
+        std::vector<PassFigures> passes = timeInterleaved(dev, ctxs, methods, views[i].camera, o.frames);
+        for (size_t k = 0; k < runs.size(); ++k) {
+            const Setup& s = runs[k];
+            SceneInfo info = contexts[k]->sceneInfo();
             MethodRun r;
             r.method = methodName(s.method);
             r.setting = s.method == MarkingMethod::Bitmap ? texelName(s.options.bitmapTexel) : info.setting;
             r.view = views[i].name;
-            FrameSettings frames = o.frames;
-            if (s.method == MarkingMethod::Brute) frames.warmup = 0, frames.repeats = 1; // seconds a frame: noise is small
-            r.passes = timePasses(dev, *m, s.method, views[i].camera, frames);
-            r.error = coverageError(renderCoverage(dev, *m, views[i].camera, o.errorSize), references[i]);
+            r.passes = passes[k];
+            r.error = coverageError(renderCoverage(dev, *contexts[k], views[i].camera, o.errorSize), references[i]);
             r.gpuBytes = info.gpuBytes;
             r.preprocessMs = scene.prepareMs + info.preprocessMs;
-            res.runs.push_back(r);
+            perSetup[k].push_back(r);
             progress(++done, total, r.method + " at " + r.view);
         }
     }
+    for (auto& runsOfSetup : perSetup) res.runs.insert(res.runs.end(), runsOfSetup.begin(), runsOfSetup.end());
+    contexts.clear();
+    ctxs.clear();
 
-    // Scaling: tarmac (and brute force while it is affordable) on synthetic scenes.
+    // Scaling: tarmac (and brute force while it is affordable) on synthetic scenes, timed
+    // the same way. Preprocessing is the preparation alone (not the scene's generation),
+    // memory the prepared scene's own (CPU) and its GPU buffers.
     for (const char* series : {"fixed area", "fixed density"}) {
         for (size_t n : o.segmentCounts) {
             double side = std::string(series) == "fixed area" ? kFixedAreaSide : fixedDensitySide(n);
-            auto prepStart = std::chrono::steady_clock::now();
             ReadyScene synthetic = prepareScene(wrapScene(syntheticScene(n, side)), o.grid);
-            double prepMs = msSince(prepStart);
-            for (MarkingMethod method : {MarkingMethod::Tarmac, MarkingMethod::Brute}) {
-                if (method == MarkingMethod::Brute && n > o.bruteUpTo) continue;
-                std::unique_ptr<Context> m = methodContext(dev, synthetic, {method});
+            std::vector<MarkingMethod> scaled = {MarkingMethod::Tarmac};
+            if (n <= o.bruteUpTo) scaled.push_back(MarkingMethod::Brute);
+            std::vector<std::unique_ptr<Context>> owned;
+            std::vector<Context*> scaledCtxs;
+            for (MarkingMethod method : scaled) {
+                owned.push_back(methodContext(dev, synthetic, {method}));
+                scaledCtxs.push_back(owned.back().get());
+            }
+            Camera cam = std::string(series) == "fixed area" ? scalingCamera() : fixedDensityCamera();
+            std::vector<PassFigures> passes = timeInterleaved(dev, scaledCtxs, scaled, cam, o.scalingFrames);
+            for (size_t k = 0; k < scaled.size(); ++k) {
                 ScalingRun r;
                 r.series = series;
-                r.method = methodName(method);
+                r.method = methodName(scaled[k]);
                 r.segments = synthetic.segmentCount();
                 r.side = side;
                 r.size = o.scalingFrames.size;
-                FrameSettings frames = o.scalingFrames;
-                if (method == MarkingMethod::Brute) frames.warmup = 0, frames.repeats = 1; // seconds a frame
-                r.passes = timePasses(dev, *m, method,
-                                      std::string(series) == "fixed area" ? scalingCamera() : fixedDensityCamera(), frames);
-                r.gpuBytes = m->sceneInfo().gpuBytes;
-                r.preprocessMs = prepMs;
-                r.peakRssMiB = peakRssMiB();
+                r.passes = passes[k];
+                r.gpuBytes = owned[k]->sceneInfo().gpuBytes;
+                r.preprocessMs = synthetic.prepareMs();
+                r.sceneMiB = double(hostBytes(preparedOf(synthetic))) / (1024.0 * 1024.0);
                 res.scaling.push_back(r);
             }
             progress(++done, total, std::string(series) + " " + std::to_string(n) + " segments");
@@ -124,20 +132,27 @@ BenchResults runBench(const Device& dev, const ReadyScene& ready, const BenchOpt
     }
     if (!o.imageSizes.empty()) {
         Camera cam = defaultCamera(scene.scene);
+        std::vector<MarkingMethod> sized = {MarkingMethod::Tarmac, MarkingMethod::Empty};
+        std::vector<std::unique_ptr<Context>> owned;
+        std::vector<Context*> sizedCtxs;
+        for (MarkingMethod method : sized) {
+            owned.push_back(methodContext(dev, ready, {method}));
+            sizedCtxs.push_back(owned.back().get());
+        }
         for (VkExtent2D size : o.imageSizes) {
-            for (MarkingMethod method : {MarkingMethod::Tarmac, MarkingMethod::Empty}) {
-                std::unique_ptr<Context> m = methodContext(dev, ready, {method});
+            FrameSettings frames = o.scalingFrames;
+            frames.size = size;
+            std::vector<PassFigures> passes = timeInterleaved(dev, sizedCtxs, sized, cam, frames);
+            for (size_t k = 0; k < sized.size(); ++k) {
                 ScalingRun r;
                 r.series = "image size";
-                r.method = methodName(method);
+                r.method = methodName(sized[k]);
                 r.segments = scene.segments.size();
                 r.size = size;
-                FrameSettings frames = o.scalingFrames;
-                frames.size = size;
-                r.passes = timePasses(dev, *m, method, cam, frames);
-                r.gpuBytes = m->sceneInfo().gpuBytes;
+                r.passes = passes[k];
+                r.gpuBytes = owned[k]->sceneInfo().gpuBytes;
                 r.preprocessMs = scene.prepareMs;
-                r.peakRssMiB = peakRssMiB();
+                r.sceneMiB = double(hostBytes(scene)) / (1024.0 * 1024.0);
                 res.scaling.push_back(r);
             }
             progress(++done, total, "image " + std::to_string(size.width) + "x" + std::to_string(size.height));

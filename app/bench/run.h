@@ -15,7 +15,7 @@ struct BenchOptions {
     FrameSettings frames;                 // the views' timed frames
     VkExtent2D errorSize{320, 180};       // the error pass (the reference costs per pixel)
     std::vector<MarkingMethod> methods{std::begin(kAllMarkingMethods), std::end(kAllMarkingMethods)};
-    std::vector<double> texels{0.05, 0.1, 0.2}; // one bitmap run per texel size, metres
+    std::vector<double> texels{0.1, 0.2, 0.5}; // one bitmap run per texel size, metres (5 cm needs ~1.7 GiB)
     ReferenceOptions reference;
     // Scaling runs; none when `segmentCounts` and `imageSizes` are empty.
     std::vector<size_t> segmentCounts;
@@ -33,8 +33,8 @@ struct ScalingRun {
     VkExtent2D size{};
     PassFigures passes;
     size_t gpuBytes = 0;
-    double preprocessMs = 0;
-    double peakRssMiB = 0; // the process's peak resident memory so far
+    double preprocessMs = 0; // the preparation alone (PreparedScene::prepareMs)
+    double sceneMiB = 0;     // the prepared scene's own CPU memory (hostBytes), beside gpuBytes
 };
 
 struct BenchResults {

@@ -26,12 +26,15 @@ and frames:
   brute   tarmac's evaluation of every segment for every pixel (no grid)
   bitmap  the markings baked into a mipmapped texture, trilinear, 16x anisotropic
   empty   a full-screen pass writing a constant: the floor
-For each: the marking pass's GPU time (timestamp queries: warm-up frames, then the
-median and quartiles of the repeats), the ground pass's, the coverage error against the
+For each: the marking pass's GPU time (timestamp queries: 2 warm-up frames for every
+method, then the median and quartiles of the repeats, the methods interleaved frame by
+frame so the machine's load falls on all alike; brute force at most 3 timed frames, each
+takes seconds), the ground pass's, the coverage error against the
 CPU reference (mean and p99 of |error| over covered pixels, ink ratio), segments
-evaluated per pixel (brute force: all of them), GPU memory and preprocessing time. Then scaling runs: synthetic
+evaluated per pixel (brute force: all of them), GPU memory and preprocessing time (the preparation alone). Then scaling runs: synthetic
 scenes of 5 m segments from 100 to 1,000,000 at a fixed area (1 km^2) and a fixed
-density (10,000 per km^2) at 320x180, and image sizes. Writes a table to stdout, bench.csv,
+density (10,000 per km^2) at 320x180, each with the prepared scene's own CPU memory
+beside its GPU memory, and image sizes. Writes a table to stdout, bench.csv,
 scaling.csv and the plots speed_error.png, scaling_segments.png, scaling_size.png
 (drawn by gnuplot) into --out-dir.
 
@@ -40,7 +43,8 @@ scaling.csv and the plots speed_error.png, scaling_segments.png, scaling_size.pn
   --error-size WxH   the error pass's image size (default 320x180)
   --repeats N        timed frames per measurement, after 2 warm-up frames (default 9)
   --methods LIST     comma-separated subset of seed,tarmac,brute,bitmap,empty (default all)
-  --texels LIST      the bitmap's texel sizes in metres (default 0.05,0.1,0.2)
+  --texels LIST      the bitmap's texel sizes in metres (default 0.1,0.2,0.5; 0.05 needs
+                     about 1.7 GiB)
   --segments LIST    the scaling runs' segment counts (default 100,1000,10000,100000,1000000)
   --no-scaling       only the views
   --out-dir DIR      where the CSV files and plots go (default bench-results)

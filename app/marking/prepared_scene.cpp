@@ -133,4 +133,23 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     return p;
 }
 
+namespace {
+template <class T> size_t bytesOf(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+} // namespace
+
+size_t hostBytes(const PreparedScene& p) {
+    const Scene& s = p.scene;
+    size_t n = sizeof p + bytesOf(s.markings) + bytesOf(s.ground) + bytesOf(s.materials) + bytesOf(s.textures) +
+               bytesOf(s.runways) + bytesOf(s.taxiRoute);
+    for (const Marking& m : s.markings) n += bytesOf(m.points) + bytesOf(m.normals);
+    for (const GroundMesh& g : s.ground) n += bytesOf(g.positions) + bytesOf(g.uvs) + bytesOf(g.indices);
+    for (const Texture& t : s.textures) n += bytesOf(t.rgba);
+    n += bytesOf(p.segments) + bytesOf(p.grid.levels) + bytesOf(p.grid.standIns) + bytesOf(p.grid.paints) +
+         bytesOf(p.grid.table) + bytesOf(p.grid.lists) + bytesOf(p.grid.tableOffsets);
+    for (const Grid& g : p.grid.levels) n += bytesOf(g.table) + bytesOf(g.lists);
+    n += bytesOf(p.gpuSegments) + bytesOf(p.gpuMarkings) + bytesOf(p.gpuLevels) + bytesOf(p.groundVertices) +
+         bytesOf(p.groundIndices) + bytesOf(p.flatDraws) + bytesOf(p.raisedDraws);
+    return n;
+}
+
 } // namespace tarmac

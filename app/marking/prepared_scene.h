@@ -39,4 +39,9 @@ struct PreparedScene {
 // centre) so float keeps sub-millimetre precision across an airport.
 PreparedScene prepareScene(Scene scene, const GridOptions& grid = {});
 
+// The CPU memory a prepared scene holds (its vectors' capacities: the scene, segments,
+// every level's grid, the flattened buffers' images, the ground), what a host keeps per
+// scene beside its GPU buffers.
+size_t hostBytes(const PreparedScene& p);
+
 } // namespace tarmac
