@@ -141,8 +141,7 @@ TEST(AptDat, MalformedRowsAreRefusedWithFileAndLine) {
         {"100 30 1 0 0.25 0 0 0 13 41.5 2.1 0 0 2 0 0 0\n", "test.dat:5: a 100 (runway) row needs 26 fields"},
         {"100 x 1 0 0.25 0 0 0 13 41.5 2.1 0 0 2 0 0 0 31 41.6 2.2 0 0 2 0 0 0\n", "test.dat:5: runway width 'x'"},
         {"120 A\n111 91.0 2.0\n115 41.0 2.0\n", "test.dat:6: node latitude 91.0 is outside"},
-        {"120 A\n111 41.0 2.0 1 2\n115 41.0 2.1\n", "test.dat:6: two line codes on one node"},
-        {"120 A\n112 41.0 2.0 41.0\n115 41.0 2.1\n", "test.dat:6: a 112 (node) row needs 5 to 7 fields"},
+        {"120 A\n112 41.0 2.0 41.0\n115 41.0 2.1\n", "test.dat:6: a 112 (node) row needs 5 to 13 fields"},
         {"111 41.0 2.0\n", "test.dat:5: node row 111 outside a 110, 120 or 130 feature"},
         {"110 1 0.25 0 Apron\n111 41.0 2.0\n111 41.1 2.0\n115 41.1 2.1\n", "test.dat:8: a 110 ring must close"},
         {"abc\n", "test.dat:5: row code 'abc' is not a number"},
@@ -194,7 +193,7 @@ TEST(AptDat, SplitCornersAndRepeatedNodesMerge) {
     EXPECT_NEAR(n[1].in.x, 41.0, 1e-12);            // the mirror of the first record's handle
     EXPECT_NEAR(n[1].in.y, 2.0, 1e-12);
     EXPECT_EQ(n[1].out, glm::dvec2(41.001, 2.0));   // the last record is straight
-    EXPECT_EQ(n[1].lineCode, 3);                    // codes of the last record
+    EXPECT_EQ(n[1].lineCodes, std::vector<int>{3}); // codes of the last record
     EXPECT_EQ(a.features[0].nodeRecords, 6);
 }
 
@@ -214,9 +213,9 @@ TEST(AptDat, EmptyFeaturesAndOnePointChainsAreSkippedAndCounted) {
 TEST(AptDat, LineAndLightCodesInEitherOrder) {
     AptAirport a = read(airport("120 A\n111 41.0 2.0 102 1\n111 41.0 2.001 3 101\n115 41.0 2.002\n"));
     const std::vector<AptNode>& n = a.features[0].chains[0].nodes;
-    EXPECT_EQ(n[0].lineCode, 1);
+    EXPECT_EQ(n[0].lineCodes, std::vector<int>{1});
     EXPECT_EQ(n[0].lightCode, 102);
-    EXPECT_EQ(n[1].lineCode, 3);
+    EXPECT_EQ(n[1].lineCodes, std::vector<int>{3});
     EXPECT_EQ(n[1].lightCode, 101);
     AptImport imp = buildAptScene(a, "t");
     EXPECT_EQ(imp.stats.lightSegments, 2);
@@ -520,7 +519,106 @@ TEST(AptShared, ImportAndGridOfAll32) {
         marked += !p.segments.empty();
     }
     std::printf("import + grid of %zu airports: %zu with markings, %zu segments\n", codes.size(), marked, segments);
-    // 18 of 32 when written; 7 give an empty scene (heliports, unpaved fields: issue 18).
-    EXPECT_GE(marked, 18u);
-    EXPECT_GT(segments, 10000u); // 11,237 when written
+    // 13 of 32 when written: the others are heliports, or unpaved fields, whose runways
+    // carry no paint (AptRunway.UnpavedRunwaysAreNotPaintedAndShouldersAreCounted).
+    EXPECT_GE(marked, 13u);
+    EXPECT_GT(segments, 10000u); // 11,040 when written
+}
+
+// The taxi path on an apt.dat airport follows its longest taxiway centre line (painted
+// yellow, line type 1 or 51), not a line across the scene's bounds.
+TEST(AptShared, TaxiRouteFollowsTheLongestCentreLine) {
+    Scene scene = importAptDat(sharedFile(), "KBJC").scene;
+    ASSERT_GE(scene.taxiRoute.size(), 2u);
+    double length = 0;
+    for (size_t i = 1; i < scene.taxiRoute.size(); ++i) length += glm::length(scene.taxiRoute[i] - scene.taxiRoute[i - 1]);
+    std::printf("KBJC taxi route: %zu points, %.0f m\n", scene.taxiRoute.size(), length);
+    EXPECT_GT(length, 200.0);
+    // Every route point is a point of a yellow marking (the centre line drawn there).
+    for (glm::dvec2 p : scene.taxiRoute) {
+        double nearest = 1e300;
+        for (const Marking& m : scene.markings)
+            if (m.color.x > m.color.z + 0.2f) // yellow: red well over blue
+                for (glm::dvec2 q : m.points) nearest = std::min(nearest, glm::length(q - p));
+        EXPECT_LT(nearest, 0.01);
+    }
+}
+
+// WorldEditor's nodes with two line codes (St Petersburg, Sochi: `111 lat lon 20 22`): each
+// code is a marking of its own, starting at the first node that carries it and running on
+// while the following nodes carry it too. Was refused whole ("two line codes on one node").
+TEST(AptDat, EveryLineCodeOnANodeIsDrawn) {
+    // Nodes 0-2 carry 1 and 3, node 3 only 1: line 1 runs the whole chain, line 3 its first
+    // three segments (the one from node 3 does not carry it).
+    AptAirport a = read(airport("120 A\n111 41.0 2.0 1 3\n111 41.0 2.001 3 1 102\n111 41.0 2.002 1 3\n"
+                                "111 41.0 2.003 1\n115 41.0 2.004\n"));
+    const std::vector<AptNode>& n = a.features[0].chains[0].nodes;
+    EXPECT_EQ(n[0].lineCodes, (std::vector<int>{1, 3}));
+    EXPECT_EQ(n[1].lineCodes, (std::vector<int>{3, 1}));
+    EXPECT_EQ(n[1].lightCode, 102);
+    AptImport imp = buildAptScene(a, "t");
+    EXPECT_EQ(imp.stats.segments, 4);
+    EXPECT_EQ(imp.stats.lightSegments, 1);
+    // Markings are named by their line type: the longest of each spans its segments.
+    size_t one = 0, three = 0;
+    double oneLength = 0, threeLength = 0;
+    for (const Marking& m : imp.scene.markings) {
+        double length = 0;
+        for (size_t i = 1; i < m.points.size(); ++i) length += glm::length(m.points[i] - m.points[i - 1]);
+        if (m.name.find("line 1 ") != std::string::npos) ++one, oneLength = std::max(oneLength, length);
+        if (m.name.find("line 3 ") != std::string::npos) ++three, threeLength = std::max(threeLength, length);
+    }
+    EXPECT_GE(one, 1u);
+    EXPECT_GE(three, 1u);
+    // 0.001 degree of longitude at 41 degrees north: 84 m; line 1 spans 4, line 3 spans 3.
+    EXPECT_NEAR(oneLength, 4 * 84.0, 4.0);
+    EXPECT_NEAR(threeLength, 3 * 84.0, 4.0);
+}
+
+// What the import leaves out is said under its own name: rows it does not read are not
+// "skipped" lights (the summary said "skipped rows not used" when nothing was lit).
+TEST(AptDat, SummaryNamesWhatIsLeftOut) {
+    AptImport imp = buildAptScene(read(airport("1300 41.0 2.0 90 gate jets Gate 1\n120 A\n111 41.0 2.0 1\n115 41.0 2.001\n")),
+                                  "t");
+    std::string summary = importSummary(imp);
+    EXPECT_NE(summary.find("left out: rows not read: 1300 x1"), std::string::npos) << summary;
+    EXPECT_EQ(summary.find("light"), std::string::npos) << summary;
+    EXPECT_EQ(summary.find("skipped"), std::string::npos) << summary;
+    imp = buildAptScene(read(airport("120 A\n111 41.0 2.0 1 102\n115 41.0 2.001\n")), "t");
+    EXPECT_NE(importSummary(imp).find("left out: lights on 1 segments (not drawn)"), std::string::npos) << importSummary(imp);
+}
+
+// Unpaved runways carry no paint: a grass (3), dirt (4), gravel (5) or snow (14) runway
+// with the precision markings code draws its surface and nothing on it, and the summary
+// says so; shoulders (field 3) are counted as not drawn.
+TEST(AptRunway, UnpavedRunwaysAreNotPaintedAndShouldersAreCounted) {
+    for (int surface : {3, 4, 5, 12, 14}) {
+        std::string row = "100 30 " + std::to_string(surface) +
+                          " 0 0.25 0 0 0 09 41.0 2.0 0 0 3 0 0 0 27 41.0 2.02 0 0 3 0 0 0\n";
+        AptImport imp = buildAptScene(read(airport(row)), "t");
+        EXPECT_TRUE(imp.scene.markings.empty()) << "surface " << surface;
+        EXPECT_EQ(imp.scene.ground.size(), 1u) << "surface " << surface << ": its surface is drawn";
+        EXPECT_NE(importSummary(imp).find("1 unpaved runways' markings (they carry no paint)"), std::string::npos)
+            << importSummary(imp);
+    }
+    AptImport paved = buildAptScene(
+        read(airport("100 30 1 2 0.25 0 0 0 09 41.0 2.0 0 0 3 0 0 0 27 41.0 2.02 0 0 3 0 0 0\n")), "t");
+    EXPECT_FALSE(paved.scene.markings.empty());
+    EXPECT_EQ(paved.stats.shouldersNotDrawn, 1);
+    EXPECT_NE(importSummary(paved).find("1 runway shoulders (not drawn)"), std::string::npos) << importSummary(paved);
+}
+
+// An airport in the 810 layout (code-10 rows only) is refused by name, not opened empty
+// with exit 0 ("rows not used: 10 x258" was all a user got).
+TEST(AptDat, The810LayoutIsRefusedNotOpenedEmpty) {
+    std::string rows = "10 41.0 2.0 09x 90.0 3000 0.0 0.0 150 111111 01 0 0 0.25 0 0300.0300\n"
+                       "10 41.001 2.0 xxx 90.0 500 0.0 0.0 75 111111 01 0 0 0.25 0 0300.0300\n";
+    try {
+        buildAptScene(read(airport(rows)), "old.dat");
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        std::string what = e.what();
+        EXPECT_NE(what.find("old.dat:"), std::string::npos) << what;
+        EXPECT_NE(what.find("TEST is in the 810 layout (2 code-10"), std::string::npos) << what;
+    }
 }

@@ -13,6 +13,13 @@ namespace tarmac {
 
 namespace {
 
+// Airport codes are upper case in the files; a user's "kbjc" means KBJC.
+bool sameCode(const std::string& a, const std::string& b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+        return std::toupper((unsigned char)x) == std::toupper((unsigned char)y);
+    });
+}
+
 // Row codes (apt.dat 1100 specification, "Row codes").
 constexpr int kLandAirport = 1, kSeaplaneBase = 16, kHeliport = 17;
 constexpr int kRunway = 100, kPavement = 110, kLinearFeature = 120, kBoundary = 130;
@@ -157,6 +164,7 @@ private:
         rw.width = r_.number(1, "runway width");
         if (!(rw.width > 0)) r_.fail("runway width must be positive");
         rw.surface = r_.integer(2, "runway surface");
+        rw.shoulder = r_.integer(3, "runway shoulder");
         for (int e = 0; e < 2; ++e) {
             size_t b = 8 + 9 * size_t(e);
             AptRunwayEnd& end = rw.ends[e];
@@ -204,13 +212,14 @@ private:
     }
 
     // 111 lat lon [codes]; 112 lat lon ctl-lat ctl-lon [codes]; 113/114 the same, closing
-    // the ring; 115/116 the same, ending an open chain. Codes: up to one line type (< 100)
-    // and one light (>= 100), in either order.
+    // the ring; 115/116 the same, ending an open chain. Codes: line types (< 100) and
+    // lights (>= 100) in any order, up to 8 (WorldEditor keeps a set per node: each line
+    // type is drawn, as it draws them).
     void node(int code) {
         if (!features_ || a_.features.empty()) r_.fail("node row " + std::to_string(code) + " outside a 110, 120 or 130 feature");
         bool curved = code == 112 || code == 114 || code == 116;
         size_t base = curved ? 5 : 3;
-        r_.needFields(base, base + 2, ("a " + std::to_string(code) + " (node)").c_str());
+        r_.needFields(base, base + 8, ("a " + std::to_string(code) + " (node)").c_str());
         ++a_.features.back().nodeRecords;
         ++a_.nodeRecords;
         ++chainRecords_;
@@ -226,10 +235,15 @@ private:
         for (size_t i = base; i < r_.size(); ++i) {
             int c = r_.integer(i, "line or light code");
             if (c < 0) r_.fail("line or light code must not be negative");
-            bool light = c >= kFirstLightCode;
-            if (light ? haveLight : haveLine) r_.fail(std::string("two ") + (light ? "light" : "line") + " codes on one node");
-            (light ? n.lightCode : n.lineCode) = c;
-            (light ? haveLight : haveLine) = true;
+            if (c >= kFirstLightCode) {
+                n.lightCode = c; // lights are counted, not drawn: the last one stands
+                haveLight = true;
+            } else if (c != 0 && std::find(n.lineCodes.begin(), n.lineCodes.end(), c) == n.lineCodes.end()) {
+                n.lineCodes.push_back(c);
+                haveLine = true;
+            } else {
+                haveLine = true; // 0 (no line) or a code repeated on the node: nothing more to draw
+            }
         }
         if (!chainOpen_) {
             chain_ = AptChain{};
@@ -243,7 +257,7 @@ private:
             // the first record's incoming handle and the last's outgoing handle and codes.
             AptNode& m = nodes.back();
             m.out = n.out;
-            if (haveLine || haveLight) m.lineCode = n.lineCode, m.lightCode = n.lightCode;
+            if (haveLine || haveLight) m.lineCodes = n.lineCodes, m.lightCode = n.lightCode;
             m.row = n.row;
             ++chainMerges_;
         } else {
@@ -307,7 +321,7 @@ AptAirport readAptDat(std::istream& in, const std::string& source, const std::st
         if (!isAirportHeader(code)) continue;
         std::string found = headerCode(r);
         codes.push_back(found);
-        if (found != icao) continue;
+        if (!sameCode(found, icao)) continue;
         AptAirport a;
         a.icao = found;
         a.name = r.rest(5);

@@ -17,7 +17,10 @@ namespace tarmac {
 struct AptNode {
     glm::dvec2 pos{0};
     glm::dvec2 in{0}, out{0};
-    int lineCode = 0;  // line type of the segment that starts here (0: none)
+    // Line types of the segment that starts here, in the record's order (none: no line).
+    // WorldEditor writes several on one node (`111 lat lon 20 22`): each is its own
+    // marking, which runs on while the following nodes carry the same code.
+    std::vector<int> lineCodes;
     int lightCode = 0; // light type of that segment (0: none); lights are not markings
     int row = 0;       // file line of the node's (last) record
 };
@@ -51,6 +54,7 @@ struct AptRunwayEnd {
 struct AptRunway {
     double width = 0; // metres
     int surface = 0;
+    int shoulder = 0; // 0 none, 1 asphalt, 2 concrete (field 3)
     AptRunwayEnd ends[2];
     int row = 0;
 };

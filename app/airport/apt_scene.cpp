@@ -1,5 +1,6 @@
 #include "airport/apt_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "airport/apt_lines.h"
@@ -34,12 +35,20 @@ bool surfaceColor(int code, glm::vec4& c) {
     return true;
 }
 
+// Asphalt and concrete (1, 2 and X-Plane 11/12's variants 20-38, 50-57) carry paint; grass,
+// dirt, gravel, dry lakebed, water, snow and the transparent surface do not.
+bool paved(int surface) { return surface == 1 || surface == 2 || (surface >= 20 && surface <= 38) || (surface >= 50 && surface <= 57); }
+
 struct LocalSegment {
     Cubic cubic;
     int line = 0;
 };
 
 double angleBetween(glm::dvec2 a, glm::dvec2 b) { return std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b)); }
+
+// apt.dat line types (row 120's nodes, field 4): the taxiway centre line, plain and with
+// its black border.
+constexpr int kTaxiCentreLine = 1, kTaxiCentreLineBordered = 51;
 
 class Builder {
 public:
@@ -54,23 +63,38 @@ public:
         return materials_[surface] = int(imp_.scene.materials.size() - 1);
     }
 
-    std::vector<LocalSegment> segments(const AptChain& ch, bool count = true) {
+    // The chain's segments, each with `lineCode` if its start node carries it (else 0);
+    // `lineCode` -1: each with its start node's first line type.
+    std::vector<LocalSegment> segments(const AptChain& ch, bool count = true, int lineCode = -1) {
         std::vector<LocalSegment> segs;
         size_t n = ch.nodes.size(), last = ch.closed ? n : n - 1;
         for (size_t i = 0; i < last; ++i) {
             const AptNode& a = ch.nodes[i];
             const AptNode& b = ch.nodes[(i + 1) % n];
+            int line = lineCode >= 0 ? (std::count(a.lineCodes.begin(), a.lineCodes.end(), lineCode) ? lineCode : 0)
+                                     : (a.lineCodes.empty() ? 0 : a.lineCodes.front());
             segs.push_back({{frame_.toLocal(a.pos), frame_.toLocal(a.out), frame_.toLocal(b.in), frame_.toLocal(b.pos)},
-                            a.lineCode});
+                            line});
             if (count) imp_.stats.segments += 1, imp_.stats.lightSegments += a.lightCode ? 1 : 0;
         }
         if (count) imp_.stats.nodes += int(n);
         return segs;
     }
 
-    // The chain's drawn lines: runs of segments with one line type and smooth joins.
+    // The chain's drawn lines, one pass per line type its nodes carry (in the order they
+    // first appear): a marking of that type starts at a node that carries it and runs on
+    // through the nodes that carry it too, broken at corners.
     void chainMarkings(const AptChain& ch, const std::string& name) {
-        std::vector<LocalSegment> segs = segments(ch);
+        std::vector<int> codes;
+        for (const AptNode& node : ch.nodes)
+            for (int c : node.lineCodes)
+                if (std::find(codes.begin(), codes.end(), c) == codes.end()) codes.push_back(c);
+        segments(ch); // counts the chain's segments, nodes and lit segments once
+        for (int code : codes) chainMarkingsOf(ch, segments(ch, false, code), name);
+    }
+
+    // One line type's runs of segments with smooth joins (segments of other types: line 0).
+    void chainMarkingsOf(const AptChain& ch, std::vector<LocalSegment> segs, const std::string& name) {
         size_t n = segs.size();
         auto joinsSmoothly = [&](size_t i) { // segment i into segment i + 1
             const LocalSegment &a = segs[i], &b = segs[(i + 1) % n];
@@ -138,8 +162,18 @@ public:
                 pts.pop_back(), tans.pop_back();
             }
             addStrokes(*style, line, pts, tans, loop, name);
+            if ((line == kTaxiCentreLine || line == kTaxiCentreLineBordered) && !loop) {
+                double length = 0;
+                for (size_t j = 1; j < pts.size(); ++j) length += glm::length(pts[j] - pts[j - 1]);
+                if (length > longestTaxiLength_) longestTaxiLength_ = length, longestTaxiLine_ = pts;
+            }
         }
     }
+
+    // The longest open run of taxiway centre line: the taxi path follows it (a route the
+    // airport paints), where the scene's bounds would send the camera across the grass.
+    std::vector<glm::dvec2> longestTaxiLine_;
+    double longestTaxiLength_ = 0;
 
     // Cuts strictly between a and b (one segment's parameters) until every piece, with the
     // tangents it is drawn with, fits.
@@ -216,7 +250,9 @@ public:
                          .material = material(r.surface)};
             runwayGround_.push_back(std::move(m));
         }
-        if (r.surface != 13) appendRunwayMarkings(spec, imp_.scene.markings); // water runways have none
+        if (paved(r.surface)) appendRunwayMarkings(spec, imp_.scene.markings);
+        else ++imp_.stats.unpavedRunways; // no paint on grass, dirt, gravel, snow or water
+        if (r.shoulder != 0) ++imp_.stats.shouldersNotDrawn;
         imp_.scene.runways.push_back({r.ends[0].designator + "/" + r.ends[1].designator,
                                       spec.ends[0] + along * spec.displaced[0], spec.ends[1] - along * spec.displaced[1],
                                       r.width});
@@ -236,6 +272,14 @@ AptImport buildAptScene(AptAirport airport, const std::string& source) {
     AptImport imp;
     imp.airport = std::move(airport);
     const AptAirport& a = imp.airport;
+    // The 810 layout gives runways and taxiways as code-10 rows (centre, heading, length,
+    // width), which this reader does not read: an airport made of them alone would open
+    // empty, and an empty airport with exit 0 is worse than a refusal.
+    if (a.runways.empty() && a.features.empty() && a.skippedRows.count(10))
+        throw InputError(source + ":" + std::to_string(a.row) + ": " + a.icao + " is in the 810 layout (" +
+                         std::to_string(a.skippedRows.at(10)) +
+                         " code-10 runway and taxiway rows), which tarmac does not read; open it in WorldEditor "
+                         "and save it as apt.dat 1000 or later");
     glm::dvec2 datum{0};
     imp.datumSource = "none";
     if (a.hasDatum) {
@@ -279,6 +323,7 @@ AptImport buildAptScene(AptAirport airport, const std::string& source) {
     }
     // Runways on top of taxiway pavement, as X-Plane draws them.
     for (GroundMesh& m : b.runwayGround_) s.ground.push_back(std::move(m));
+    s.taxiRoute = b.longestTaxiLine_;
     validateScene(s);
     return imp;
 }
@@ -294,15 +339,19 @@ std::string importSummary(const AptImport& imp) {
                     " pavements, " + std::to_string(st.linearFeatures) + " linear features, " +
                     std::to_string(st.nodes) + " nodes, " + std::to_string(st.segments) + " segments -> " +
                     std::to_string(imp.scene.markings.size()) + " markings";
-    std::string skipped;
-    auto add = [&](const std::string& what) { skipped += (skipped.empty() ? "" : "; ") + what; };
-    if (st.lightSegments) add(std::to_string(st.lightSegments) + " lit segments (lights are not drawn)");
+    // What the scene does not show, each under its own name (rows that were not read are not
+    // "skipped lights").
+    std::string left;
+    auto add = [&](const std::string& what) { left += (left.empty() ? "" : "; ") + what; };
+    if (st.lightSegments) add("lights on " + std::to_string(st.lightSegments) + " segments (not drawn)");
     if (!st.unknownLineCodes.empty()) add("line types not drawn: " + describeSkipped(st.unknownLineCodes));
-    if (!a.skippedRows.empty()) add("rows not used: " + describeSkipped(a.skippedRows));
+    if (!a.skippedRows.empty()) add("rows not read: " + describeSkipped(a.skippedRows));
+    if (st.unpavedRunways) add(std::to_string(st.unpavedRunways) + " unpaved runways' markings (they carry no paint)");
+    if (st.shouldersNotDrawn) add(std::to_string(st.shouldersNotDrawn) + " runway shoulders (not drawn)");
     if (a.emptyFeatures) add(std::to_string(a.emptyFeatures) + " empty features");
     if (a.droppedChains) add(std::to_string(a.droppedChains) + " chains of one point");
     if (st.untessellated) add(std::to_string(st.untessellated) + " pavements that did not triangulate");
-    return skipped.empty() ? s : s + "; skipped " + skipped;
+    return left.empty() ? s : s + "; left out: " + left;
 }
 
 } // namespace tarmac

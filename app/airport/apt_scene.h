@@ -29,6 +29,8 @@ struct AptImportStats {
     int lightSegments = 0; // segments with a light code (not drawn)
     std::map<int, int> unknownLineCodes; // code -> segments, not drawn
     int runways = 0;
+    int unpavedRunways = 0;   // grass, dirt, gravel, lakebed, snow, water: surface only, no paint
+    int shouldersNotDrawn = 0; // runways whose shoulder (row 100 field 3) is not drawn
     int pavementTriangles = 0;
     int untessellated = 0; // pavements GLU could not triangulate (dropped)
 };
