@@ -41,7 +41,7 @@ add_executable(tarmac_write_synthetic write_synthetic.cpp)
 target_link_libraries(tarmac_write_synthetic PRIVATE tarmac_airport tarmac_scene)
 target_compile_options(tarmac_write_synthetic PRIVATE ${TARMAC_WARNINGS})
 add_executable(tarmac_prepare_timing prepare_timing.cpp)
-target_link_libraries(tarmac_prepare_timing PRIVATE tarmac_airport tarmac_marking tarmac_test_support)
+target_link_libraries(tarmac_prepare_timing PRIVATE tarmac_airport tarmac_marking tarmac_bench tarmac_test_support)
 target_compile_options(tarmac_prepare_timing PRIVATE ${TARMAC_WARNINGS})
 
 # A Vulkan program with deliberate faults, which Validation.* runs to prove the layer

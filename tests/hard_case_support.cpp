@@ -104,9 +104,7 @@ Rendered renderHardCase(const std::string& name, const std::string& gltf, const 
 CoverageFigures compareWithReference(const Rendered& r, const std::string& name) {
     CoverageFigures f;
     if (r.reference.size() != r.coverage.samples.size()) return f;
-    std::vector<double> image(r.coverage.samples.size());
-    for (size_t i = 0; i < image.size(); ++i) image[i] = r.coverage.samples[i] / 65535.0;
-    CoverageError e = coverageError(image, r.reference);
+    CoverageError e = coverageError(coverageOf(r.coverage), r.reference);
     f.active = e.active;
     f.mean = e.mean;
     f.p99 = e.p99;

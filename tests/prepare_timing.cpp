@@ -22,6 +22,7 @@
 #include "airport/apt_scene.h"
 #include "airport/builtin_scene.h"
 #include "airport/synthetic_scene.h"
+#include "bench/measure.h"
 #include "marking/prepared_scene.h"
 #include "scene_fixtures.h"
 
@@ -49,10 +50,6 @@ std::string vmHwm() {
     return out;
 }
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 // CPU seconds of the whole process, every thread (preparation runs on several).
 double processCpu() {

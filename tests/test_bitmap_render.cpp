@@ -7,6 +7,7 @@
 
 #include "airport/builtin_scene.h"
 #include "marking/curve.h"
+#include "reference/coverage_error.h"
 #include "reference/reference.h"
 #include "scene/image_io.h"
 #include "test_support.h"
@@ -16,26 +17,6 @@ using namespace tarmac;
 namespace {
 
 constexpr int kWidth = 256, kHeight = 144;
-
-struct Errors {
-    double mean = 0, ink = 0; // mean |error| over pixels where either has ink; ink ratio
-};
-
-Errors against(const std::vector<double>& truth, const PngImage& img) {
-    Errors e;
-    double sum = 0, inkImg = 0, inkRef = 0;
-    size_t n = 0;
-    for (size_t i = 0; i < truth.size(); ++i) {
-        double c = img.samples[i] / 65535.0;
-        inkImg += c, inkRef += truth[i];
-        if (c == 0 && truth[i] == 0) continue;
-        sum += std::abs(c - truth[i]);
-        ++n;
-    }
-    e.mean = n ? sum / double(n) : 0;
-    e.ink = inkRef > 0 ? inkImg / inkRef : 0;
-    return e;
-}
 
 PngImage renderCoverage(const std::string& method, const std::string& out) {
     std::vector<std::string> args = {"render", "--method", method, "--coverage", "--size",
@@ -57,12 +38,12 @@ TEST(Bitmap, TouchdownViewIsCloseToTheReferenceAndBlurrierThanTarmac) {
     ASSERT_EQ(tarmac.width, kWidth);
     Scene scene = builtinScene();
     std::vector<double> truth = referenceCoverage(buildSegments(scene), scene, defaultCamera(scene), kWidth, kHeight);
-    Errors eb = against(truth, bitmap), et = against(truth, tarmac);
-    std::printf("touchdown, 20 cm texels: bitmap mean error %.4f, ink %.3f; tarmac %.4f, ink %.3f\n", eb.mean, eb.ink,
-                et.mean, et.ink);
+    CoverageError eb = coverageError(coverageOf(bitmap), truth), et = coverageError(coverageOf(tarmac), truth);
+    std::printf("touchdown, 20 cm texels: bitmap mean error %.4f, ink %.3f; tarmac %.4f, ink %.3f\n", eb.mean, eb.ink(),
+                et.mean, et.ink());
     // Close: the same markings, in the right places, with their ink.
     EXPECT_LT(eb.mean, 0.08);
-    EXPECT_NEAR(eb.ink, 1.0, 0.05);
+    EXPECT_NEAR(eb.ink(), 1.0, 0.05);
     // Blurrier: texels of 20 cm magnified to a few centimetres per pixel.
     EXPECT_GT(eb.mean, 1.5 * et.mean);
 }

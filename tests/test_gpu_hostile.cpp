@@ -15,19 +15,14 @@
 #include "gpu/owner.h"
 #include "gpu/session.h"
 #include "host/hosting.h"
+#include "pinned_driver.h"
 #include "render/readback.h"
 
 using namespace tarmac;
 
 namespace {
 
-const bool kEnvironment = [] {
-    setenv("VK_DRIVER_FILES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 1);
-    setenv("VK_INSTANCE_LAYERS", "VK_LAYER_KHRONOS_validation", 1);
-    setenv("NODEVICE_SELECT", "1", 1);
-    setenv("LVP_POISON_MEMORY", "true", 1);
-    return true;
-}();
+const bool kEnvironment = test::pinLavapipeInProcess();
 
 constexpr uint32_t kWidth = 160, kHeight = 90;
 

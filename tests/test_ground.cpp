@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <numeric>
 
 #include "camera/camera.h"
 #include "scene/image_io.h"
@@ -25,9 +26,8 @@ PngImage coverage(const std::string& name, const Scene& scene, const std::string
 }
 
 double ink(const PngImage& img) {
-    double sum = 0;
-    for (uint16_t v : img.samples) sum += v / 65535.0;
-    return sum;
+    std::vector<double> c = coverageOf(img);
+    return std::accumulate(c.begin(), c.end(), 0.0);
 }
 
 // A 20 m quad (glTF Y-up) textured over its whole area with the image at `imageUri`,

@@ -63,9 +63,7 @@ void checkScene(const std::string& name, const Scene& scene, double looser = 1.0
         ASSERT_EQ(gpu.channels, 1);
         ASSERT_EQ(gpu.width, kWidth);
         std::vector<double> truth = referenceCoverage(segs, loaded, v.cam, kWidth, kHeight);
-        std::vector<double> image(gpu.samples.size());
-        for (size_t i = 0; i < image.size(); ++i) image[i] = gpu.samples[i] / 65535.0;
-        CoverageError m = coverageError(image, truth);
+        CoverageError m = coverageError(coverageOf(gpu), truth);
         std::printf("[accuracy] %-8s %-8s active %5zu px  mean |err| %.4f  p99 %.4f  max %.4f  ink %.4f\n",
                     name.c_str(), v.name, m.active, m.mean, m.p99, m.max, m.ink());
         std::ofstream(dir + "/" + v.name + ".metrics.txt")

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 
 #include "hard_case_support.h"
 #include "scene/image_io.h"
@@ -17,9 +18,8 @@ using namespace tarmac::test;
 namespace {
 
 double meanCoverage(const PngImage& img) {
-    double sum = 0;
-    for (uint16_t v : img.samples) sum += v / 65535.0;
-    return sum / double(img.samples.size());
+    std::vector<double> c = coverageOf(img);
+    return std::accumulate(c.begin(), c.end(), 0.0) / double(c.size());
 }
 
 // One segment from (-10, 0) to (10, 0) with its end tangents 45 degrees from the chord:

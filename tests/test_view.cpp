@@ -22,39 +22,49 @@ std::string vec(glm::dvec3 v) {
     std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g", v.x, v.y, v.z);
     return buf;
 }
+
+// `view` (under Xvfb, with --screenshot SHOT among its arguments) and `render` (with
+// --out HEADLESS) of the same camera: the window's frame is the headless one, within the
+// golden gate. The window's run is validated; RESULT gets it for further checks.
+void expectWindowMatchesHeadless(const std::vector<std::string>& view, const std::string& shot,
+                                 const std::vector<std::string>& render, const std::string& headless,
+                                 test::RunResult* result = nullptr) {
+    test::RunResult r = test::runTarmac(view, kXvfb);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    if (result) *result = r;
+    test::RunResult h = test::runTarmac(render);
+    ASSERT_EQ(h.exitCode, 0) << h.err;
+    test::ImageDiff d = test::compareImages(readPng(shot), readPng(headless));
+    EXPECT_LE(d.fraction, test::kAllowedFraction) << d.differing << " pixels differ (worst " << d.worst << ")";
+}
 } // namespace
 
 TEST(View, ScriptedPathWithResizeMatchesHeadless) {
     std::string dir = test::outputDir("view-scripted");
-    test::RunResult r = test::runTarmac({"view", "--path", "approach", "--frames", "12", "--size", "640x360",
-                                         "--resize-to", "480x270", "--screenshot", dir + "/window.png"},
-                                        kXvfb);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    test::expectValidated(r);
+    // The last frame sits on the path's last keyframe: render that camera headless.
+    Camera end = approachPath(builtinScene()).keys.back().camera;
+    test::RunResult r;
+    expectWindowMatchesHeadless({"view", "--path", "approach", "--frames", "12", "--size", "640x360", "--resize-to",
+                                 "480x270", "--screenshot", dir + "/window.png"},
+                                dir + "/window.png",
+                                {"render", "--eye", vec(end.eye), "--target", vec(end.target), "--fov",
+                                 std::to_string(end.fovDeg), "--size", "480x270", "--out", dir + "/headless.png"},
+                                dir + "/headless.png", &r);
     EXPECT_NE(r.out.find("screenshot: " + dir + "/window.png"), std::string::npos) << r.out;
     PngImage window = readPng(dir + "/window.png");
     EXPECT_EQ(window.width, 480); // the resize took effect: the swapchain was re-created
     EXPECT_EQ(window.height, 270);
-    // The last frame sits on the path's last keyframe: render that camera headless.
-    Camera end = approachPath(builtinScene()).keys.back().camera;
-    test::RunResult h = test::runTarmac({"render", "--eye", vec(end.eye), "--target", vec(end.target), "--fov",
-                                         std::to_string(end.fovDeg), "--size", "480x270", "--out", dir + "/headless.png"});
-    ASSERT_EQ(h.exitCode, 0) << h.err;
-    test::ImageDiff d = test::compareImages(window, readPng(dir + "/headless.png"));
-    EXPECT_LE(d.fraction, test::kAllowedFraction) << d.differing << " pixels differ (worst " << d.worst << ")";
 }
 
 TEST(View, FixedCameraAndMinimalScript) {
     std::string dir = test::outputDir("view-fixed");
-    test::RunResult r = test::runTarmac({"view", "--eye", "-1300,-4,3", "--target", "-1000,0,0.5", "--frames", "3",
-                                         "--size", "320x180", "--screenshot", dir + "/shot.png"},
-                                        kXvfb);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    test::expectValidated(r);
-    test::RunResult h = test::runTarmac(
-        {"render", "--eye", "-1300,-4,3", "--target", "-1000,0,0.5", "--size", "320x180", "--out", dir + "/headless.png"});
-    ASSERT_EQ(h.exitCode, 0);
-    EXPECT_LE(test::compareImages(readPng(dir + "/shot.png"), readPng(dir + "/headless.png")).fraction, test::kAllowedFraction);
+    expectWindowMatchesHeadless({"view", "--eye", "-1300,-4,3", "--target", "-1000,0,0.5", "--frames", "3", "--size",
+                                 "320x180", "--screenshot", dir + "/shot.png"},
+                                dir + "/shot.png",
+                                {"render", "--eye", "-1300,-4,3", "--target", "-1000,0,0.5", "--size", "320x180", "--out",
+                                 dir + "/headless.png"},
+                                dir + "/headless.png");
 }
 
 // An apt.dat airport in the window: the same frame as headless rendering.
@@ -64,13 +74,9 @@ TEST(View, AptDatAirportMatchesHeadless) {
     std::vector<std::string> camera = {"--eye", "0,0,900", "--target", "0,0.01,0", "--size", "320x180"};
     std::vector<std::string> view = {"view", file, "--airport", "LELL", "--frames", "2", "--screenshot", dir + "/shot.png"};
     view.insert(view.end(), camera.begin(), camera.end());
-    test::RunResult r = test::runTarmac(view, kXvfb);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    test::expectValidated(r);
     std::vector<std::string> render = {"render", file, "--airport", "LELL", "--out", dir + "/headless.png"};
     render.insert(render.end(), camera.begin(), camera.end());
-    ASSERT_EQ(test::runTarmac(render).exitCode, 0);
-    EXPECT_LE(test::compareImages(readPng(dir + "/shot.png"), readPng(dir + "/headless.png")).fraction, test::kAllowedFraction);
+    expectWindowMatchesHeadless(view, dir + "/shot.png", render, dir + "/headless.png");
 }
 
 TEST(View, WithoutADisplayItSaysSoAndSuggestsRender) {
@@ -94,6 +100,7 @@ TEST(Sequence, PathsRenderHeadlessToNumberedFiles) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     test::expectValidated(r);
     EXPECT_NE(r.err.find("4/4 frames"), std::string::npos) << r.err; // the progress report
+    EXPECT_NE(r.err.find("per second"), std::string::npos) << r.err; // with the frame rate
     for (const char* f : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"})
         EXPECT_TRUE(fs::exists(dir + "/taxi/" + f)) << f;
     EXPECT_FALSE(fs::exists(dir + "/taxi/frame_0004.png"));

@@ -29,14 +29,14 @@ glm::dvec2 firstNonZero(std::initializer_list<glm::dvec2> vs, double eps) {
 
 double angleFrom(glm::dvec2 e, glm::dvec2 t) { return std::atan2(e.x * t.y - e.y * t.x, glm::dot(e, t)); }
 
-void split(const Cubic& c, double s0, double s1, double tol, int depth, std::vector<double>& out) {
-    if (depth >= 20 || pieceFits(c, s0, s1, cubicTangent(c, s0), cubicTangent(c, s1), tol)) {
-        out.push_back(s1);
-        return;
-    }
+// Halves [s0, s1] until `fits(s0, s1)` or `maxDepth` halvings, handing each piece's end to
+// `emit`, in order.
+template <typename Fits, typename Emit>
+void bisect(double s0, double s1, int depth, int maxDepth, const Fits& fits, const Emit& emit) {
+    if (depth >= maxDepth || fits(s0, s1)) return emit(s1);
     double m = 0.5 * (s0 + s1);
-    split(c, s0, m, tol, depth + 1, out);
-    split(c, m, s1, tol, depth + 1, out);
+    bisect(s0, m, depth + 1, maxDepth, fits, emit);
+    bisect(m, s1, depth + 1, maxDepth, fits, emit);
 }
 
 } // namespace
@@ -79,7 +79,10 @@ double supportCircleOffset(double h, double angle, double x) {
 
 std::vector<double> subdivideCubic(const Cubic& c, double tolerance) {
     std::vector<double> out{0.0};
-    split(c, 0, 1, tolerance, 0, out);
+    bisect(
+        0, 1, 0, 20,
+        [&](double s0, double s1) { return pieceFits(c, s0, s1, cubicTangent(c, s0), cubicTangent(c, s1), tolerance); },
+        [&](double s) { out.push_back(s); });
     return out;
 }
 
@@ -95,23 +98,21 @@ double chordDistance(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
     return std::abs(d.x * (p.y - a.y) - d.y * (p.x - a.x)) / len;
 }
 
-void flatten(const Cubic& c, double s0, double s1, double tol, int depth, std::vector<glm::dvec2>& out) {
+// Whether the chord from s0 to s1 stays within `tol` of the curve at three inner points.
+bool chordFits(const Cubic& c, double s0, double s1, double tol) {
     glm::dvec2 a = cubicPoint(c, s0), b = cubicPoint(c, s1);
     double worst = 0;
     for (int k = 1; k < 4; ++k) worst = std::max(worst, chordDistance(a, b, cubicPoint(c, s0 + (s1 - s0) * k / 4)));
-    if (depth >= 16 || worst <= tol) {
-        out.push_back(b);
-        return;
-    }
-    double m = 0.5 * (s0 + s1);
-    flatten(c, s0, m, tol, depth + 1, out);
-    flatten(c, m, s1, tol, depth + 1, out);
+    return worst <= tol;
 }
 } // namespace
 
 void flattenCubic(const Cubic& c, double tolerance, std::vector<glm::dvec2>& out) {
     // Start split in four: a cubic's chord test at three points can miss an S bend.
-    for (int k = 0; k < 4; ++k) flatten(c, k / 4.0, (k + 1) / 4.0, tolerance, 0, out);
+    for (int k = 0; k < 4; ++k)
+        bisect(
+            k / 4.0, (k + 1) / 4.0, 0, 16, [&](double s0, double s1) { return chordFits(c, s0, s1, tolerance); },
+            [&](double s) { out.push_back(cubicPoint(c, s)); });
 }
 
 } // namespace tarmac

@@ -7,15 +7,24 @@
 #include "gpu/owner.h"
 #include "render/frame_loop.h"
 #include "render/readback.h"
+#include "scene/image_io.h"
 
 namespace tarmac {
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 Timing summarise(std::vector<double> ms) {
     Timing t;
     if (ms.empty()) return t;
     std::sort(ms.begin(), ms.end());
+    // Quartiles by nearest rank; the median is the true one (the two middle values' mean).
     auto at = [&](double f) { return ms[std::min(ms.size() - 1, size_t(f * double(ms.size() - 1) + 0.5))]; };
-    t.median = at(0.5), t.q1 = at(0.25), t.q3 = at(0.75), t.min = ms.front();
+    t.median = median(ms), t.q1 = at(0.25), t.q3 = at(0.75), t.min = ms.front();
     t.frames = int(ms.size());
     return t;
 }
@@ -103,8 +112,7 @@ std::vector<double> renderCoverage(const Device& dev, Context& ctx, const Camera
     createFrameLoop(dev, ls, *loop);
     std::vector<double> coverage;
     ReadbackPresenter keep(true, [&](uint64_t, HeadlessFrame&& f, const PassTimes&) {
-        coverage.resize(f.samples.size());
-        for (size_t i = 0; i < coverage.size(); ++i) coverage[i] = f.samples[i] / 65535.0;
+        coverage = coverageOf(f.samples);
     });
     renderFrame(*loop, keep, recordViews(ctx, target, {cameraViewDesc(cam, size, {}, false)}));
     finishFrames(*loop, keep);

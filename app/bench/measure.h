@@ -18,6 +18,9 @@ struct Timing {
     int frames = 0;
 };
 Timing summarise(std::vector<double> ms);
+// The median: the middle value, or the mean of the two middle ones (0 for none). Every
+// median tarmac prints (bench, render --time, the timing tools) is this one.
+double median(std::vector<double> v);
 
 struct FrameSettings {
     VkExtent2D size{1280, 720};

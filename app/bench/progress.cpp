@@ -15,9 +15,14 @@ std::string minutesSeconds(double s) {
 }
 } // namespace
 
-void printProgress(int done, int total, double elapsed, const std::string& what) {
+void printProgress(int done, int total, double elapsed, const std::string& what, bool showRate) {
     double rate = elapsed > 0 ? done / elapsed : 0;
     std::string left = rate > 0 ? minutesSeconds((total - done) / rate) + " left" : "";
+    if (showRate && rate > 0) {
+        char perSecond[48];
+        std::snprintf(perSecond, sizeof perSecond, "%.2f per second  ", rate);
+        left = perSecond + left;
+    }
     if (isatty(STDERR_FILENO)) {
         int width = 30, filled = total ? done * width / total : width;
         // \033[K clears what a longer previous line left behind.

@@ -71,6 +71,7 @@ void printTable(FILE* out, const BenchResults& r) {
 }
 
 void printTargets(FILE* out, const BenchResults& r) {
+    for (const std::string& why : r.notRun) std::fprintf(out, "\nnot run: %s\n", why.c_str());
     std::fprintf(out, "\ntargets:\n");
     for (const MethodRun& t : r.runs) {
         if (t.method != "tarmac") continue;

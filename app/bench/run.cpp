@@ -108,9 +108,18 @@ BenchResults runBench(const Device& dev, const ReadyScene& ready, const BenchOpt
             if (n <= o.bruteUpTo) scaled.push_back(MarkingMethod::Brute);
             std::vector<std::unique_ptr<Context>> owned;
             std::vector<Context*> scaledCtxs;
-            for (MarkingMethod method : scaled) {
-                owned.push_back(methodContext(dev, synthetic, {method}));
-                scaledCtxs.push_back(owned.back().get());
+            try {
+                for (MarkingMethod method : scaled) {
+                    owned.push_back(methodContext(dev, synthetic, {method}));
+                    scaledCtxs.push_back(owned.back().get());
+                }
+            } catch (const InputError& e) {
+                // Over a device limit (maxStorageBufferRange at a million segments on
+                // lavapipe): said in the report, and the rest of the bench goes on.
+                res.notRun.push_back(std::string(series) + ", " + std::to_string(synthetic.segmentCount()) +
+                                     " segments: " + e.what());
+                progress(++done, total, std::string(series) + " " + std::to_string(n) + " segments (not run)");
+                continue;
             }
             Camera cam = std::string(series) == "fixed area" ? scalingCamera() : fixedDensityCamera();
             std::vector<PassFigures> passes = timeInterleaved(dev, scaledCtxs, scaled, cam, o.scalingFrames);

@@ -42,6 +42,7 @@ struct BenchResults {
     VkExtent2D size{}, errorSize{};
     std::vector<MethodRun> runs;
     std::vector<ScalingRun> scaling;
+    std::vector<std::string> notRun; // scaling scenes the device cannot hold, with the reason
     double seconds = 0;
 };
 

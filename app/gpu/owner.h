@@ -21,15 +21,13 @@ private:
 
 // Owns a T that a create function fills in and `Destroy(dev, T&)` releases. The destroy
 // functions accept partly created values (null handles are skipped by Vulkan), so a
-// create that throws half way is undone as well. The GPU may still be using the objects
-// when an exception unwinds, hence the wait.
+// create that throws half way is undone as well. Nothing waits for the whole device: a
+// frame loop's destroy waits for its own frames' fences, and what those frames use is
+// declared before the loop, so it is destroyed after it (reverse order), once idle.
 template <typename T, void (*Destroy)(const Device&, T&)> class Owned {
 public:
     explicit Owned(const Device& dev) : dev_(dev) {}
-    ~Owned() {
-        vkDeviceWaitIdle(dev_.device);
-        Destroy(dev_, value_);
-    }
+    ~Owned() { Destroy(dev_, value_); }
     Owned(const Owned&) = delete;
     Owned& operator=(const Owned&) = delete;
     T& operator*() { return value_; }

@@ -18,6 +18,17 @@ uint32_t memoryType(const Device& dev, uint32_t bits, VkMemoryPropertyFlags want
     throw std::runtime_error("no suitable Vulkan memory type");
 }
 
+// Memory of its own for one buffer or image (no suballocation: a scene holds a few dozen
+// objects, far below maxMemoryAllocationCount's minimum of 4096).
+VkDeviceMemory allocateFor(const Device& dev, const VkMemoryRequirements& req, VkMemoryPropertyFlags props) {
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, props);
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateMemory(dev.device, &ai, dev.allocator, &memory));
+    return memory;
+}
+
 Buffer makeBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props) {
     Buffer b;
     try {
@@ -29,10 +40,7 @@ Buffer makeBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage
         VK_CHECK(vkCreateBuffer(dev.device, &bi, dev.allocator, &b.buffer));
         VkMemoryRequirements req;
         vkGetBufferMemoryRequirements(dev.device, b.buffer, &req);
-        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-        ai.allocationSize = req.size;
-        ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, props);
-        VK_CHECK(vkAllocateMemory(dev.device, &ai, dev.allocator, &b.memory));
+        b.memory = allocateFor(dev, req, props);
         VK_CHECK(vkBindBufferMemory(dev.device, b.buffer, b.memory, 0));
         if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) VK_CHECK(vkMapMemory(dev.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
     } catch (...) {
@@ -108,10 +116,7 @@ Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUs
         VK_CHECK(vkCreateImage(dev.device, &ii, dev.allocator, &img.image));
         VkMemoryRequirements req;
         vkGetImageMemoryRequirements(dev.device, img.image, &req);
-        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-        ai.allocationSize = req.size;
-        ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        VK_CHECK(vkAllocateMemory(dev.device, &ai, dev.allocator, &img.memory));
+        img.memory = allocateFor(dev, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         VK_CHECK(vkBindImageMemory(dev.device, img.image, img.memory, 0));
         VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         vi.image = img.image;

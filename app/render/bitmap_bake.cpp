@@ -35,16 +35,18 @@ BakedBitmap bakeBitmap(const Device& dev, const PreparedScene& scene, const Bitm
     // Sums of 16-bit coverage per coarse texel: exact until divided once at the end.
     std::vector<uint32_t> coarseSum(cw * plan.coarseSize.y, 0);
 
+    // What the loop's frames use is declared before the loop: destroyed after it, when its
+    // frames' fences have signalled.
     Owned<Renderer, destroyRenderer> renderer(dev);
     createRenderer(dev, scene, *renderer);
+    Owned<PassPipelines, destroyPassPipelines> pipes(dev);
+    *pipes = createPassPipelines(dev, *renderer, {kCoverageFormat, kDepthFormat, VK_SAMPLE_COUNT_1_BIT, PassOutput::Coverage});
     Owned<FrameLoop, destroyFrameLoop> loop(dev);
     VkExtent2D extent{L, L};
     FrameLoopSettings settings;
     settings.extent = extent;
     settings.outputFormat = kCoverageFormat;
     createFrameLoop(dev, settings, *loop);
-    Owned<PassPipelines, destroyPassPipelines> pipes(dev);
-    *pipes = createPassPipelines(dev, *renderer, {kCoverageFormat, kDepthFormat, VK_SAMPLE_COUNT_1_BIT, PassOutput::Coverage});
     ReadbackPresenter take(true, [&](uint64_t frame, HeadlessFrame&& f, const PassTimes&) {
         uint32_t tile = plan.candidates[frame];
         std::vector<uint8_t> layer(size_t(L) * L);

@@ -165,6 +165,7 @@ void createFrameLoop(const Device& dev, const FrameLoopSettings& settings, Frame
 
 void destroyFrameLoop(const Device& dev, FrameLoop& loop) {
     if (!loop.dev) return; // never created
+    if (loop.faulted) vkDeviceWaitIdle(dev.device); // the error path only: see FrameLoop::faulted
     for (FrameLoopSlot& s : loop.slots)
         if (s.inFlight && s.finished) vkWaitForFences(dev.device, 1, &s.finished, VK_TRUE, kFenceTimeoutNs);
     destroyTargets(loop);
@@ -212,7 +213,9 @@ bool renderFrame(FrameLoop& loop, Presenter& presenter, const FrameRecorder& rec
     // A failed submit leaves the fence unsignalled; the loop's waits are bounded, so a
     // caller that goes on after the error gets a timeout, not a hang.
     VK_CHECK(vkResetFences(dev.device, 1, &s.finished));
+    loop.faulted = true; // until the submit is known to have succeeded
     VK_CHECK(vkQueueSubmit2(dev.queue, 1, &si, s.finished));
+    loop.faulted = false;
     s.inFlight = true;
     s.frame = loop.submitted++;
     loop.next = (i + 1) % kFramesInFlight;

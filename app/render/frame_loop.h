@@ -88,6 +88,9 @@ struct FrameLoop {
     VkQueryPool timestamps = VK_NULL_HANDLE;
     uint32_t next = 0;      // the slot the next frame uses: the oldest one
     uint64_t submitted = 0; // frames submitted so far
+    // A submit failed: what it submitted, if anything, is unknown (device loss leaves it
+    // undefined), so destruction waits for the device instead of the slots' fences.
+    bool faulted = false;
 };
 
 void createFrameLoop(const Device& dev, const FrameLoopSettings& settings, FrameLoop& loop);

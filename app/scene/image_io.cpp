@@ -164,4 +164,10 @@ PngImage readPng(const std::string& path) {
     return img;
 }
 
+std::vector<double> coverageOf(const std::vector<uint16_t>& samples) {
+    std::vector<double> out(samples.size());
+    for (size_t i = 0; i < samples.size(); ++i) out[i] = samples[i] / 65535.0;
+    return out;
+}
+
 } // namespace tarmac

@@ -23,4 +23,9 @@ std::string pngText(const PngImage& image, const std::string& key);
 void writePng(const std::string& path, const PngImage& image);
 PngImage readPng(const std::string& path); // throws InputError
 
+// Linear coverage in [0, 1] from 16-bit samples (`render --coverage`'s greyscale), one per
+// pixel, row-major: what every comparison with the CPU reference reads.
+std::vector<double> coverageOf(const std::vector<uint16_t>& samples);
+inline std::vector<double> coverageOf(const PngImage& image) { return coverageOf(image.samples); }
+
 } // namespace tarmac

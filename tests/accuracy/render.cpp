@@ -38,9 +38,7 @@ RenderResult renderCoverage(const std::vector<Shot>& shots, int width, int heigh
             result.error = dir + name + ": not a " + std::to_string(width) + "x" + std::to_string(height) + " coverage image";
             return result;
         }
-        Coverage c(png.samples.size());
-        for (size_t k = 0; k < c.size(); ++k) c[k] = png.samples[k] / 65535.0;
-        result.images.push_back(std::move(c));
+        result.images.push_back(coverageOf(png));
     }
     result.ok = true;
     return result;
