@@ -36,7 +36,10 @@ TEST(AptCli, InfoPrintsTheDatumAndTheImport) {
 TEST(AptCli, RefusalsAreOneLineWithExit2) {
     std::string dir = test::outputDir("apt-cli-refusals");
     expectOneLineRefusal(test::runTarmac({"info", sharedFile(), "--airport", "KBJX"}), "closest: KBJC");
-    expectOneLineRefusal(test::runTarmac({"info", sharedFile()}), "name one with --airport ICAO");
+    expectOneLineRefusal(test::runTarmac({"info", sharedFile()}), "name one with --airport ICAO (32 here: LELL, 5WI4");
+    // Codes are upper case in the file; a user's lower case finds them.
+    test::RunResult lower = test::runTarmac({"info", sharedFile(), "--airport", "kbjc"});
+    EXPECT_EQ(lower.exitCode, 0) << lower.err;
     expectOneLineRefusal(test::runTarmac({"info", "--airport", "LELL"}), "--airport is for apt.dat files");
     std::string bad = dir + "/bad.dat";
     std::ofstream(bad) << "I\n1100 test\n\n1 100 0 0 BAD Bad\n120 line\n111 41.0 2.0 1\n111 41.0 x 1\n115 41 2\n99\n";

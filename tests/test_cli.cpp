@@ -56,6 +56,9 @@ TEST(Cli, BadSceneFilesAreRefused) {
         expectRefused({"info", path}, path, dir);
     }
     expectRefused({"render", dir + "/missing.gltf", "--out", out}, "missing.gltf: no such file", dir);
+    // Another format is named as such, not parsed as JSON.
+    std::ofstream(inputs + "/scene.obj") << "v 0 0 0\n";
+    expectRefused({"render", inputs + "/scene.obj", "--out", out}, "only .gltf, .glb and .dat", dir);
 }
 
 TEST(Cli, BadOptionsAreRefused) {
@@ -64,6 +67,10 @@ TEST(Cli, BadOptionsAreRefused) {
     expectRefused({"render", "--eye", "1,2", "--out", out}, "--eye", dir);
     expectRefused({"render", "--eye=1,2,x", "--out", out}, "--eye", dir);
     expectRefused({"render", "--size", "0x5", "--out", out}, "--size", dir);
+    expectRefused({"render", "--size", "0x0", "--out", out}, "got '0x0'", dir);
+    expectRefused({"render", "--approach", "2000", "--eye", "0,0,5", "--out", out}, "--approach sets the camera", dir);
+    expectRefused({"render", "--approach", "1e6", "--out", out}, "--approach", dir);
+    expectRefused({"convert", "--out", dir + "/scene.obj", "x.gltf"}, "convert writes glTF", dir);
     expectRefused({"render", "--fov", "200", "--out", out}, "--fov", dir);
     expectRefused({"render", "--eye", "0,0,5", "--target", "0,0,5", "--out", out}, "same point", dir);
     expectRefused({"render", "--frobnicate", "--out", out}, "unknown option --frobnicate", dir);
@@ -73,6 +80,27 @@ TEST(Cli, BadOptionsAreRefused) {
     expectRefused({"render", "--out", dir + "/no/such/dir/x.png"}, "does not exist", dir);
     expectRefused({"render", "a.gltf", "b.gltf", "--out", out}, "at most one SCENE", dir);
     expectRefused({"launch"}, "unknown command", dir);
+}
+
+// --approach D: the approach path's camera D metres out, as the README's pictures are
+// made. 3 km out through 5 degrees the airport lies ahead: markings in the upper part of
+// the image, none in the ground just below the aircraft.
+TEST(Cli, ApproachCameraSeesTheRunway) {
+    std::string dir = test::outputDir("cli-approach");
+    test::RunResult r = test::runTarmac({"render", "--approach", "3000", "--fov", "5", "--size", "160x90", "--coverage",
+                                         "--out", dir + "/approach.png"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    test::expectValidated(r);
+    PngImage img = readPng(dir + "/approach.png");
+    size_t inked = 0, below = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            bool ink = img.samples[size_t(y) * img.width + x] > 0;
+            inked += ink;
+            below += ink && y > img.height * 6 / 10;
+        }
+    EXPECT_GT(inked, 300u);
+    EXPECT_EQ(below, 0u) << "the airport lies ahead, not under the aircraft";
 }
 
 TEST(Cli, HelpAndInfo) {

@@ -26,6 +26,8 @@ int runConvert(const std::vector<std::string>& args) {
     if (p.positional.empty()) throw InputError("convert: SCENE is required (see --help)");
     auto out = p.value("--out");
     if (!out) throw InputError("convert: --out FILE.glb is required (see --help)");
+    std::string ext = extensionOf(*out);
+    if (ext != ".glb" && ext != ".gltf") throw InputError(*out + ": convert writes glTF: name the file .glb or .gltf");
     std::filesystem::path dir = std::filesystem::path(*out).parent_path();
     if (!dir.empty() && !std::filesystem::is_directory(dir)) throw InputError(*out + ": directory does not exist");
     Scene scene = loadScene(p);

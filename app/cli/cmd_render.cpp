@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "bench/measure.h"
 #include "bench/progress.h"
 #include "camera/camera_path.h"
 #include "cli/command_setup.h"
@@ -30,6 +31,8 @@ default airport when omitted) headless.
   --eye X,Y,Z       camera position, world metres (Z up); default: the scene's runway
                     touchdown view, else an oblique view of its markings
   --target X,Y,Z    point looked at
+  --approach M      the approach path's camera M metres before the threshold (3 degree
+                    glide slope; instead of --eye and --target)
   --fov DEG         vertical field of view in degrees (default 45)
   --frustum L,R,B,T an off-axis view instead of --fov: the angles in degrees of the left,
                     right, bottom and top edges from the view's axis, negative to the left
@@ -73,7 +76,7 @@ PngImage toPng(HeadlessFrame&& f, bool coverage, const std::string& renderer) {
 int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
-                     "--path", "--frames", "--out-dir", "--airport", "--method", "--texel", "--frustum"},
+                     "--path", "--frames", "--out-dir", "--airport", "--method", "--texel", "--frustum", "--approach"},
                     {"--coverage", "--time", "--brute-force", "--no-cell-split", "--reverse-z"}};
     ParsedArgs p = parseArgs(args, spec);
     bool sequence = p.has("--path");
@@ -83,15 +86,15 @@ int runRender(const std::vector<std::string>& args) {
         throw InputError("render: --path needs --frames N and --out-dir DIR (see --help)");
     if (!sequence && !out) throw InputError("render: --out FILE.png is required (see --help)");
     if (sequence && out) throw InputError("render: --out is for one image; a --path writes to --out-dir");
-    if (sequence && (p.has("--eye") || p.has("--target") || p.has("--fov")))
-        throw InputError("render: --eye, --target and --fov do not combine with --path (the path sets the camera)");
+    if (sequence && (p.has("--eye") || p.has("--target") || p.has("--fov") || p.has("--approach")))
+        throw InputError("render: --eye, --target, --approach and --fov do not combine with --path (the path sets the camera)");
+    if (p.has("--approach") && (p.has("--eye") || p.has("--target")))
+        throw InputError("render: --approach sets the camera: it does not combine with --eye or --target");
     glm::uvec2 size = p.value("--size") ? parseSize("--size", *p.value("--size")) : glm::uvec2(1280, 720);
     int repeats = p.value("--repeat") ? parseCount("--repeat", *p.value("--repeat"), 1, 1000) : (p.has("--time") ? 5 : 1);
     int frames = p.value("--frames") ? parseCount("--frames", *p.value("--frames"), 1, 1000000) : 1;
     if (out) {
-        std::string ext = std::filesystem::path(*out).extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        if (ext != ".png") throw InputError(*out + ": render writes PNG images only (name the file .png)");
+        if (extensionOf(*out) != ".png") throw InputError(*out + ": render writes PNG images only (name the file .png)");
         std::filesystem::path dir = std::filesystem::path(*out).parent_path();
         if (!dir.empty() && !std::filesystem::is_directory(dir)) throw InputError(*out + ": directory does not exist");
     }
@@ -102,6 +105,11 @@ int runRender(const std::vector<std::string>& args) {
     const PreparedScene& scene = preparedOf(ready);
     CameraPath path;
     Camera cam = defaultCamera(scene.scene);
+    if (auto v = p.value("--approach")) {
+        double metres = parseNumber("--approach", *v);
+        if (!(metres >= -3000 && metres <= 20000)) throw InputError("--approach: must be -3000 to 20000 m");
+        cam = approachCameraAt(scene.scene, metres, cam.fovDeg);
+    }
     if (sequence) path = pathByName(*p.value("--path"), scene.scene);
     else cam = cameraOptions(p, cam);
     if (sequence) {
@@ -154,11 +162,6 @@ int runRender(const std::vector<std::string>& args) {
         for (int i = 0; i < repeats + (timed ? 1 : 0); ++i) renderFrame(*loop, keepLast, recordViews(*ctx, target, {view}));
         finishFrames(*loop, keepLast);
         if (timed) {
-            auto median = [](std::vector<double> v) {
-                std::sort(v.begin(), v.end());
-                size_t n = v.size();
-                return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-            };
             std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames after a warm-up at %ux%u (%s, %zu "
                         "segments)\n",
                         median(ms), *std::min_element(ms.begin(), ms.end()), ms.size(), size.x, size.y,
@@ -194,7 +197,7 @@ int runRender(const std::vector<std::string>& args) {
             std::snprintf(name, sizeof name, "frame_%0*d.png", digits, int(i));
             writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(f), coverage, ctx->deviceName()));
             printProgress(int(i) + 1, frames, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-                          "frames");
+                          "frames", true);
         });
         for (int i = 0; i < frames && clean(); ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;

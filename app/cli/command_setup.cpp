@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
+#include "airport/apt_dat.h"
 #include "airport/apt_scene.h"
 #include "airport/builtin_scene.h"
 #include "scene/gltf_loader.h"
@@ -15,22 +18,37 @@ bool wantsHelp(const std::vector<std::string>& args) {
            std::find(args.begin(), args.end(), "-h") != args.end();
 }
 
-bool isAptDat(const std::string& path) {
-    if (path.size() < 4) return false;
-    std::string ext = path.substr(path.size() - 4);
+std::string extensionOf(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower((unsigned char)c));
-    return ext == ".dat";
+    return ext;
 }
+
+bool isAptDat(const std::string& path) { return extensionOf(path) == ".dat"; }
 
 Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details) {
     if (p.positional.size() > 1) throw InputError("expected at most one SCENE, got " + std::to_string(p.positional.size()));
     auto airport = p.value("--airport");
+    if (!p.positional.empty()) {
+        std::string ext = extensionOf(p.positional[0]);
+        if (ext != ".gltf" && ext != ".glb" && ext != ".dat")
+            throw InputError(p.positional[0] + ": only .gltf, .glb and .dat (X-Plane apt.dat) scenes are read");
+    }
     if (p.positional.empty() || !isAptDat(p.positional[0])) {
         if (airport) throw InputError("--airport is for apt.dat files (FILE.dat)");
         return p.positional.empty() ? builtinScene() : loadGltf(p.positional[0]);
     }
     const std::string& path = p.positional[0];
-    if (!airport) throw InputError(path + ": an apt.dat file holds many airports: name one with --airport ICAO");
+    if (!airport) {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw InputError(path + ": cannot open the file");
+        std::vector<std::string> codes = aptDatAirports(in, path);
+        std::string some;
+        for (size_t i = 0; i < codes.size() && i < 8; ++i) some += (i ? ", " : "") + codes[i];
+        if (codes.size() > 8) some += ", ...";
+        throw InputError(path + ": an apt.dat file holds many airports: name one with --airport ICAO (" +
+                         std::to_string(codes.size()) + " here" + (some.empty() ? "" : ": " + some) + ")");
+    }
     AptImport imp = importAptDat(path, *airport);
     char datum[160];
     std::snprintf(datum, sizeof datum, "datum: %.8f, %.8f (%s); x east, y north, metres", imp.frame.datum.x,

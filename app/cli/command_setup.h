@@ -12,6 +12,9 @@ namespace tarmac {
 
 bool wantsHelp(const std::vector<std::string>& args);
 
+// The file's extension, lower case, with its dot ("" when it has none).
+std::string extensionOf(const std::string& path);
+
 // SCENE (at most one positional argument), or the built-in default airport. An apt.dat
 // file (FILE.dat) needs --airport ICAO; its import summary goes to stderr, or into
 // `details` (with the datum) when given.

@@ -38,8 +38,12 @@ int parseCount(const std::string& option, const std::string& text, int lo, int h
 glm::uvec2 parseSize(const std::string& option, const std::string& text) {
     size_t x = text.find('x');
     if (x == std::string::npos) throw InputError(option + ": expected WxH, got '" + text + "'");
-    return {unsigned(parseCount(option, text.substr(0, x), 1, 16384)),
-            unsigned(parseCount(option, text.substr(x + 1), 1, 16384))};
+    try {
+        return {unsigned(parseCount(option, text.substr(0, x), 1, 16384)),
+                unsigned(parseCount(option, text.substr(x + 1), 1, 16384))};
+    } catch (const InputError&) {
+        throw InputError(option + ": expected WxH, each a whole number from 1 to 16384, got '" + text + "'");
+    }
 }
 
 } // namespace tarmac
