@@ -212,6 +212,12 @@ add_test(NAME Readme.EmbeddingCodeIsTheMinimalHost
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_check.cmake)
 set_tests_properties(Readme.EmbeddingCodeIsTheMinimalHost PROPERTIES LABELS unit)
 
+# The device memory pool: its bookkeeping alone, then on the device under validation.
+add_executable(tarmac_memory_pool_tests test_memory_pool.cpp test_memory_pool_device.cpp)
+target_link_libraries(tarmac_memory_pool_tests PRIVATE tarmac_gpu GTest::gtest_main)
+target_compile_options(tarmac_memory_pool_tests PRIVATE ${TARMAC_WARNINGS})
+gtest_discover_tests(tarmac_memory_pool_tests PROPERTIES LABELS render)
+
 # The marking pass on corrupted buffers, in process (the CLI's own host, a prepared scene
 # changed after the CPU's check).
 add_executable(tarmac_gpu_hostile_tests test_gpu_hostile.cpp)

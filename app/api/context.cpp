@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "api/bridge.h"
+#include "gpu/memory_pool.h"
 #include "gpu/vk_check.h"
 #include "gpu/vk_dispatch.h"
 #include "render/method.h"
@@ -85,6 +86,7 @@ std::unique_ptr<Device> workerDevice(const Device& dev, DeferredUploads* uploads
     w->anisotropy = dev.anisotropy;
     w->allocator = dev.allocator;
     w->pipelineCache = dev.pipelineCache;
+    w->memoryPool = dev.memoryPool;
     w->deferred = uploads;
     return w;
 }
@@ -268,6 +270,7 @@ std::unique_ptr<Context> Context::create(const HostDevice& host) {
     pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     pci.queueFamilyIndex = dev.queueFamily;
     VK_CHECK(vkCreateCommandPool(dev.device, &pci, dev.allocator, &dev.commandPool));
+    dev.memoryPool = std::make_shared<MemoryPool>(dev); // tarmac's objects in blocks of its own
     impl->framesInFlight = host.framesInFlight;
     return std::unique_ptr<Context>(new Context(std::move(impl)));
 }
@@ -284,6 +287,7 @@ Context::~Context() {
     m.retire(std::move(m.current));
     for (auto& r : m.retired) destroySceneGpu(m.dev, *r.scene);
     vkDestroyCommandPool(m.dev.device, m.dev.commandPool, m.dev.allocator);
+    m.dev.memoryPool.reset(); // its blocks: after every object in them
 }
 
 TargetId Context::addTarget(const TargetDesc& t) {

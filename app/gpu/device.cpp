@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "gpu/memory_pool.h"
 #include "gpu/owner.h"
 #include "gpu/resources.h"
 #include "gpu/vk_check.h"
@@ -167,6 +168,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     dci.ppEnabledExtensionNames = devExts.data();
     VK_CHECK(vkCreateDevice(dev.physical, &dci, nullptr, &dev.device));
     vkd::registerDevice(dev.instance, dev.device);
+    dev.memoryPool = std::make_shared<MemoryPool>(dev);
     vkGetDeviceQueue(dev.device, dev.queueFamily, 0, &dev.queue);
 
     VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -176,6 +178,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
 }
 
 void destroyDevice(Device& dev) {
+    dev.memoryPool.reset(); // its blocks go before the device
     if (dev.device) {
         vkDestroyCommandPool(dev.device, dev.commandPool, nullptr);
         vkDestroyDevice(dev.device, nullptr);

@@ -22,6 +22,7 @@ struct DeviceOptions {
 };
 
 struct Buffer;
+class MemoryPool;
 
 // Uploads recorded for later instead of submitted at once: a scene prepared off the
 // render thread records its copies into `commands` (a secondary command buffer), which
@@ -53,6 +54,9 @@ struct Device {
     const VkAllocationCallbacks* allocator = nullptr; // the host's, for every object tarmac makes
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;   // the host's, or none
     DeferredUploads* deferred = nullptr;              // set while a scene is prepared off the frame
+    // Every buffer's and image's memory (gpu/memory_pool.h), shared by worker devices;
+    // released before the device is destroyed.
+    std::shared_ptr<MemoryPool> memoryPool;
 };
 
 // Throws std::runtime_error when no Vulkan 1.3 device with the needed features exists.

@@ -12,21 +12,9 @@ namespace tarmac {
 
 namespace {
 
-uint32_t memoryType(const Device& dev, uint32_t bits, VkMemoryPropertyFlags want) {
-    for (uint32_t i = 0; i < dev.memory.memoryTypeCount; ++i)
-        if ((bits & (1u << i)) && (dev.memory.memoryTypes[i].propertyFlags & want) == want) return i;
-    throw std::runtime_error("no suitable Vulkan memory type");
-}
-
-// Memory of its own for one buffer or image (no suballocation: a scene holds a few dozen
-// objects, far below maxMemoryAllocationCount's minimum of 4096).
-VkDeviceMemory allocateFor(const Device& dev, const VkMemoryRequirements& req, VkMemoryPropertyFlags props) {
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = memoryType(dev, req.memoryTypeBits, props);
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateMemory(dev.device, &ai, dev.allocator, &memory));
-    return memory;
+MemoryPool& poolOf(const Device& dev) {
+    if (!dev.memoryPool) throw std::logic_error("a device without a memory pool");
+    return *dev.memoryPool;
 }
 
 Buffer makeBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props) {
@@ -40,9 +28,9 @@ Buffer makeBuffer(const Device& dev, VkDeviceSize size, VkBufferUsageFlags usage
         VK_CHECK(vkCreateBuffer(dev.device, &bi, dev.allocator, &b.buffer));
         VkMemoryRequirements req;
         vkGetBufferMemoryRequirements(dev.device, b.buffer, &req);
-        b.memory = allocateFor(dev, req, props);
-        VK_CHECK(vkBindBufferMemory(dev.device, b.buffer, b.memory, 0));
-        if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) VK_CHECK(vkMapMemory(dev.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+        b.memory = poolOf(dev).allocate(req, props, false);
+        VK_CHECK(vkBindBufferMemory(dev.device, b.buffer, b.memory.memory, b.memory.offset));
+        b.mapped = b.memory.mapped; // host-visible blocks stay mapped
     } catch (...) {
         destroyBuffer(dev, b); // what was made before the failure
         throw;
@@ -89,9 +77,8 @@ Buffer createDeviceBuffer(const Device& dev, const void* data, size_t size, VkBu
 }
 
 void destroyBuffer(const Device& dev, Buffer& b) {
-    if (b.mapped) vkUnmapMemory(dev.device, b.memory);
     vkDestroyBuffer(dev.device, b.buffer, dev.allocator);
-    vkFreeMemory(dev.device, b.memory, dev.allocator);
+    if (dev.memoryPool) dev.memoryPool->release(b.memory);
     b = Buffer{};
 }
 
@@ -116,8 +103,8 @@ Image makeImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUs
         VK_CHECK(vkCreateImage(dev.device, &ii, dev.allocator, &img.image));
         VkMemoryRequirements req;
         vkGetImageMemoryRequirements(dev.device, img.image, &req);
-        img.memory = allocateFor(dev, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        VK_CHECK(vkBindImageMemory(dev.device, img.image, img.memory, 0));
+        img.memory = poolOf(dev).allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, true);
+        VK_CHECK(vkBindImageMemory(dev.device, img.image, img.memory.memory, img.memory.offset));
         VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         vi.image = img.image;
         vi.viewType = viewType;
@@ -150,7 +137,7 @@ Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, Vk
 void destroyImage(const Device& dev, Image& img) {
     vkDestroyImageView(dev.device, img.view, dev.allocator);
     vkDestroyImage(dev.device, img.image, dev.allocator);
-    vkFreeMemory(dev.device, img.memory, dev.allocator);
+    if (dev.memoryPool) dev.memoryPool->release(img.memory);
     img = Image{};
 }
 

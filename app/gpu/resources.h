@@ -5,19 +5,20 @@
 #include <cstddef>
 
 #include "gpu/device.h"
+#include "gpu/memory_pool.h"
 
 namespace tarmac {
 
 struct Buffer {
     VkBuffer buffer = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
+    MemorySlice memory; // suballocated from the device's pool
     VkDeviceSize size = 0;
     void* mapped = nullptr; // host-visible buffers stay mapped
 };
 
 struct Image {
     VkImage image = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
+    MemorySlice memory;
     VkImageView view = VK_NULL_HANDLE;
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};
