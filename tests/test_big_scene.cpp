@@ -38,3 +38,16 @@ TEST(BigScene, BruteForceRefusesScenesPastItsLimit) {
     EXPECT_NE(r.err.find("more than its 20000"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
+
+TEST(BigScene, BuffersPastTheDeviceLimitAreRefusedByName) {
+    // A million segments packed into one square kilometre need more stand-ins than the
+    // same million over 10 km: their segment buffer (143.6 MB) is over lavapipe's
+    // maxStorageBufferRange of 128 MiB, and a buffer bound past it reads undefined data.
+    std::string dir = outputDir("big-scene-limit");
+    writeGltf(dir + "/packed.glb", syntheticScene(1000000, 1000));
+    RunResult r = runTarmac({"render", dir + "/packed.glb", "--size", "64x36", "--out", dir + "/x.png"}, "timeout 600");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("packed.glb: its segments take"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("over this device's maxStorageBufferRange of 134217728 bytes"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+}
