@@ -23,6 +23,8 @@ find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# The local tangent plane of an apt.dat airport (WGS84): GeographicLib's LocalCartesian.
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # {sType} initialisers zero the rest on purpose, hence no -Wmissing-field-initializers.

@@ -99,7 +99,7 @@ target_compile_definitions(tarmac_loader_sanitized PUBLIC GLM_FORCE_DEPTH_ZERO_T
 target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB tarmac_shader_interface
-  OpenGL::GLU)
+  OpenGL::GLU PkgConfig::GEOGRAPHICLIB)
 add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_apt_dat.cpp test_support.cpp)
 target_include_directories(tarmac_loader_sanitized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tarmac_loader_sanitized_tests PRIVATE tarmac_loader_sanitized GTest::gtest_main)
@@ -155,7 +155,7 @@ if(TARMAC_FUZZ)
     OUTPUT ${FUZZ_APT_EXE}
     COMMAND ${CLANGXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
             -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${PROJECT_SOURCE_DIR}/app -I${PROJECT_SOURCE_DIR}/app/include
-            ${FUZZ_APT_SOURCES} "$<TARGET_LINKER_FILE:OpenGL::GLU>" -o ${FUZZ_APT_EXE}
+            ${FUZZ_APT_SOURCES} "$<TARGET_LINKER_FILE:OpenGL::GLU>" -lGeographicLib -o ${FUZZ_APT_EXE}
     DEPENDS ${FUZZ_APT_SOURCES}
     COMMAND_EXPAND_LISTS
     COMMENT "clang++ -fsanitize=fuzzer fuzz_apt_dat")

@@ -147,7 +147,7 @@ TEST(AptDat, MalformedRowsAreRefusedWithFileAndLine) {
         {"abc\n", "test.dat:5: row code 'abc' is not a number"},
         {"1302 datum_lat 95\n", "test.dat:5: datum_lat is out of range"},
         {"120 A\n111 41.0 2.0 1\n112 41.0 2.001 45.0 2.001 1\n115 41.0 2.002\n",
-         "test.dat:7: a control point is 444 km from the airport's datum (at most 50 km)"},
+         "test.dat:7: a control point is 443 km from the airport's datum (at most 50 km)"},
     };
     for (const Case& c : cases) {
         std::string m = refusal(airport(c.rows));
@@ -228,41 +228,121 @@ TEST(AptDat, DatumFallsBackToTheFirstRunwayThenTheFirstNode) {
     AptImport r = buildAptScene(
         read(airport("100 30 1 0 0.25 0 0 0 09 41.0 2.0 0 0 1 0 0 0 27 41.0 2.02 0 0 1 0 0 0\n")), "t");
     EXPECT_EQ(r.datumSource, "first runway");
-    EXPECT_DOUBLE_EQ(r.frame.datum.y, 2.01);
+    EXPECT_DOUBLE_EQ(r.frame.datum().y, 2.01);
     AptImport n = buildAptScene(read(airport("120 A\n111 41.5 2.5 1\n115 41.5 2.501\n")), "t");
     EXPECT_EQ(n.datumSource, "first node");
-    EXPECT_EQ(n.frame.datum, glm::dvec2(41.5, 2.5));
+    EXPECT_EQ(n.frame.datum(), glm::dvec2(41.5, 2.5));
 }
 
-// The frame against the ellipsoid: distances from the datum to points 10 km away, and
-// between such points, compared with the straight (ECEF chord) distance, which is within
-// 1 mm of the geodesic at 20 km (d^3 / 24 R^2).
+// The parameter of the point of c nearest to p, and the distance.
+double nearestOn(const Cubic& c, glm::dvec2 p, double& dist) {
+    double best = 0, bestD = 1e300;
+    for (int k = 0; k <= 256; ++k) {
+        double d = glm::length(cubicPoint(c, k / 256.0) - p);
+        if (d < bestD) bestD = d, best = k / 256.0;
+    }
+    double lo = std::max(0.0, best - 1 / 256.0), hi = std::min(1.0, best + 1 / 256.0);
+    for (int it = 0; it < 80; ++it) {
+        double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+        if (glm::length(cubicPoint(c, m1) - p) < glm::length(cubicPoint(c, m2) - p)) hi = m2;
+        else lo = m1;
+    }
+    double s = 0.5 * (lo + hi);
+    dist = glm::length(cubicPoint(c, s) - p);
+    return s;
+}
+
+// East and north of a point on the ellipsoid in the plane tangent at `datum`, by the
+// textbook rotation of ECEF offsets (Hofmann-Wellenhof, GNSS, 2008, eq. 2.153), apart
+// from GeographicLib: the truth the frame is measured against.
+glm::dvec2 eastNorth(glm::dvec2 datum, glm::dvec2 latLon) {
+    double lat = datum.x * M_PI / 180, lon = datum.y * M_PI / 180;
+    glm::dvec3 d = wgs84ToEcef(latLon) - wgs84ToEcef(datum);
+    glm::dvec3 east{-std::sin(lon), std::cos(lon), 0};
+    glm::dvec3 north{-std::sin(lat) * std::cos(lon), -std::sin(lat) * std::sin(lon), std::cos(lat)};
+    return {glm::dot(d, east), glm::dot(d, north)};
+}
+
+// A point about `metres` from `datum` at azimuth `az` (spherical, 0.5% is enough).
+glm::dvec2 around(glm::dvec2 datum, double az, double metres) {
+    double deg = metres / 111195.0;
+    return {datum.x + deg * std::cos(az), datum.y + deg * std::sin(az) / std::cos(datum.x * M_PI / 180)};
+}
+
+// The frame against the ellipsoid, for points up to 10 km out at latitudes up to 70 degrees:
+// the east and north it gives against the tangent plane's truth (target under 1 cm), and
+// what a flat frame must give up, distances against straight ECEF chords (within 1 mm of
+// the geodesic at 20 km: d^3 / 24 R^2).
 TEST(AptFrame, ErrorAgainstTheEllipsoidOver10Km) {
     for (double lat : {0.0, 30.0, 45.0, 60.0, 70.0}) {
-        LocalFrame f = localFrame({lat, 10});
-        EXPECT_EQ(f.toLocal({lat, 10}), glm::dvec2(0));
-        double worstRadial = 0, worstPair = 0;
+        glm::dvec2 datum{lat, 10};
+        LocalFrame f = localFrame(datum);
+        EXPECT_EQ(f.toLocal(datum), glm::dvec2(0));
+        double worstPlane = 0, worstRadial = 0, worstPair = 0;
         std::vector<std::pair<glm::dvec2, glm::dvec3>> ring;
-        for (int k = 0; k < 72; ++k) {
-            double az = k * 5 * M_PI / 180;
-            // A point about 10 km away at azimuth az (by the frame's own scales).
-            glm::dvec2 ll{lat + 10000 * std::cos(az) / f.metresPerDegLat, 10 + 10000 * std::sin(az) / f.metresPerDegLon};
-            glm::dvec2 local = f.toLocal(ll);
-            double truth = glm::length(wgs84ToEcef(ll) - wgs84ToEcef({lat, 10}));
-            worstRadial = std::max(worstRadial, std::abs(glm::length(local) - truth));
-            ring.push_back({local, wgs84ToEcef(ll)});
-        }
+        for (int k = 0; k < 72; ++k)
+            for (double metres : {2000.0, 10000.0}) {
+                glm::dvec2 ll = around(datum, k * 5 * M_PI / 180, metres);
+                glm::dvec2 local = f.toLocal(ll);
+                worstPlane = std::max(worstPlane, glm::length(local - eastNorth(datum, ll)));
+                double chord = glm::length(wgs84ToEcef(ll) - wgs84ToEcef(datum));
+                worstRadial = std::max(worstRadial, std::abs(glm::length(local) - chord));
+                if (metres == 10000.0) ring.push_back({local, wgs84ToEcef(ll)});
+            }
         for (size_t i = 0; i < ring.size(); ++i)
             for (size_t j = i + 1; j < ring.size(); ++j)
                 worstPair = std::max(worstPair, std::abs(glm::length(ring[i].first - ring[j].first) -
                                                          glm::length(ring[i].second - ring[j].second)));
-        std::printf("frame at latitude %4.0f: distance from the datum off by at most %.3f m at 10 km; "
-                    "between points within 10 km of it, %.3f m\n",
-                    lat, worstRadial, worstPair);
-        // An equirectangular frame's east scale is right only on the datum's parallel:
-        // the error grows as d^2 tan(lat) / 2R (7.9 m at 45 degrees and 10 km).
-        EXPECT_LT(worstRadial, 10000.0 * 10000.0 * std::max(0.05, std::tan(lat * M_PI / 180)) / 6.3e6);
+        std::printf("frame at latitude %4.0f: east, north off the tangent plane by at most %.2e m within 10 km; "
+                    "distance from the datum off by %.4f m at 10 km; between points 10 km out, %.4f m\n",
+                    lat, worstPlane, worstRadial, worstPair);
+        EXPECT_LT(worstPlane, 1e-3); // target 1 cm; the old equirectangular frame: 0.002-43 m
+        // Dropping the height under the plane (d^2 / 2R, 7.8 m at 10 km) shortens a
+        // distance from the datum by about d^3 / 8 R^2 (3 mm at 10 km) at any latitude.
+        EXPECT_LT(worstRadial, 0.01);
+        EXPECT_LT(worstPair, 0.02);
     }
+}
+
+// A Bezier's control points mapped one by one (the frame is not linear in latitude and
+// longitude) against the mapped curve, on every Bezier of the 32 airports: whole, the
+// longest are centimetres off; cut into pieces as the import cuts them, within 1 mm.
+TEST(AptFrame, MappedControlPointsKeepEveryBezierOfTheSharedFile) {
+    double worst = 0, worstWhole = 0, longest = 0;
+    size_t curves = 0;
+    for (const std::string& code : allCodes()) {
+        AptAirport a = readAptDatFile(sharedFile(), code);
+        AptImport imp = buildAptScene(a, "t");
+        for (const AptFeature& feature : a.features)
+            for (const AptChain& ch : feature.chains) {
+                size_t n = ch.nodes.size();
+                for (size_t i = 0; i < (ch.closed ? n : n - 1); ++i) {
+                    const AptNode &p = ch.nodes[i], &q = ch.nodes[(i + 1) % n];
+                    Cubic geo{p.pos, p.out, q.in, q.pos}; // in (lat, lon)
+                    if (geo.p1 == geo.p0 && geo.p2 == geo.p3) continue;
+                    ++curves;
+                    longest = std::max(longest, glm::length(imp.frame.toLocal(geo.p3) - imp.frame.toLocal(geo.p0)));
+                    Cubic whole{imp.frame.toLocal(geo.p0), imp.frame.toLocal(geo.p1), imp.frame.toLocal(geo.p2),
+                                imp.frame.toLocal(geo.p3)};
+                    std::vector<Cubic> pieces = imp.frame.toLocal(geo);
+                    for (int j = 1; j < 16; ++j) {
+                        // The mapped curve's point at s, and its distance from the pieces.
+                        double s = j / 16.0;
+                        glm::dvec2 truth = imp.frame.toLocal(cubicPoint(geo, s));
+                        worstWhole = std::max(worstWhole, glm::length(cubicPoint(whole, s) - truth));
+                        double best = 1e300, d;
+                        for (const Cubic& c : pieces) nearestOn(c, truth, d), best = std::min(best, d);
+                        worst = std::max(worst, best);
+                    }
+                }
+            }
+    }
+    std::printf("%zu Bezier curves (longest %.0f m): control points mapped whole %.3f mm off the mapped curve, "
+                "in pieces of at most %.0f m %.3f mm\n",
+                curves, longest, worstWhole * 1000, kMaxMappedBezier, worst * 1000);
+    EXPECT_GT(curves, 1000u);
+    EXPECT_GT(worstWhole, 2e-3); // what the cut is for
+    EXPECT_LT(worst, 1e-3);
 }
 
 // Every Bezier segment of the 32 airports, cut where subdivideCubic cuts it: the
@@ -279,9 +359,8 @@ TEST(AptBezier, RendererCurveStaysWithin1CmOfEveryBezierInTheSharedFile) {
                 size_t n = ch.nodes.size();
                 for (size_t i = 0; i < (ch.closed ? n : n - 1); ++i) {
                     const AptNode &p = ch.nodes[i], &q = ch.nodes[(i + 1) % n];
-                    Cubic c{imp.frame.toLocal(p.pos), imp.frame.toLocal(p.out), imp.frame.toLocal(q.in),
-                            imp.frame.toLocal(q.pos)};
-                    if (c.p1 != c.p0 || c.p2 != c.p3) ++curved;
+                    if (p.out != p.pos || q.in != q.pos) ++curved;
+                    for (const Cubic& c : imp.frame.toLocal(Cubic{p.pos, p.out, q.in, q.pos})) {
                     std::vector<double> cuts = subdivideCubic(c, kBezierTolerance);
                     for (size_t k = 0; k + 1 < cuts.size(); ++k) {
                         glm::dvec2 a1 = cubicPoint(c, cuts[k]), a2 = cubicPoint(c, cuts[k + 1]);
@@ -292,6 +371,7 @@ TEST(AptBezier, RendererCurveStaysWithin1CmOfEveryBezierInTheSharedFile) {
                             glm::dvec2 local = toChordFrame(s, cubicPoint(c, cuts[k] + (cuts[k + 1] - cuts[k]) * j / 64));
                             worst = std::max(worst, std::abs(local.y - curveOffset(s, local.x)));
                         }
+                    }
                     }
                 }
             }
@@ -319,29 +399,12 @@ TEST(AptBezier, DrawnMarkingsStayWithin1CmOfTheirBeziers) {
             for (const AptChain& ch : f.chains)
                 for (size_t i = 0, n = ch.nodes.size(); i < (ch.closed ? n : n - 1); ++i) {
                     const AptNode &p = ch.nodes[i], &q = ch.nodes[(i + 1) % n];
-                    Cubic c{imp.frame.toLocal(p.pos), imp.frame.toLocal(p.out), imp.frame.toLocal(q.in),
-                            imp.frame.toLocal(q.pos)};
+                    for (const Cubic& c : imp.frame.toLocal(Cubic{p.pos, p.out, q.in, q.pos})) {
                     glm::dvec2 lo = glm::min(glm::min(c.p0, c.p1), glm::min(c.p2, c.p3)) - 1e-3;
                     glm::dvec2 hi = glm::max(glm::max(c.p0, c.p1), glm::max(c.p2, c.p3)) + 1e-3;
                     cubics.push_back({c, lo, hi});
+                    }
                 }
-        // The parameter of the point of c nearest to p, and the distance.
-        auto project = [](const Cubic& c, glm::dvec2 p, double& dist) {
-            double best = 0, bestD = 1e300;
-            for (int k = 0; k <= 256; ++k) {
-                double d = glm::length(cubicPoint(c, k / 256.0) - p);
-                if (d < bestD) bestD = d, best = k / 256.0;
-            }
-            double lo = std::max(0.0, best - 1 / 256.0), hi = std::min(1.0, best + 1 / 256.0);
-            for (int it = 0; it < 80; ++it) {
-                double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-                if (glm::length(cubicPoint(c, m1) - p) < glm::length(cubicPoint(c, m2) - p)) hi = m2;
-                else lo = m1;
-            }
-            double s = 0.5 * (lo + hi);
-            dist = glm::length(cubicPoint(c, s) - p);
-            return s;
-        };
         for (const Marking& m : imp.scene.markings) {
             if (m.normals.empty()) continue; // runway markings
             size_t n = m.points.size();
@@ -352,7 +415,7 @@ TEST(AptBezier, DrawnMarkingsStayWithin1CmOfTheirBeziers) {
                         glm::any(glm::lessThan(b, box.lo)) || glm::any(glm::greaterThan(b, box.hi)))
                         continue;
                     double da, db;
-                    double sa = project(box.c, a, da), sb = project(box.c, b, db);
+                    double sa = nearestOn(box.c, a, da), sb = nearestOn(box.c, b, db);
                     if (da > 1e-6 || db > 1e-6 || sb <= sa) continue;
                     auto tangent = [&](size_t k) {
                         glm::dvec2 t{m.normals[k].y, -m.normals[k].x};
@@ -407,6 +470,101 @@ TEST(AptLines, BlackBorderedLinesPaintABlackStrokeUnder) {
     // Two 6 in lines 6 in apart (18 in across) with 6 in of black each side.
     EXPECT_NEAR(border.width, 30 * 0.0254, 1e-9);
     EXPECT_GT(line.color.x, 0.5f);
+}
+
+// The farthest and nearest reach from the threshold `t` along `h` of the markings whose
+// name holds `what`, metres.
+std::pair<double, double> reach(const Scene& s, const std::string& what, glm::dvec2 t, glm::dvec2 h) {
+    double lo = 1e9, hi = -1e9;
+    for (const Marking& m : s.markings)
+        if (m.name.find(what) != std::string::npos)
+            for (glm::dvec2 p : m.points) lo = std::min(lo, glm::dot(p - t, h)), hi = std::max(hi, glm::dot(p - t, h));
+    return {lo, hi};
+}
+
+// A parallel runway's letter in its own row between the threshold and the number, the
+// centre line beginning past both; a leading zero kept outside the FAA's rules and dropped
+// under them (by 1302 country, then region code, then a K code).
+TEST(AptRunway, DesignatorLetterRowAndLeadingZeroByConvention) {
+    std::string row = "100 45 1 0 0.25 0 0 0 09L 41.0 2.0 0 0 3 0 0 0 27R 41.0 2.0357 0 0 3 0 0 0\n";
+    AptImport imp = buildAptScene(read(airport("1302 country Spain\n" + row)), "t");
+    const Scene& s = imp.scene;
+    glm::dvec2 t = imp.frame.toLocal({41.0, 2.0}), h = glm::normalize(imp.frame.toLocal({41.0, 2.0357}) - t);
+    auto letter = reach(s, "runway 09L designator L", t, h), number = reach(s, "runway 09L designator 9", t, h),
+         zero = reach(s, "runway 09L designator 0", t, h);
+    const double ft = 0.3048;
+    EXPECT_GE(letter.first, (20 + 150 + 40) * ft - 1e-6); // 40 ft past the threshold stripes
+    EXPECT_LE(letter.second, (20 + 150 + 40 + 60) * ft + 1e-6);
+    // The number's row 20 ft beyond the letter's (the points are the strokes' centres, 2.5 ft
+    // inside each glyph's box).
+    EXPECT_NEAR(number.first - letter.second, (20 + 5) * ft, 0.5 * ft);
+    EXPECT_NEAR(zero.first, number.first, 1.0);               // "09": both digits in one row
+    EXPECT_GT(reach(s, "runway centre line", t, h).first, number.second + 20 * ft - 1e-6);
+    // Across the runway the letter is centred: its row holds one glyph, not three.
+    glm::dvec2 across{-h.y, h.x};
+    double side = 0;
+    for (const Marking& m : s.markings)
+        if (m.name == "runway 09L designator L")
+            for (glm::dvec2 p : m.points) side = std::max(side, std::abs(glm::dot(p - t, across)));
+    EXPECT_LT(side, 12 * ft);
+
+    auto shown = [&](const std::string& meta, const std::string& icao) {
+        std::string text = kHeader + "1 100 0 0 " + icao + " Test field\n" + meta + row + "99\n";
+        std::istringstream in(text);
+        Scene sc = buildAptScene(readAptDat(in, "test.dat", icao), "t").scene;
+        std::string digits;
+        for (const Marking& m : sc.markings)
+            if (m.name.rfind("runway 09L designator ", 0) == 0 && digits.find(m.name.back()) == std::string::npos)
+                digits += m.name.back();
+        return digits;
+    };
+    EXPECT_EQ(shown("1302 country United States\n", "TEST"), "L9");
+    EXPECT_EQ(shown("1302 region_code K2\n", "TEST"), "L9");
+    EXPECT_EQ(shown("", "KXYZ"), "L9");
+    EXPECT_EQ(shown("1302 country Canada\n", "KXYZ"), "L09"); // the country decides
+    EXPECT_EQ(shown("1302 region_code LE\n", "LELL"), "L09");
+    EXPECT_EQ(shown("", "TEST"), "L09");
+}
+
+// A heliport of one helipad (a sea fort's, as in public scenery) was an empty scene at
+// datum 0, 0: the pad gives the datum, its surface and its H and perimeter are drawn.
+TEST(AptHelipad, OneHelipadHeliportIsDrawnAroundItsPad) {
+    std::string text = kHeader + "17 0 0 0 XHEL Sea fort\n102 H1 50.73 -1.09 30.00 20.00 16.00 2 0 0 0.25 0\n99\n";
+    std::istringstream in(text);
+    AptImport imp = buildAptScene(readAptDat(in, "heli.dat", "XHEL"), "heli.dat");
+    EXPECT_EQ(imp.datumSource, "first helipad");
+    EXPECT_EQ(imp.frame.datum(), glm::dvec2(50.73, -1.09));
+    EXPECT_EQ(imp.stats.helipads, 1);
+    const Scene& s = imp.scene;
+    ASSERT_EQ(s.ground.size(), 1u); // the pad's concrete
+    int legs = 0, bars = 0, perimeter = 0;
+    glm::dvec2 heading{std::sin(30 * M_PI / 180), std::cos(30 * M_PI / 180)};
+    for (const Marking& m : s.markings) {
+        if (m.name == "helipad H1 H leg") {
+            ++legs;
+            EXPECT_NEAR(glm::length(m.points[1] - m.points[0]), 3.0, 1e-9); // ICAO: 3 m high
+            EXPECT_NEAR(std::abs(glm::dot(glm::normalize(m.points[1] - m.points[0]), heading)), 1.0, 1e-9);
+            EXPECT_NEAR(m.width, 0.4, 1e-12);
+        }
+        bars += m.name == "helipad H1 H bar";
+        if (m.name == "helipad H1 perimeter") {
+            ++perimeter;
+            EXPECT_TRUE(m.closed);
+            for (glm::dvec2 p : m.points) // on the pad's edge: 10 m and 8 m from the centre
+                EXPECT_NEAR(std::abs(glm::dot(p, heading)), 10 - 0.15, 1e-6);
+        }
+    }
+    EXPECT_EQ(legs, 2);
+    EXPECT_EQ(bars, 1);
+    EXPECT_EQ(perimeter, 1);
+    EXPECT_NE(importSummary(imp).find("1 helipads"), std::string::npos) << importSummary(imp);
+    // A grass pad: its surface, no paint, counted.
+    std::string grass = kHeader + "17 0 0 0 XHEL Field\n102 H1 50.73 -1.09 0 20 20 3 0 0 0.25 0\n99\n";
+    std::istringstream in2(grass);
+    AptImport g = buildAptScene(readAptDat(in2, "heli.dat", "XHEL"), "heli.dat");
+    EXPECT_TRUE(g.scene.markings.empty());
+    EXPECT_EQ(g.stats.unpavedHelipads, 1);
+    EXPECT_NE(refusal(airport("102 H1 41 2 0 0 10 2 0 0 0.25 0\n")).find("helipad length and width"), std::string::npos);
 }
 
 TEST(AptRunway, RunwaysGetMarkingsByTheirCode) {

@@ -22,7 +22,7 @@ bool sameCode(const std::string& a, const std::string& b) {
 
 // Row codes (apt.dat 1100 specification, "Row codes").
 constexpr int kLandAirport = 1, kSeaplaneBase = 16, kHeliport = 17;
-constexpr int kRunway = 100, kPavement = 110, kLinearFeature = 120, kBoundary = 130;
+constexpr int kRunway = 100, kHelipad = 102, kPavement = 110, kLinearFeature = 120, kBoundary = 130;
 constexpr int kNodeFirst = 111, kNodeLast = 116;
 constexpr int kMetadata = 1302, kEndOfFile = 99;
 // Light codes on nodes start here; below it a code is a line type (specification, "Line
@@ -136,6 +136,7 @@ public:
         if (isAirportHeader(code) || code == kEndOfFile) return finishFeature(), false;
         switch (code) {
         case kRunway: finishFeature(), runway(); break;
+        case kHelipad: finishFeature(), helipad(); break;
         case kPavement:
         case kLinearFeature:
         case kBoundary: finishFeature(), feature(code); break;
@@ -179,6 +180,24 @@ private:
         a_.runways.push_back(rw);
     }
 
+    void helipad() {
+        // 102 designator lat lon heading length width surface markings shoulder smoothness
+        // edge-lighting.
+        r_.needFields(12, 12, "a 102 (helipad)");
+        AptHelipad h;
+        h.row = r_.lineNo();
+        h.designator = std::string(r_.token(1));
+        h.pos = r_.latLon(2, "helipad");
+        h.heading = r_.number(4, "helipad heading");
+        h.length = r_.number(5, "helipad length");
+        h.width = r_.number(6, "helipad width");
+        if (!(h.length > 0 && h.width > 0)) r_.fail("helipad length and width must be positive");
+        if (!(std::abs(h.heading) <= 360)) r_.fail("helipad heading must be within 360 degrees");
+        h.surface = r_.integer(7, "helipad surface");
+        h.markings = r_.integer(8, "helipad markings code");
+        a_.helipads.push_back(h);
+    }
+
     void feature(int code) {
         AptFeature f;
         f.code = code;
@@ -206,6 +225,10 @@ private:
             (key == "datum_lat" ? a_.datum.x : a_.datum.y) = v;
             (key == "datum_lat" ? haveLat_ : haveLon_) = true;
             a_.hasDatum = haveLat_ && haveLon_;
+        } else if (key == "country") {
+            a_.country = r_.rest(2);
+        } else if (key == "region_code") {
+            a_.regionCode = std::string(r_.token(2));
         } else {
             ++a_.skippedRows[kMetadata];
         }

@@ -59,6 +59,16 @@ struct AptRunway {
     int row = 0;
 };
 
+// Row 102: a helicopter landing pad, a rectangle centred on its position.
+struct AptHelipad {
+    std::string designator; // "H1"
+    glm::dvec2 pos{0};      // (lat, lon) of its centre
+    double heading = 0;     // true heading of its length, degrees
+    double length = 0, width = 0; // metres
+    int surface = 0, markings = 0;
+    int row = 0;
+};
+
 struct AptAirport {
     std::string icao, name;
     int headerCode = 1; // 1 land airport, 16 seaplane base, 17 heliport
@@ -66,7 +76,9 @@ struct AptAirport {
     int row = 0;        // file line of the airport header
     bool hasDatum = false;
     glm::dvec2 datum{0}; // (lat, lon) from 1302 datum_lat / datum_lon
+    std::string country, regionCode; // 1302 country, 1302 region_code ("United States", "K2")
     std::vector<AptRunway> runways;
+    std::vector<AptHelipad> helipads;
     std::vector<AptFeature> features; // in file order (pavement draw order)
     std::map<int, int> skippedRows;   // row code -> count, for rows this reader does not use
     int nodeRecords = 0;              // node rows read (111-116)

@@ -18,6 +18,19 @@ namespace {
 // and is above the noise of 8-decimal handles.
 constexpr double kCornerDeg = 0.05;
 
+// Whether the airport's runways are marked to the FAA's rules (AC 150/5340-1M: no leading
+// zero): the United States by its 1302 country, else by its 1302 region code (K1-K7 the
+// contiguous states, PA Alaska, PH Hawaii, PG Guam, TJ Puerto Rico, TI the Virgin
+// Islands), else by a four-letter code in K. Without either, the number as the file
+// writes it.
+bool underFaaRules(const AptAirport& a) {
+    if (!a.country.empty()) return a.country == "United States";
+    const std::string& r = a.regionCode;
+    if (!r.empty())
+        return r[0] == 'K' || r == "PA" || r == "PH" || r == "PG" || r == "TJ" || r == "TI";
+    return a.icao.size() == 4 && a.icao[0] == 'K';
+}
+
 // Surface colours (linear RGB) by apt.dat surface code: 1 asphalt, 2 concrete, 3 grass,
 // 4 dirt, 5 gravel, 12 dry lakebed, 13 water, 14 snow; 20-38 and 50-57 are version 1200's
 // asphalt and concrete shades. 15 (transparent) draws nothing.
@@ -73,8 +86,7 @@ public:
             const AptNode& b = ch.nodes[(i + 1) % n];
             int line = lineCode >= 0 ? (std::count(a.lineCodes.begin(), a.lineCodes.end(), lineCode) ? lineCode : 0)
                                      : (a.lineCodes.empty() ? 0 : a.lineCodes.front());
-            segs.push_back({{frame_.toLocal(a.pos), frame_.toLocal(a.out), frame_.toLocal(b.in), frame_.toLocal(b.pos)},
-                            line});
+            for (const Cubic& piece : frame_.toLocal(Cubic{a.pos, a.out, b.in, b.pos})) segs.push_back({piece, line});
             if (count) imp_.stats.segments += 1, imp_.stats.lightSegments += a.lightCode ? 1 : 0;
         }
         if (count) imp_.stats.nodes += int(n);
@@ -235,6 +247,7 @@ public:
         ++imp_.stats.runways;
         RunwaySpec spec;
         spec.width = r.width;
+        spec.dropLeadingZero = underFaaRules(imp_.airport);
         for (int e = 0; e < 2; ++e) {
             spec.ends[e] = frame_.toLocal(r.ends[e].pos);
             spec.displaced[e] = r.ends[e].displacedThreshold;
@@ -256,6 +269,45 @@ public:
         imp_.scene.runways.push_back({r.ends[0].designator + "/" + r.ends[1].designator,
                                       spec.ends[0] + along * spec.displaced[0], spec.ends[1] - along * spec.displaced[1],
                                       r.width});
+    }
+
+    // A helipad: its surface, and on paved ones the ICAO marks (Annex 14 Volume II, 5.2.3
+    // and 5.2.4): the heliport identification "H", 3 m high, 1.8 m wide, strokes 0.4 m,
+    // its legs along the pad's heading, and the perimeter as a 0.3 m white line on the
+    // pad's edge. Pads too small for them scale the H down to 60% of their shorter side.
+    // Field 8 (markings) is 0 on every helipad of the shared test file; X-Plane draws its
+    // default pad for it.
+    void helipad(const AptHelipad& p) {
+        ++imp_.stats.helipads;
+        glm::dvec2 c = frame_.toLocal(p.pos);
+        double a = p.heading * M_PI / 180; // true heading: clockwise from north
+        glm::dvec2 along{std::sin(a), std::cos(a)}, across{along.y, -along.x};
+        glm::dvec2 l = along * (0.5 * p.length), w = across * (0.5 * p.width);
+        glm::vec4 colour;
+        if (surfaceColor(p.surface, colour))
+            runwayGround_.push_back({.name = "helipad " + p.designator,
+                                     .positions = {{c - l - w, 0}, {c + l - w, 0}, {c + l + w, 0}, {c - l + w, 0}},
+                                     .indices = {0, 1, 2, 0, 2, 3}, .material = material(p.surface)});
+        if (!paved(p.surface)) return void(++imp_.stats.unpavedHelipads);
+        const glm::vec4 white{0.80f, 0.80f, 0.78f, 1};
+        const std::string name = "helipad " + p.designator;
+        double edge = 0.3, inL = 0.5 * p.length - 0.5 * edge, inW = 0.5 * p.width - 0.5 * edge;
+        if (inL > 0 && inW > 0)
+            imp_.scene.markings.push_back(
+                {.name = name + " perimeter",
+                 .points = {c - along * inL - across * inW, c + along * inL - across * inW, c + along * inL + across * inW,
+                            c - along * inL + across * inW},
+                 .closed = true, .smooth = false, .width = edge, .cap = Cap::Butt, .color = white});
+        double scale = std::min(1.0, 0.6 * std::min(p.length, p.width) / 3.0);
+        double h = 3.0 * scale, half = 0.9 * scale, stroke = 0.4 * scale, legOffset = half - 0.5 * stroke;
+        auto bar = [&](glm::dvec2 from, glm::dvec2 to, const char* part) {
+            imp_.scene.markings.push_back({.name = name + " H " + part, .points = {from, to}, .smooth = false,
+                                           .width = stroke, .cap = Cap::Butt, .color = white});
+        };
+        for (int side : {-1, 1})
+            bar(c + across * (side * legOffset) - along * (0.5 * h), c + across * (side * legOffset) + along * (0.5 * h),
+                "leg");
+        bar(c - across * (legOffset - 0.5 * stroke), c + across * (legOffset - 0.5 * stroke), "bar");
     }
 
     std::vector<GroundMesh> runwayGround_;
@@ -286,6 +338,8 @@ AptImport buildAptScene(AptAirport airport, const std::string& source) {
         datum = a.datum, imp.datumSource = "1302 datum";
     } else if (!a.runways.empty()) {
         datum = 0.5 * (a.runways[0].ends[0].pos + a.runways[0].ends[1].pos), imp.datumSource = "first runway";
+    } else if (!a.helipads.empty()) {
+        datum = a.helipads[0].pos, imp.datumSource = "first helipad";
     } else if (!a.features.empty()) {
         datum = a.features[0].chains[0].nodes[0].pos, imp.datumSource = "first node";
     }
@@ -299,6 +353,7 @@ AptImport buildAptScene(AptAirport airport, const std::string& source) {
     };
     for (const AptRunway& r : a.runways)
         for (const AptRunwayEnd& e : r.ends) check(e.pos, r.row, "a runway end");
+    for (const AptHelipad& h : a.helipads) check(h.pos, h.row, "a helipad");
     for (const AptFeature& f : a.features)
         for (const AptChain& ch : f.chains)
             for (const AptNode& n : ch.nodes) {
@@ -311,6 +366,7 @@ AptImport buildAptScene(AptAirport airport, const std::string& source) {
     s.groundColor = {0.10f, 0.19f, 0.05f}; // grass around the pavement
     Builder b(imp);
     for (const AptRunway& r : a.runways) b.runway(r);
+    for (const AptHelipad& h : a.helipads) b.helipad(h);
     for (const AptFeature& f : a.features) {
         if (f.code == 110) ++imp.stats.pavements, b.pavement(f);
         else if (f.code == 120) {
@@ -335,7 +391,9 @@ AptImport importAptDat(const std::string& path, const std::string& icao) {
 std::string importSummary(const AptImport& imp) {
     const AptImportStats& st = imp.stats;
     const AptAirport& a = imp.airport;
-    std::string s = a.icao + ": " + std::to_string(st.runways) + " runways, " + std::to_string(st.pavements) +
+    std::string s = a.icao + ": " + std::to_string(st.runways) + " runways, " +
+                    (st.helipads ? std::to_string(st.helipads) + " helipads, " : std::string()) +
+                    std::to_string(st.pavements) +
                     " pavements, " + std::to_string(st.linearFeatures) + " linear features, " +
                     std::to_string(st.nodes) + " nodes, " + std::to_string(st.segments) + " segments -> " +
                     std::to_string(imp.scene.markings.size()) + " markings";
@@ -347,6 +405,7 @@ std::string importSummary(const AptImport& imp) {
     if (!st.unknownLineCodes.empty()) add("line types not drawn: " + describeSkipped(st.unknownLineCodes));
     if (!a.skippedRows.empty()) add("rows not read: " + describeSkipped(a.skippedRows));
     if (st.unpavedRunways) add(std::to_string(st.unpavedRunways) + " unpaved runways' markings (they carry no paint)");
+    if (st.unpavedHelipads) add(std::to_string(st.unpavedHelipads) + " unpaved helipads' markings (they carry no paint)");
     if (st.shouldersNotDrawn) add(std::to_string(st.shouldersNotDrawn) + " runway shoulders (not drawn)");
     if (a.emptyFeatures) add(std::to_string(a.emptyFeatures) + " empty features");
     if (a.droppedChains) add(std::to_string(a.droppedChains) + " chains of one point");

@@ -30,6 +30,8 @@ struct AptImportStats {
     std::map<int, int> unknownLineCodes; // code -> segments, not drawn
     int runways = 0;
     int unpavedRunways = 0;   // grass, dirt, gravel, lakebed, snow, water: surface only, no paint
+    int helipads = 0;         // row 102: surface, and the H and perimeter when paved
+    int unpavedHelipads = 0;
     int shouldersNotDrawn = 0; // runways whose shoulder (row 100 field 3) is not drawn
     int pavementTriangles = 0;
     int untessellated = 0; // pavements GLU could not triangulate (dropped)
@@ -39,7 +41,7 @@ struct AptImport {
     Scene scene;
     AptAirport airport;
     LocalFrame frame;
-    std::string datumSource; // "1302 datum", "first runway", "first node", "none"
+    std::string datumSource; // "1302 datum", "first runway", "first helipad", "first node", "none"
     AptImportStats stats;
 };
 

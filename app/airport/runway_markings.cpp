@@ -15,6 +15,15 @@ const glm::vec4 kWhite{0.80f, 0.80f, 0.78f, 1};
 
 glm::dvec2 leftOf(glm::dvec2 d) { return {-d.y, d.x}; }
 
+constexpr double kDesignatorRowGapFt = 20; // between a parallel runway's letter and its number
+
+// How far past the threshold stripes' far end a designator reaches, feet: one row of
+// glyphs, or two with a letter.
+double designatorDepthFt(const std::string& designator) {
+    return designatorRows(designator, false).letter.empty() ? kGlyphHeightFt
+                                                            : 2 * kGlyphHeightFt + kDesignatorRowGapFt;
+}
+
 // A filled bar: a 2-point strip with butt caps is exactly a rectangle.
 void bar(std::vector<Marking>& out, const std::string& name, glm::dvec2 centre, glm::dvec2 along, double length,
          double width) {
@@ -51,21 +60,27 @@ void runwayEnd(std::vector<Marking>& out, const RunwaySpec& s, RunwayClass cls, 
             }
     }
     // Designator: 60 ft numerals with a 5 ft stroke, 40 ft past the threshold stripes,
-    // read by the landing pilot (glyph up = landing direction).
-    std::string shown;
-    for (char c : designator)
-        if (std::isdigit((unsigned char)c) || c == 'L' || c == 'C' || c == 'R') shown += c;
+    // read by the landing pilot (glyph up = landing direction); a parallel runway's letter
+    // in a row of its own between the number and the threshold (UFC 3-260-01 3.7: "placed
+    // between the designation numbers and the threshold"; FAA AC 150/5340-1M and ICAO
+    // Annex 14 5.2.2 draw it so), the number 20 ft beyond it.
+    DesignatorRows rows = designatorRows(designator, s.dropLeadingZero);
     double gap = 10 * kFt, width = kGlyphWidthFt * kFt;
-    double total = double(shown.size()) * width + double(std::max<size_t>(shown.size(), 1) - 1) * gap;
-    glm::dvec2 origin = t + h * ((20 + 150 + 40) * kFt) - right * (0.5 * total);
-    for (size_t i = 0; i < shown.size(); ++i)
-        for (const GlyphStroke& g : glyph(shown[i])) {
-            std::vector<glm::dvec2> pts;
-            for (glm::dvec2 p : g.points)
-                pts.push_back(origin + right * (double(i) * (width + gap) + p.x * kFt) + h * (p.y * kFt));
-            out.push_back({.name = end + "designator " + shown[i], .points = pts, .closed = g.closed, .smooth = g.smooth,
-                           .width = kGlyphStrokeFt * kFt, .color = kWhite});
-        }
+    double along = (20 + 150 + 40) * kFt;
+    for (const std::string& row : {rows.letter, rows.number}) {
+        if (row.empty()) continue;
+        double total = double(row.size()) * width + double(row.size() - 1) * gap;
+        glm::dvec2 origin = t + h * along - right * (0.5 * total);
+        for (size_t i = 0; i < row.size(); ++i)
+            for (const GlyphStroke& g : glyph(row[i])) {
+                std::vector<glm::dvec2> pts;
+                for (glm::dvec2 p : g.points)
+                    pts.push_back(origin + right * (double(i) * (width + gap) + p.x * kFt) + h * (p.y * kFt));
+                out.push_back({.name = end + "designator " + row[i], .points = pts, .closed = g.closed,
+                               .smooth = g.smooth, .width = kGlyphStrokeFt * kFt, .color = kWhite});
+            }
+        along += (kGlyphHeightFt + kDesignatorRowGapFt) * kFt;
+    }
     // Aiming point: 150 x 30 ft bars from 1020 ft, inner edges 72 ft apart; on runways of
     // 4200 ft and more (AC 150/5340-1M places shorter runways' elsewhere: not
     // drawn).
@@ -90,6 +105,15 @@ void runwayEnd(std::vector<Marking>& out, const RunwaySpec& s, RunwayClass cls, 
 }
 
 } // namespace
+
+DesignatorRows designatorRows(const std::string& designator, bool dropLeadingZero) {
+    DesignatorRows rows;
+    for (char c : designator)
+        if (std::isdigit((unsigned char)c)) rows.number += c;
+        else if (c == 'L' || c == 'C' || c == 'R') rows.letter = std::string(1, c);
+    if (dropLeadingZero && rows.number.size() == 2 && rows.number[0] == '0') rows.number.erase(0, 1);
+    return rows;
+}
 
 RunwayClass runwayClassFromAptCode(int code) {
     switch (code) {
@@ -119,7 +143,9 @@ void appendRunwayMarkings(const RunwaySpec& s, std::vector<Marking>& out) {
     // 2.4.2).
     if (top != RunwayClass::None) {
         double w = top == RunwayClass::Precision ? 36 * kIn : top == RunwayClass::NonPrecision ? 18 * kIn : 12 * kIn;
-        glm::dvec2 a = t0 + h0 * ((20 + 150 + 40 + 60 + 20) * kFt), b = t1 + h1 * ((20 + 150 + 40 + 60 + 20) * kFt);
+        // From 20 ft past each end's designator.
+        glm::dvec2 a = t0 + h0 * ((20 + 150 + 40 + designatorDepthFt(s.designators[0]) + 20) * kFt),
+                   b = t1 + h1 * ((20 + 150 + 40 + designatorDepthFt(s.designators[1]) + 20) * kFt);
         if (glm::dot(b - a, h0) > 0)
             out.push_back({.name = "runway centre line", .points = {a, b}, .smooth = false, .width = w, .cap = Cap::Butt,
                            .color = kWhite, .dashOn = 120 * kFt, .dashOff = 80 * kFt});

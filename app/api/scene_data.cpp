@@ -59,8 +59,8 @@ SceneData SceneData::load(const std::string& path, const std::string& airport) {
         auto impl = std::make_shared<Impl>();
         impl->importSummary = tarmac::importSummary(imp);
         impl->datum.known = imp.datumSource != "none";
-        impl->datum.latitudeDeg = imp.frame.datum.x;
-        impl->datum.longitudeDeg = imp.frame.datum.y;
+        impl->datum.latitudeDeg = imp.frame.datum().x;
+        impl->datum.longitudeDeg = imp.frame.datum().y;
         impl->datum.source = imp.datumSource;
         impl->scene = std::move(imp.scene);
         SceneData out;

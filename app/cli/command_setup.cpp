@@ -51,8 +51,8 @@ Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details) {
     }
     AptImport imp = importAptDat(path, *airport);
     char datum[160];
-    std::snprintf(datum, sizeof datum, "datum: %.8f, %.8f (%s); x east, y north, metres", imp.frame.datum.x,
-                  imp.frame.datum.y, imp.datumSource.c_str());
+    std::snprintf(datum, sizeof datum, "datum: %.8f, %.8f (%s); x east, y north, metres", imp.frame.datum().x,
+                  imp.frame.datum().y, imp.datumSource.c_str());
     std::string summary = importSummary(imp);
     if (details) *details = {datum, "import: " + summary};
     else std::fprintf(stderr, "tarmac: %s\n", summary.c_str()); // the one report of what was skipped

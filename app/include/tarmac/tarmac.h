@@ -84,7 +84,10 @@ struct Polyline {
 };
 
 // Where a scene's origin lies on the WGS84 ellipsoid (apt.dat airports): x east and y
-// north in metres from it.
+// north in metres from it, in the plane tangent to the ellipsoid there (a point's east and
+// north in that local tangent plane; its height under the plane, d^2 / 2R, is dropped).
+// A host that places the scene in ECEF puts the origin at the datum, x, y along its east
+// and north, and z along its ellipsoid normal.
 struct GeodeticDatum {
     bool known = false;
     double latitudeDeg = 0, longitudeDeg = 0;
