@@ -472,6 +472,26 @@ TEST(AptLines, BlackBorderedLinesPaintABlackStrokeUnder) {
     EXPECT_GT(line.color.x, 0.5f);
 }
 
+// A bordered line with corners is one marking per run: every run's black goes under every
+// run's yellow (a later run's border painted a black notch into the corner before), and the
+// border ends as its line ends: cut under a cut line, round under a round one.
+TEST(AptLines, BordersGoUnderAllTheYellowAndEndAsTheLineEnds) {
+    AptImport edge = buildAptScene(
+        read(airport("120 Edge\n111 41.0 2.0 53\n111 41.0 2.0005 53\n111 41.0004 2.0005 53\n115 41.0004 2.001\n")), "t");
+    const std::vector<Marking>& m = edge.scene.markings;
+    ASSERT_EQ(m.size(), 6u); // three runs, each a border and its line
+    for (size_t k = 0; k < 6; ++k) {
+        bool black = m[k].color.x < 0.05f;
+        EXPECT_EQ(black, k < 3) << "marking " << k << " (" << m[k].name << ")";
+        if (black) EXPECT_EQ(m[k].cap, Cap::Butt) << "the edge line's two lines end cut";
+    }
+    AptImport centre = buildAptScene(read(airport("120 Centre\n111 41.0 2.0 51\n111 41.0 2.0005 51\n115 41.0004 2.0005\n")), "t");
+    ASSERT_EQ(centre.scene.markings.size(), 4u);
+    EXPECT_LT(centre.scene.markings[1].color.x, 0.05f);
+    EXPECT_EQ(centre.scene.markings[0].cap, Cap::Round); // under a solid line that ends round
+    EXPECT_EQ(centre.scene.markings[2].cap, Cap::Round);
+}
+
 // The farthest and nearest reach from the threshold `t` along `h` of the markings whose
 // name holds `what`, metres.
 std::pair<double, double> reach(const Scene& s, const std::string& what, glm::dvec2 t, glm::dvec2 h) {

@@ -98,7 +98,9 @@ std::map<int, LineStyle> makeStyles() {
             double half = 0.5 * (s.width + (s.lines - 1) * s.spacing);
             lo = std::min(lo, s.offset - half), hi = std::max(hi, s.offset + half);
         }
-        LineStyle b{style.name, {solid(hi - lo + 2 * w, kBlack, 0.5 * (lo + hi))}};
+        LineStroke under = solid(hi - lo + 2 * w, kBlack, 0.5 * (lo + hi));
+        under.border = true;
+        LineStyle b{style.name, {under}};
         b.strokes.insert(b.strokes.end(), style.strokes.begin(), style.strokes.end());
         bordered[code + 50] = b;
     }

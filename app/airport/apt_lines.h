@@ -17,6 +17,7 @@ struct LineStroke {
     int lines = 1;
     double spacing = 0;
     glm::vec4 color{1, 1, 1, 1};
+    bool border = false; // the black under-stroke of a bordered line type
 };
 
 struct LineStyle {

@@ -103,6 +103,12 @@ public:
                 if (std::find(codes.begin(), codes.end(), c) == codes.end()) codes.push_back(c);
         segments(ch); // counts the chain's segments, nodes and lit segments once
         for (int code : codes) chainMarkingsOf(ch, segments(ch, false, code), name);
+        // All the black of the chain's bordered lines under all their colour: a border
+        // drawn after the yellow of the run before it (a new run starts at every corner)
+        // painted a black notch into that yellow.
+        for (Marking& m : borders_) imp_.scene.markings.push_back(std::move(m));
+        for (Marking& m : strokes_) imp_.scene.markings.push_back(std::move(m));
+        borders_.clear(), strokes_.clear();
     }
 
     // One line type's runs of segments with smooth joins (segments of other types: line 0).
@@ -186,6 +192,7 @@ public:
     // airport paints), where the scene's bounds would send the camera across the grass.
     std::vector<glm::dvec2> longestTaxiLine_;
     double longestTaxiLength_ = 0;
+    std::vector<Marking> borders_, strokes_; // of the chain being drawn
 
     // Cuts strictly between a and b (one segment's parameters) until every piece, with the
     // tangents it is drawn with, fits.
@@ -211,12 +218,18 @@ public:
             m.closed = closed;
             m.width = s.width;
             // Solid single lines end round, so that corners (where one marking ends and
-            // the next starts) join without a notch; dashes and parallel lines end cut.
-            m.cap = s.dashOn == 0 && s.lines == 1 ? Cap::Round : Cap::Butt;
+            // the next starts) join without a notch; dashes and parallel lines end cut,
+            // and so does a border under any stroke that ends cut (its ends follow the
+            // line's, instead of round black caps past square yellow ends).
+            auto endsRound = [](const LineStroke& x) { return x.dashOn == 0 && x.lines == 1; };
+            bool round = endsRound(s);
+            if (s.border)
+                for (const LineStroke& other : style.strokes) round = round && (other.border || endsRound(other));
+            m.cap = round ? Cap::Round : Cap::Butt;
             m.color = s.color;
             m.dashOn = s.dashOn, m.dashOff = s.dashOff;
             m.lines = s.lines, m.spacing = s.spacing;
-            imp_.scene.markings.push_back(std::move(m));
+            (s.border ? borders_ : strokes_).push_back(std::move(m));
         }
     }
 
