@@ -182,6 +182,12 @@ struct Marking {
     float dashOff; // metres left out
     float spacing; // distance between parallel copies' centre lines
     uint lines;    // number of parallel copies (1 = a single line)
+    // A bordered line's core lies wholly on its rim (the border, another marking under it):
+    // the rim's colour, packed unorm RGBA8, alpha 0 when the marking has none. Far away,
+    // where coverages add, the core then adds only the colour it changes on the rim, not
+    // coverage, so the pair counts its outer stroke once (issue 17).
+    uint rimColor;
+    uint pad0, pad1, pad2;
 };
 
 struct FrameUniforms {
@@ -253,7 +259,7 @@ static_assert(sizeof(GroundPush) == 32, "GroundPush must match std430");
 static_assert(sizeof(Segment) == 56, "Segment must match std430");
 static_assert(sizeof(GridLevel) == 48, "GridLevel must match std430");
 static_assert(sizeof(PassStats) == 48, "PassStats must match std430");
-static_assert(sizeof(Marking) == 32, "Marking must match std430");
+static_assert(sizeof(Marking) == 48, "Marking must match std430");
 static_assert(sizeof(FrameUniforms) == 224, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
 static_assert(sizeof(BitmapInfo) == 48, "BitmapInfo must match std140");

@@ -63,12 +63,22 @@ void flushMarking(inout Accum a) {
     Marking m = markings[a.marking];
     float c = min(a.markingCoverage, 1.0);
     float ca = c * m.color.a;
-    a.overColor += m.color.rgb * ca * (1.0 - a.overAlpha);
-    a.overAlpha = 1.0 - (1.0 - a.overAlpha) * (1.0 - ca);
-    a.overCoverage = 1.0 - (1.0 - a.overCoverage) * (1.0 - c);
-    a.sumColor += m.color.rgb * ca;
-    a.sumAlpha += ca;
-    a.sumCoverage += c;
+    // A core on its rim (a bordered line's yellow on its black, which lies further down the
+    // list) adds only what it changes on the rim: its colour over the rim's, the alpha the
+    // rim lacks, and no coverage, since the rim's counts it. Painted on the rim, that is
+    // exact in both models for an opaque rim (the core's region shows the core, the rest
+    // the rim); independent layers or a plain sum would count the core's area twice.
+    // Without a rim (alpha 0) these are the plain layer and sum.
+    vec4 rim = unpackUnorm4x8(m.rimColor);
+    bool onRim = rim.a > 0.0;
+    vec3 colour = (m.color.rgb - rim.rgb * rim.a) * ca;
+    float alphaGain = ca * (1.0 - rim.a);
+    a.overColor += colour * (1.0 - a.overAlpha);
+    a.overAlpha += alphaGain * (1.0 - a.overAlpha);
+    a.overCoverage = onRim ? a.overCoverage : 1.0 - (1.0 - a.overCoverage) * (1.0 - c);
+    a.sumColor += colour;
+    a.sumAlpha += alphaGain;
+    a.sumCoverage += onRim ? 0.0 : c;
     a.marking = kEmptyCellKey;
 }
 
@@ -272,7 +282,7 @@ void main() {
             coverage += mix(a.overCoverage, min(a.sumCoverage, 1.0), far);
         }
         float inv = n > 0u ? 1.0 / float(n) : 0.0;
-        color *= inv;
+        color = max(color, vec3(0.0)) * inv; // a core's rim correction is negative where its rim is not listed
         alpha *= inv;
         coverage *= inv;
     }

@@ -63,6 +63,13 @@ gtest_discover_tests(tarmac_render_tests PROPERTIES LABELS render)
 # Issue 8's far-field targets at a CI size (160x90): band errors, ink and flicker against
 # the reference along the approach and taxi paths. One test for the whole program: its
 # seven tests share one measurement (~25 s).
+# Bordered lines far away against the reference's union (issue 17).
+add_executable(tarmac_bordered_far_tests test_bordered_far.cpp)
+target_link_libraries(tarmac_bordered_far_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
+target_compile_options(tarmac_bordered_far_tests PRIVATE ${TARMAC_WARNINGS})
+add_dependencies(tarmac_bordered_far_tests tarmac)
+gtest_discover_tests(tarmac_bordered_far_tests PROPERTIES LABELS render)
+
 add_executable(tarmac_far_field_targets test_far_field_targets.cpp)
 target_link_libraries(tarmac_far_field_targets PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_far_field_targets tarmac)

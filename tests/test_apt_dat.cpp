@@ -53,9 +53,10 @@ std::vector<std::string> allCodes() {
 struct RawCounts {
     std::map<int, int> features; // 110/120/130 -> rows
     std::map<int, int> nodes;    // feature code -> node rows inside it
+    int runways = 0, helipads = 0;
 };
-std::map<std::string, RawCounts> rawCounts() {
-    std::ifstream in(sharedFile(), std::ios::binary);
+std::map<std::string, RawCounts> rawCounts(const std::string& path = sharedFile()) {
+    std::ifstream in(path, std::ios::binary);
     std::map<std::string, RawCounts> out;
     std::string line, icao;
     int feature = 0;
@@ -73,6 +74,7 @@ std::map<std::string, RawCounts> rawCounts() {
         } else if (code >= 111 && code <= 116) {
             ++out[icao].nodes[feature];
         } else {
+            out[icao].runways += code == 100, out[icao].helipads += code == 102;
             feature = 0;
         }
     }
@@ -585,6 +587,35 @@ TEST(AptHelipad, OneHelipadHeliportIsDrawnAroundItsPad) {
     EXPECT_TRUE(g.scene.markings.empty());
     EXPECT_EQ(g.stats.unpavedHelipads, 1);
     EXPECT_NE(refusal(airport("102 H1 41 2 0 0 10 2 0 0 0.25 0\n")).find("helipad length and width"), std::string::npos);
+}
+
+// A second real airport, from other public scenery (tests/data/apt/fmee_apt.dat, St Denis
+// Gillot, written by WorldEditor 1.6, MIT): its rows as counted from the text, and what
+// is drawn of its 301 black-bordered line nodes and two helipads.
+TEST(AptFmee, RowsAndBorderedLinesOfARealAirport) {
+    std::string path = test::sourcePath("tests/data/apt/fmee_apt.dat");
+    RawCounts raw = rawCounts(path)["FMEE"];
+    AptImport imp = importAptDat(path, "FMEE");
+    const AptAirport& a = imp.airport;
+    int rows = 0, nodes = 0;
+    for (auto [k, n] : raw.features) rows += n;
+    for (auto [k, n] : raw.nodes) nodes += n;
+    EXPECT_EQ(int(a.features.size()) + a.emptyFeatures, rows);
+    EXPECT_EQ(a.nodeRecords, nodes);
+    EXPECT_EQ(int(a.runways.size()), raw.runways);
+    EXPECT_EQ(int(a.helipads.size()), raw.helipads);
+    EXPECT_EQ(raw.runways, 2);
+    EXPECT_EQ(raw.helipads, 2);
+    EXPECT_EQ(imp.datumSource, "1302 datum");
+    size_t borders = 0, onRims = 0;
+    for (const Marking& m : imp.scene.markings) {
+        if (m.normals.empty()) continue; // runway and helipad markings
+        borders += m.color.x < 0.05f && m.color.y < 0.05f;
+        onRims += m.rim.w > 0;
+    }
+    EXPECT_GT(borders, 20u);
+    EXPECT_GE(onRims, borders); // every border carries at least one core
+    EXPECT_EQ(checkGpuImages(prepareScene(imp.scene, {})).problem, "");
 }
 
 TEST(AptRunway, RunwaysGetMarkingsByTheirCode) {

@@ -114,6 +114,11 @@ TEST(Golden, AptLellHoldLine) {
                                   "40", "--size", "400x400"});
 }
 
+TEST(Golden, AptFmeeAbove) { // a second source of real scenery: WorldEditor's bordered lines, helipads
+    checkGolden("apt-fmee-above", {"render", test::sourcePath("tests/data/apt/fmee_apt.dat"), "--airport", "FMEE",
+                                   "--eye", "320,30,3000", "--target", "320,30.01,0", "--fov", "60", "--size", "400x400"});
+}
+
 TEST(Golden, AptKbjcAbove) {
     checkGolden("apt-kbjc-above", {"render", test::sourcePath("tests/data/apt/xplane_airports_test_apt.dat"),
                                    "--airport", "KBJC", "--eye", "0,0,2600", "--target", "0,0.01,0", "--fov", "50",

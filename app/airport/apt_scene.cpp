@@ -229,6 +229,8 @@ public:
             m.color = s.color;
             m.dashOn = s.dashOn, m.dashOff = s.dashOff;
             m.lines = s.lines, m.spacing = s.spacing;
+            // A bordered style's other strokes lie wholly on its border (it spans them all).
+            if (!s.border && style.strokes.front().border) m.rim = style.strokes.front().color;
             (s.border ? borders_ : strokes_).push_back(std::move(m));
         }
     }

@@ -58,6 +58,7 @@ V markingExtras(const Marking& m) {
         e["lines"] = V(m.lines);
         e["spacing"] = V(m.spacing);
     }
+    if (m.rim.w > 0) e["rim"] = numbers({double(m.rim.x), double(m.rim.y), double(m.rim.z), double(m.rim.w)});
     return V(e);
 }
 
@@ -123,6 +124,15 @@ void applyMarkingExtras(Marking& m, const std::vector<const V*>& chain, const st
     }
     if (m.lines > 1 && !(std::isfinite(m.spacing) && m.spacing >= m.width))
         fail("extras.spacing must be at least the width when lines > 1");
+    if (const V* r = lookup(chain, "rim")) {
+        bool ok = r->IsArray() && r->ArrayLen() == 4;
+        for (int k = 0; ok && k < 4; ++k) {
+            double x = r->Get(k).IsNumber() ? r->Get(k).GetNumberAsDouble() : -1;
+            ok = x >= 0 && x <= 1;
+            if (ok) m.rim[k] = float(x);
+        }
+        if (!ok) fail("extras.rim must be [r, g, b, a], linear, each 0 to 1 (the colour of the border the line lies on)");
+    }
 }
 
 void applySceneExtras(const V& e, Scene& scene, const std::string& path) {

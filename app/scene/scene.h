@@ -31,6 +31,9 @@ struct Marking {
     double dashOn = 0, dashOff = 0; // metres along the running chord length; 0 = solid
     int lines = 1;                  // parallel copies offset along the normal
     double spacing = 0;             // between the copies' centre lines, metres
+    // The colour of the rim this marking lies on, wholly inside it (a black-bordered
+    // line's core on its border, drawn as a marking before it); alpha 0: none.
+    glm::vec4 rim{0, 0, 0, 0};
 };
 
 // glTF sampler codes (the OpenGL enums glTF reuses).
