@@ -589,23 +589,31 @@ TEST(AptHelipad, OneHelipadHeliportIsDrawnAroundItsPad) {
     EXPECT_NE(refusal(airport("102 H1 41 2 0 0 10 2 0 0 0.25 0\n")).find("helipad length and width"), std::string::npos);
 }
 
-// A second real airport, from other public scenery (tests/data/apt/fmee_apt.dat, St Denis
-// Gillot, written by WorldEditor 1.6, MIT): its rows as counted from the text, and what
-// is drawn of its 301 black-bordered line nodes and two helipads.
-TEST(AptFmee, RowsAndBorderedLinesOfARealAirport) {
-    std::string path = test::sourcePath("tests/data/apt/fmee_apt.dat");
-    RawCounts raw = rawCounts(path)["FMEE"];
-    AptImport imp = importAptDat(path, "FMEE");
+// Real airports from other public scenery than the shared file (tests/data/README.md):
+// each one's feature, node, runway and helipad rows as counted from its text, against
+// what the reader kept, and a prepared scene whose GPU buffers pass the CPU's check.
+AptImport realAirport(const std::string& file, const std::string& icao, int runways, int helipads) {
+    std::string path = test::sourcePath("tests/data/apt/" + file);
+    RawCounts raw = rawCounts(path)[icao];
+    AptImport imp = importAptDat(path, icao);
     const AptAirport& a = imp.airport;
     int rows = 0, nodes = 0;
     for (auto [k, n] : raw.features) rows += n;
     for (auto [k, n] : raw.nodes) nodes += n;
-    EXPECT_EQ(int(a.features.size()) + a.emptyFeatures, rows);
-    EXPECT_EQ(a.nodeRecords, nodes);
-    EXPECT_EQ(int(a.runways.size()), raw.runways);
-    EXPECT_EQ(int(a.helipads.size()), raw.helipads);
-    EXPECT_EQ(raw.runways, 2);
-    EXPECT_EQ(raw.helipads, 2);
+    EXPECT_EQ(int(a.features.size()) + a.emptyFeatures, rows) << icao;
+    EXPECT_EQ(a.nodeRecords, nodes) << icao;
+    EXPECT_EQ(int(a.runways.size()), raw.runways) << icao;
+    EXPECT_EQ(int(a.helipads.size()), raw.helipads) << icao;
+    EXPECT_EQ(raw.runways, runways) << icao;
+    EXPECT_EQ(raw.helipads, helipads) << icao;
+    EXPECT_EQ(checkGpuImages(prepareScene(imp.scene, {})).problem, "") << icao;
+    return imp;
+}
+
+// St Denis Gillot (WorldEditor 1.6, apt.dat 1100): its black-bordered lines each carry
+// their cores on rims.
+TEST(AptReal, FmeeBorderedLinesCarryTheirCoresOnRims) {
+    AptImport imp = realAirport("fmee_apt.dat", "FMEE", 2, 2);
     EXPECT_EQ(imp.datumSource, "1302 datum");
     size_t borders = 0, onRims = 0;
     for (const Marking& m : imp.scene.markings) {
@@ -615,7 +623,41 @@ TEST(AptFmee, RowsAndBorderedLinesOfARealAirport) {
     }
     EXPECT_GT(borders, 20u);
     EXPECT_GE(onRims, borders); // every border carries at least one core
-    EXPECT_EQ(checkGpuImages(prepareScene(imp.scene, {})).problem, "");
+}
+
+// Sochi (apt.dat 1000): WorldEditor's nodes with two line types ('111 lat lon 1 22'),
+// which the reader once refused whole; each type is drawn.
+TEST(AptReal, UrssNodesWithTwoLineTypesDrawBoth) {
+    AptImport imp = realAirport("urss_apt.dat", "URSS", 2, 0);
+    size_t twoTypes = 0;
+    for (const AptFeature& f : imp.airport.features)
+        for (const AptChain& ch : f.chains)
+            for (const AptNode& n : ch.nodes) twoTypes += n.lineCodes.size() >= 2;
+    EXPECT_GT(twoTypes, 20u);
+    EXPECT_GT(imp.scene.markings.size(), 1000u);
+}
+
+// Pulkovo (apt.dat 850, the oldest layout the reader takes): no datum row, so the first
+// runway's middle.
+TEST(AptReal, Ulli850LayoutOpens) {
+    AptImport imp = realAirport("ulli_apt.dat", "ULLI", 2, 0);
+    EXPECT_EQ(imp.airport.version, 850);
+    EXPECT_EQ(imp.datumSource, "first runway");
+    EXPECT_GT(imp.scene.markings.size(), 1000u);
+}
+
+// A heliport of one grass pad (surface, no paint) and, in the same file, an airport
+// whose two helipads are transparent (15: X-Plane paints them over what lies beneath).
+TEST(AptReal, StarbaseHeliportAndTransparentPads) {
+    AptImport heli = realAirport("starbase_apt.dat", "Srpt", 0, 1);
+    EXPECT_EQ(heli.datumSource, "first helipad");
+    EXPECT_EQ(heli.stats.unpavedHelipads, 1);
+    EXPECT_EQ(heli.scene.ground.size(), 1u);
+    AptImport site = realAirport("starbase_apt.dat", "SX21", 1, 2);
+    size_t hs = 0;
+    for (const Marking& m : site.scene.markings) hs += m.name.find(" H leg") != std::string::npos;
+    EXPECT_EQ(hs, 4u);
+    EXPECT_EQ(site.stats.unpavedHelipads, 0);
 }
 
 TEST(AptRunway, RunwaysGetMarkingsByTheirCode) {

@@ -119,6 +119,24 @@ TEST(Golden, AptFmeeAbove) { // a second source of real scenery: WorldEditor's b
                                    "--eye", "320,30,3000", "--target", "320,30.01,0", "--fov", "60", "--size", "400x400"});
 }
 
+// More real scenery (tests/data/README.md): apt.dat 1000 with two line types on nodes, the
+// 850 layout, and transparent helipads painted over the pavement beneath.
+TEST(Golden, AptUrssAbove) {
+    checkGolden("apt-urss-above", {"render", test::sourcePath("tests/data/apt/urss_apt.dat"), "--airport", "URSS",
+                                   "--eye", "-900,0,3000", "--target", "-900,0.01,0", "--fov", "60", "--size", "400x400"});
+}
+
+TEST(Golden, AptUlliAbove) {
+    checkGolden("apt-ulli-above", {"render", test::sourcePath("tests/data/apt/ulli_apt.dat"), "--airport", "ULLI",
+                                   "--eye", "-800,-400,6000", "--target", "-800,-399.99,0", "--fov", "60", "--size",
+                                   "400x400"});
+}
+
+TEST(Golden, AptSx21Above) {
+    checkGolden("apt-sx21-above", {"render", test::sourcePath("tests/data/apt/starbase_apt.dat"), "--airport", "SX21",
+                                   "--eye", "-125,17,320", "--target", "-125,17.01,0", "--fov", "60", "--size", "400x400"});
+}
+
 TEST(Golden, AptKbjcAbove) {
     checkGolden("apt-kbjc-above", {"render", test::sourcePath("tests/data/apt/xplane_airports_test_apt.dat"),
                                    "--airport", "KBJC", "--eye", "0,0,2600", "--target", "0,0.01,0", "--fov", "50",

@@ -48,9 +48,14 @@ bool surfaceColor(int code, glm::vec4& c) {
     return true;
 }
 
-// Asphalt and concrete (1, 2 and X-Plane 11/12's variants 20-38, 50-57) carry paint; grass,
-// dirt, gravel, dry lakebed, water, snow and the transparent surface do not.
-bool paved(int surface) { return surface == 1 || surface == 2 || (surface >= 20 && surface <= 38) || (surface >= 50 && surface <= 57); }
+// Asphalt and concrete (1, 2 and X-Plane 11/12's variants 20-38, 50-57) carry paint, and so
+// does the transparent surface (15: paint with no surface drawn, over pavement that a
+// photo or the host's ground shows, as X-Plane draws it); grass, dirt, gravel, dry
+// lakebed, water and snow do not.
+bool paved(int surface) {
+    return surface == 1 || surface == 2 || surface == 15 || (surface >= 20 && surface <= 38) ||
+           (surface >= 50 && surface <= 57);
+}
 
 struct LocalSegment {
     Cubic cubic;
