@@ -145,6 +145,41 @@ TEST(Pyramid, CellsWithThousandsOfStrokesBecomeTheirMeanInk) {
 }
 
 
+// Issue 17: far away, compact cores of bordered lines become boxes that must still add only
+// the colour they change on their rim; boxes of the same colour without a rim must not
+// share their paint.
+TEST(Pyramid, BoxesOfBorderedCoresKeepTheirRim) {
+    Scene scene;
+    const glm::vec4 yellow(1, 0.8f, 0, 1), black(0, 0, 0, 1);
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 40; ++j) {
+            Marking m;
+            m.points = {{i * 3.0, j * 3.0}, {i * 3.0 + 1.0, j * 3.0}};
+            m.width = 0.3;
+            m.color = yellow;
+            if (i < 20) m.rim = black; // the west half bordered, the east half plain
+            scene.markings.push_back(m);
+        }
+    std::vector<CurveSegment> segs = buildSegments(scene);
+    GridPyramid p = buildPyramid(scene, segs, {});
+    ASSERT_FALSE(p.standIns.empty()) << "no level boxed the compact marks";
+    bool rimmed = false, plain = false;
+    for (const CurveSegment& s : p.standIns) {
+        ASSERT_GE(s.marking, scene.markings.size());
+        const Paint& paint = p.paints[s.marking - scene.markings.size()];
+        EXPECT_EQ(paint.colour, yellow);
+        if (paint.rim == black) {
+            rimmed = true;
+            EXPECT_LT(s.mid.x, 20 * 3.0 + 1) << "a box of bordered cores lies among the plain ones";
+        } else {
+            plain = true;
+            EXPECT_EQ(paint.rim, glm::vec4(0));
+        }
+    }
+    EXPECT_TRUE(rimmed);
+    EXPECT_TRUE(plain);
+}
+
 TEST(Pyramid, DenseSyntheticSceneListsEverySegmentWhereverItReaches) {
     // Issue 10's kind of scene, packed: 6000 segments of 5 m in 200 m x 200 m.
     Scene scene = syntheticScene(6000, 200);

@@ -16,7 +16,7 @@ namespace tarmac {
 struct GridPyramid {
     std::vector<Grid> levels; // finest first; list ids are global segment ids
     std::vector<CurveSegment> standIns; // every level's, global ids from the scene's count on
-    std::vector<glm::vec4> paints;      // their colours: marking ids from the scene's count on
+    std::vector<Paint> paints;          // their paints: marking ids from the scene's count on
     // The cell table and lists of all levels, flattened for the GPU: level k's slots start
     // at tableOffsets[k], and its list offsets point into the shared lists.
     std::vector<glm::uvec2> table;

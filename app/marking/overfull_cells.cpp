@@ -15,9 +15,10 @@ const CurveSegment& globalSegment(const GridPyramid& p, const std::vector<CurveS
     return id < segs.size() ? segs[id] : p.standIns[id - segs.size()];
 }
 
-glm::vec4 colourOf(const CurveSegment& s, const Scene& scene, const GridPyramid& p) {
-    return s.marking < scene.markings.size() ? scene.markings[s.marking].color
-                                             : p.paints[s.marking - scene.markings.size()];
+Paint colourOf(const CurveSegment& s, const Scene& scene, const GridPyramid& p) {
+    if (s.marking >= scene.markings.size()) return p.paints[s.marking - scene.markings.size()];
+    const Marking& m = scene.markings[s.marking];
+    return {m.color, m.rim};
 }
 
 const Marking* styleOf(const CurveSegment& s, const Scene& scene) {
@@ -69,7 +70,7 @@ double insideFraction(std::span<const glm::dvec2> line, double total, glm::dvec2
     return total > 0 ? inside / total : 0;
 }
 
-void addInk(InkByColour& ink, glm::vec4 colour, double amount, glm::dvec2 lo, glm::dvec2 hi) {
+void addInk(InkByColour& ink, const Paint& colour, double amount, glm::dvec2 lo, glm::dvec2 hi) {
     auto it = std::find_if(ink.begin(), ink.end(), [&](auto& e) { return e.colour == colour; });
     if (it == ink.end()) ink.push_back({colour}), it = ink.end() - 1;
     it->amount += amount;
@@ -173,7 +174,7 @@ CurveSegment inkBox(glm::dvec2 lo, glm::dvec2 hi, uint32_t paint, double ink) {
 
 // Shared by all boxes of a colour so the boxes tiling an area add up seamlessly, as the
 // segments of one marking do.
-uint32_t paintFor(GridPyramid& p, const Scene& scene, glm::vec4 colour) {
+uint32_t paintFor(GridPyramid& p, const Scene& scene, const Paint& colour) {
     auto it = std::find(p.paints.begin(), p.paints.end(), colour);
     if (it == p.paints.end()) p.paints.push_back(colour), it = p.paints.end() - 1;
     return uint32_t(scene.markings.size() + size_t(it - p.paints.begin()));

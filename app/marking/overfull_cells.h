@@ -53,7 +53,7 @@ struct Polylines {
 
 // Per colour: ink (square metres) and the extent it lies in.
 struct Ink {
-    glm::vec4 colour;
+    Paint colour;
     double amount = 0;
     glm::dvec2 lo{1e300}, hi{-1e300};
 };
@@ -69,7 +69,7 @@ InkByColour inkInBox(std::span<const uint32_t> list, glm::dvec2 lo, glm::dvec2 h
 CurveSegment inkBox(glm::dvec2 lo, glm::dvec2 hi, uint32_t paint, double ink);
 
 // The paint (marking id) of a colour for boxes, shared by all boxes of that colour.
-uint32_t paintFor(GridPyramid& p, const Scene& scene, glm::vec4 colour);
+uint32_t paintFor(GridPyramid& p, const Scene& scene, const Paint& colour);
 
 // Replaces each list of g longer than kMaxListed by boxes of the mean ink of the cells a
 // slice looked up there can reach; appends the boxes to p.standIns.

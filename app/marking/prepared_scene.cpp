@@ -122,7 +122,8 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     for (const Marking& m : p.scene.markings)
         p.gpuMarkings.push_back({m.color, float(m.dashOn), float(m.dashOff), float(m.spacing), uint32_t(m.lines),
                                  glm::packUnorm4x8(glm::clamp(m.rim, 0.0f, 1.0f)), 0, 0, 0});
-    for (glm::vec4 colour : p.grid.paints) p.gpuMarkings.push_back({colour, 0.0f, 0.0f, 0.0f, 1u, 0, 0, 0, 0});
+    for (const Paint& paint : p.grid.paints)
+        p.gpuMarkings.push_back({paint.colour, 0.0f, 0.0f, 0.0f, 1u, glm::packUnorm4x8(glm::clamp(paint.rim, 0.0f, 1.0f)), 0, 0, 0});
     // A builder's mistake here would be read by the GPU: an internal failure, named.
     GpuImageCheck check = checkGpuImages(p);
     if (!check.problem.empty()) throw std::logic_error("the prepared scene's GPU buffers are inconsistent: " + check.problem);

@@ -212,7 +212,7 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
         return out;
     }
     // Buckets of compact markings: colour and margin-sized cell of their centroid.
-    using BucketKey = std::tuple<float, float, float, float, int64_t, int64_t>;
+    using BucketKey = std::tuple<float, float, float, float, float, float, float, float, int64_t, int64_t>;
     using Buckets = std::map<BucketKey, std::vector<Compact>>;
     // Each marking's extent and compact form do not depend on the margin: from the
     // samples, measured once for every level.
@@ -238,7 +238,9 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
                 if (c0.ink > 0) {
                     c0.centroid /= c0.ink;
                     glm::dvec2 cell = glm::floor(c0.centroid / margin);
-                    part.buckets[{m.color.x, m.color.y, m.color.z, m.color.w, int64_t(cell.x), int64_t(cell.y)}].push_back(c0);
+                    part.buckets[{m.color.x, m.color.y, m.color.z, m.color.w, m.rim.x, m.rim.y, m.rim.z, m.rim.w,
+                                  int64_t(cell.x), int64_t(cell.y)}]
+                        .push_back(c0);
                 }
             } else {
                 std::vector<uint32_t> copyOf;
@@ -273,7 +275,8 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
     });
     for (size_t b = 0; b < order.size(); ++b) {
         const BucketKey& key = order[b]->first;
-        glm::vec4 colour(std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key));
+        Paint colour{{std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key)},
+                     {std::get<4>(key), std::get<5>(key), std::get<6>(key), std::get<7>(key)}};
         auto paint = std::find(out.paints.begin(), out.paints.end(), colour);
         if (paint == out.paints.end()) out.paints.push_back(colour), paint = out.paints.end() - 1;
         boxes[b].marking = uint32_t(scene.markings.size() + size_t(paint - out.paints.begin()));

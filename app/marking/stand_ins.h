@@ -18,6 +18,14 @@
 
 namespace tarmac {
 
+// What a box paints: its colour, and the rim it lies on when it stands for cores of
+// bordered lines (Marking::rim), so that far away it adds only the colour it changes
+// there, as the cores it replaces would.
+struct Paint {
+    glm::vec4 colour{0}, rim{0};
+    bool operator==(const Paint&) const = default;
+};
+
 struct LevelSegments {
     std::vector<uint32_t> kept;            // scene segments used as they are
     std::vector<CurveSegment> standIns;    // new ones; marking >= scene markings: a paint
@@ -25,7 +33,7 @@ struct LevelSegments {
     // with none; its hull is that segment's), or kNotACopy.
     static constexpr uint32_t kNotACopy = UINT32_MAX;
     std::vector<uint32_t> copyOf;
-    std::vector<glm::vec4> paints;         // boxes' colours, index = marking - scene markings
+    std::vector<Paint> paints;             // boxes' paints, index = marking - scene markings
 };
 
 // A marking as the levels see it, the same at every margin: its extent, and its compact
