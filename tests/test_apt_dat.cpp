@@ -150,6 +150,9 @@ TEST(AptDat, MalformedRowsAreRefusedWithFileAndLine) {
         {"1302 datum_lat 95\n", "test.dat:5: datum_lat is out of range"},
         {"120 A\n111 41.0 2.0 1\n112 41.0 2.001 45.0 2.001 1\n115 41.0 2.002\n",
          "test.dat:7: a control point is 443 km from the airport's datum (at most 50 km)"},
+        // Found by Fuzz.AptDat: the handle before the node, mirrored, lies at latitude 132.
+        {"120 A\n111 41.0 2.0 1\n112 41.0 2.001 -50.0 2.001 1\n115 41.0 2.002\n",
+         "test.dat:7: a control point mirrored about its node passes a pole (latitude 132"},
     };
     for (const Case& c : cases) {
         std::string m = refusal(airport(c.rows));

@@ -365,6 +365,11 @@ AptImport buildAptScene(AptAirport airport, const std::string& source) {
     }
     imp.frame = localFrame(datum);
     auto check = [&](glm::dvec2 latLon, int row, const char* what) {
+        // A control point mirrored about its node (the handle before a 112 node) can pass
+        // a pole, where the frame has no answer.
+        if (!(std::abs(latLon.x) <= 90))
+            throw InputError(source + ":" + std::to_string(row) + ": " + what +
+                             " mirrored about its node passes a pole (latitude " + std::to_string(latLon.x) + ")");
         double d = glm::length(imp.frame.toLocal(latLon));
         if (!(d <= kMaxAirportRadius))
             throw InputError(source + ":" + std::to_string(row) + ": " + what + " is " + std::to_string(int(d / 1000)) +
