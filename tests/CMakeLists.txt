@@ -30,7 +30,7 @@ add_dependencies(tarmac_accuracy tarmac)
 # airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_gpu_image_check.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
   test_camera_path.cpp test_pyramid.cpp test_cell_split.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
-  test_coverage_error.cpp test_seed_grid.cpp test_compare.cpp)
+  test_coverage_error.cpp test_seed_grid.cpp test_compare.cpp test_reference_layers.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_unit_tests tarmac)

@@ -1,14 +1,16 @@
-// Issue 17's first case: black-bordered lines far away. A bordered line is two markings,
-// its black border and its yellow core on it; where coverages add (far away), both were
-// counted, so bordered lines thickened and darkened with distance (ink 1.28-1.34 of the
-// union from 300 m on). A core that names its rim (Marking::rim) adds only the colour it
-// changes there, and the pair counts the border's coverage once. Measured against the CPU
-// reference's union, on the approach at 50 m to 3 km, with and without the rim named.
+// Issue 17: black-bordered lines far away. A bordered line is two markings, its black
+// border and its yellow core on it; where coverages add (far away), both were counted, so
+// bordered lines thickened and darkened with distance (ink 1.28-1.34 of the union from
+// 300 m on). A core that names its rim (Marking::rim) adds only the colour it changes
+// there, and the pair counts the border's coverage once. Measured against the CPU
+// reference on the approach, with and without the rim named: ink against its union, and
+// the markings' premultiplied colour (`tarmac render --premultiplied`) against its layers.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
+#include "accuracy/metrics.h"
 #include "accuracy/reference_runs.h"
 #include "accuracy/render.h"
 #include "airport/apt_scene.h"
@@ -52,27 +54,35 @@ std::vector<Shot> approach() {
     return shots;
 }
 
-// Ink (summed coverage over the reference's) per shot.
-std::vector<double> inkOf(const Scene& scene, const std::vector<Shot>& shots, const std::string& name,
-                          double minPixels = 10) {
+// Per shot: ink (summed coverage over the reference union's) and the colour of the
+// markings alone against the reference's layers.
+struct Figures {
+    double ink = 0;
+    ColourFigures colour;
+};
+
+std::vector<Figures> measure(const Scene& scene, const std::vector<Shot>& shots, const std::string& name,
+                             double minPixels = 10) {
     std::string dir = test::outputDir(name);
     writeGltf(dir + "/lines.glb", scene);
-    RenderResult gpu = renderCoverage(shots, kWidth, kHeight, dir, dir + "/lines.glb");
+    RenderResult gpu = renderCoverage(shots, kWidth, kHeight, dir + "/coverage", dir + "/lines.glb");
     EXPECT_TRUE(gpu.ok) << gpu.error;
-    if (!gpu.ok) return {};
-    std::vector<std::vector<double>> ref = referenceImages(shots, scene, buildSegments(scene), kWidth, kHeight, {});
-    std::vector<double> ink;
+    LayerRenderResult layers = renderPremultiplied(shots, kWidth, kHeight, dir + "/colour", dir + "/lines.glb");
+    EXPECT_TRUE(layers.ok) << layers.error;
+    if (!gpu.ok || !layers.ok) return {};
+    std::vector<ReferenceLayers> ref = referenceLayerImages(shots, scene, buildSegments(scene), kWidth, kHeight, {});
+    std::vector<Figures> out;
     for (size_t i = 0; i < shots.size(); ++i) {
         double t = 0, r = 0;
-        for (size_t p = 0; p < ref[i].size(); ++p) t += gpu.images[i][p], r += ref[i][p];
+        for (size_t p = 0; p < ref[i].coverage.size(); ++p) t += gpu.images[i][p], r += ref[i].coverage[p];
         EXPECT_GT(r, minPixels) << shots[i].name << ": the lines must cover pixels";
-        ink.push_back(r > 0 ? t / r : 0);
+        out.push_back({r > 0 ? t / r : 0, colourError(layers.images[i], ref[i].premultiplied)});
     }
-    return ink;
+    return out;
 }
 
-std::vector<double> inkOf(bool nameTheRim) {
-    return inkOf(borderedLines(nameTheRim), approach(), nameTheRim ? "bordered-far-rim" : "bordered-far-sum");
+std::vector<Figures> measure(bool nameTheRim) {
+    return measure(borderedLines(nameTheRim), approach(), nameTheRim ? "bordered-far-rim" : "bordered-far-sum");
 }
 
 Scene withoutRims(Scene s) {
@@ -83,40 +93,74 @@ Scene withoutRims(Scene s) {
 } // namespace
 
 TEST(BorderedFar, ARimCountsTheBorderOnce) {
-    std::vector<double> sum = inkOf(false), rim = inkOf(true);
+    std::vector<Figures> sum = measure(false), rim = measure(true);
     ASSERT_EQ(sum.size(), 4u);
     ASSERT_EQ(rim.size(), 4u);
     for (size_t i = 0; i < 4; ++i) {
-        std::printf("[bordered] %5.0f m: ink %.4f with the rim named, %.4f as two markings\n", kDistances[i], rim[i],
-                    sum[i]);
-        EXPECT_NEAR(rim[i], 1.0, 0.01) << kDistances[i] << " m: issue 17's target, ink within 1% of the union";
+        std::printf("[bordered] %5.0f m: ink %.4f with the rim named, %.4f as two markings; colour error mean %.4f "
+                    "p99 %.4f (%zu pixels) with the rim, mean %.4f p99 %.4f without\n",
+                    kDistances[i], rim[i].ink, sum[i].ink, rim[i].colour.meanError, rim[i].colour.p99Error,
+                    rim[i].colour.pixels, sum[i].colour.meanError, sum[i].colour.p99Error);
+        EXPECT_NEAR(rim[i].ink, 1.0, 0.01) << kDistances[i] << " m: issue 17's target, ink within 1% of the union";
+        EXPECT_LE(rim[i].colour.meanError, 0.01) << kDistances[i] << " m: issue 17's colour target";
+        EXPECT_LE(rim[i].colour.p99Error, 0.1) << kDistances[i] << " m: issue 17's colour target";
     }
     // The defect the rim removes is there without it, far away (the test can fail).
-    EXPECT_GT(sum[1], 1.1);
-    EXPECT_GT(sum[2], 1.1);
-    EXPECT_GT(sum[3], 1.1);
+    EXPECT_GT(sum[1].ink, 1.1);
+    EXPECT_GT(sum[2].ink, 1.1);
+    EXPECT_GT(sum[3].ink, 1.1);
+    // And the colour measure sees it: the excess border is alpha over the ground.
+    for (size_t i = 0; i < 4; ++i) EXPECT_GT(sum[i].colour.meanError, 0.02) << kDistances[i] << " m";
 }
 
-// A real airport's approach (FMEE, many bordered lines), as the far-field harness frames
-// it (30 degrees), with the rims its import names and without.
-TEST(BorderedFar, RealAirportApproach) {
-    Scene scene = importAptDat(test::sourcePath("tests/data/apt/fmee_apt.dat"), "FMEE").scene;
+// Real airports' approaches, as the far-field harness frames them (30 degrees), with the
+// rims their import names and without: FMEE (bordered taxi lines everywhere), the
+// shared file's three with the most bordered line nodes (LELL 486 of 919, KBIX 172 of
+// 244, KBJC 113 of 940) and Sochi (281 of 1726).
+struct RealAirport {
+    const char* file;
+    const char* icao;
+    double inkBound[5]; // |ink - 1| per distance, about twice what was measured
+};
+
+const double kApproach[] = {30, 300, 1000, 3000, 8000};
+
+class BorderedAirport : public ::testing::TestWithParam<RealAirport> {};
+
+TEST_P(BorderedAirport, ApproachInkAndColour) {
+    const RealAirport& a = GetParam();
+    Scene scene = importAptDat(test::sourcePath(std::string("tests/data/apt/") + a.file), a.icao).scene;
     std::vector<Shot> shots;
-    const double at[] = {30, 300, 1000, 3000, 8000};
-    for (double d : at) shots.push_back({"approach " + std::to_string(int(d)) + " m", approachCameraAt(scene, d, 30)});
-    std::vector<double> rim = inkOf(scene, shots, "bordered-far-fmee", 0.2),
-                        sum = inkOf(withoutRims(scene), shots, "bordered-far-fmee-sum", 0.2);
+    for (double d : kApproach) shots.push_back({"approach " + std::to_string(int(d)) + " m", approachCameraAt(scene, d, 30)});
+    std::string name = std::string("bordered-far-") + a.icao;
+    std::vector<Figures> rim = measure(scene, shots, name, 0.1), sum = measure(withoutRims(scene), shots, name + "-sum", 0.1);
     ASSERT_EQ(rim.size(), 5u);
     ASSERT_EQ(sum.size(), 5u);
-    // Measured on 2026-12-20 (lavapipe, 160x90): with rims 1.0005, 1.0049, 1.0094, 1.0302,
-    // 1.1320; as two markings 1.0080, 1.0852, 1.1094, 1.1535, 1.2423. Out to 1 km within
-    // issue 17's 1%; beyond, what is left is overlap the rim does not describe (crossing
-    // lines, bordered pieces too small for a level, boxed with others by colour), each
-    // bound about twice today's excess.
-    const double bound[] = {0.01, 0.01, 0.015, 0.06, 0.26};
     for (size_t i = 0; i < 5; ++i) {
-        std::printf("[bordered] FMEE %5.0f m: ink %.4f with rims, %.4f as two markings\n", at[i], rim[i], sum[i]);
-        EXPECT_NEAR(rim[i], 1.0, bound[i]) << at[i] << " m";
-        if (i > 0) EXPECT_LT(rim[i], sum[i] - 0.05) << at[i] << " m: the rims must pay";
+        std::printf("[bordered] %s %5.0f m: ink %.4f with rims, %.4f as two markings; colour error mean %.4f p99 "
+                    "%.4f (%zu pixels) with rims, mean %.4f p99 %.4f without\n",
+                    a.icao, kApproach[i], rim[i].ink, sum[i].ink, rim[i].colour.meanError, rim[i].colour.p99Error,
+                    rim[i].colour.pixels, sum[i].colour.meanError, sum[i].colour.p99Error);
+        EXPECT_NEAR(rim[i].ink, 1.0, a.inkBound[i]) << kApproach[i] << " m";
+        EXPECT_LE(rim[i].colour.meanError, 0.01) << kApproach[i] << " m: issue 17's colour target";
+        EXPECT_LE(rim[i].colour.p99Error, 0.1) << kApproach[i] << " m: issue 17's colour target";
+        EXPECT_LE(rim[i].ink, sum[i].ink + 1e-3) << kApproach[i] << " m: a rim never adds ink";
     }
 }
+
+// Measured on 2026-12-20 (lavapipe, 160x90; the README's table has every figure): ink
+// with rims at 30 m, 300 m, 1 km, 3 km, 8 km
+//   FMEE 1.0005 1.0048 1.0091 1.0273 1.1060   LELL 1.0005 1.0248 1.0277 1.0585 1.0631
+//   KBIX 1.0005 1.0017 1.0079 1.0369 1.0926   KBJC 1.0005 1.0020 1.0124 1.0369 1.0818
+//   URSS 1.0005 1.0002 1.0093 1.0247 1.1073
+// What is left beyond 1 km is overlap the rim does not describe (lines crossing lines
+// and runway markings, touching strokes), which the sum model counts twice: URSS, with
+// few bordered lines, shows it as much with rims as without.
+INSTANTIATE_TEST_SUITE_P(
+    Real, BorderedAirport,
+    ::testing::Values(RealAirport{"fmee_apt.dat", "FMEE", {0.01, 0.01, 0.02, 0.055, 0.21}},
+                      RealAirport{"xplane_airports_test_apt.dat", "LELL", {0.01, 0.05, 0.055, 0.12, 0.13}},
+                      RealAirport{"xplane_airports_test_apt.dat", "KBIX", {0.01, 0.01, 0.016, 0.075, 0.19}},
+                      RealAirport{"xplane_airports_test_apt.dat", "KBJC", {0.01, 0.01, 0.025, 0.075, 0.17}},
+                      RealAirport{"urss_apt.dat", "URSS", {0.01, 0.01, 0.019, 0.05, 0.21}}),
+    [](const auto& p) { return std::string(p.param.icao); });

@@ -80,6 +80,37 @@ TEST(Cli, BadOptionsAreRefused) {
     expectRefused({"render", "--out", dir + "/no/such/dir/x.png"}, "does not exist", dir);
     expectRefused({"render", "a.gltf", "b.gltf", "--out", out}, "at most one SCENE", dir);
     expectRefused({"launch"}, "unknown command", dir);
+    expectRefused({"render", "--coverage", "--premultiplied", "--out", out}, "choose one", dir);
+}
+
+// --premultiplied: the markings alone as 16-bit premultiplied RGBA, their alpha the same
+// coverage --coverage writes; no sky and no ground (the ground is drawn for its depth only).
+TEST(Cli, PremultipliedIsTheMarkingsAlone) {
+    std::string dir = test::outputDir("cli-premultiplied");
+    std::vector<std::string> view = {"render", "--size", "160x90"};
+    auto run = [&](const std::string& output, const std::string& file) {
+        std::vector<std::string> args = view;
+        args.insert(args.end(), {output, "--out", dir + "/" + file});
+        test::RunResult r = test::runTarmac(args);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        test::expectValidated(r);
+        return readPng(dir + "/" + file);
+    };
+    PngImage layer = run("--premultiplied", "layer.png"), coverage = run("--coverage", "coverage.png");
+    ASSERT_EQ(layer.channels, 4);
+    ASSERT_EQ(layer.bitDepth, 16);
+    ASSERT_EQ(coverage.channels, 1);
+    size_t inked = 0;
+    for (size_t i = 0; i < size_t(layer.width) * layer.height; ++i) {
+        const uint16_t* p = &layer.samples[4 * i];
+        EXPECT_NEAR(p[3], coverage.samples[i], 2) << "pixel " << i << ": alpha is the coverage";
+        for (int c = 0; c < 3; ++c) EXPECT_LE(p[c], p[3] + 1) << "pixel " << i << ": colour is premultiplied";
+        inked += p[3] > 0;
+    }
+    EXPECT_GT(inked, 300u);
+    // The top row is sky: nothing there, not the sky's colour.
+    for (int x = 0; x < layer.width; ++x)
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(layer.samples[4 * size_t(x) + c], 0) << "sky pixel " << x;
 }
 
 // --approach D: the approach path's camera D metres out, as the README's pictures are

@@ -47,12 +47,12 @@ Frame render(MarkingMethod method, const std::function<void(PreparedScene&)>& co
     options.method = method;
     ctx->setScene(ready, options);
     VkExtent2D extent{kWidth, kHeight};
-    FrameLoopSettings settings = hostedLoopSettings(session.dev, *ctx, extent, true, false);
-    TargetId target = ctx->addTarget(hostedTarget(settings, true));
+    FrameLoopSettings settings = hostedLoopSettings(session.dev, *ctx, extent, HostedOutput::Coverage, false);
+    TargetId target = ctx->addTarget(hostedTarget(settings, HostedOutput::Coverage));
     {
         Owned<FrameLoop, destroyFrameLoop> loop(session.dev);
         createFrameLoop(session.dev, settings, *loop);
-        ReadbackPresenter keep(true, [&](uint64_t, HeadlessFrame&& f, const PassTimes&) { out.coverage = f.samples; });
+        ReadbackPresenter keep([&](uint64_t, HeadlessFrame&& f, const PassTimes&) { out.coverage = f.samples; });
         Camera cam = defaultCamera(impl->prepared.scene);
         auto start = std::chrono::steady_clock::now();
         renderFrame(*loop, keep, recordViews(*ctx, target, {cameraViewDesc(cam, extent, {}, false)}));

@@ -42,15 +42,15 @@ struct PassTimer::Impl {
 
     Impl(const Device& d, Context& c, MarkingMethod m, const Camera& cam, VkExtent2D size)
         : dev(d), ctx(c), method(m), view(cameraViewDesc(cam, size, {})), loop(d),
-          keep(false, [this](uint64_t, HeadlessFrame&&, const PassTimes& t) {
+          keep([this](uint64_t, HeadlessFrame&&, const PassTimes& t) {
               bool timed = timedInFlight.front();
               timedInFlight.pop_front();
               if (!timed) return;
               marking.push_back(t.markingMs);
               ground.push_back(t.groundMs);
           }) {
-        FrameLoopSettings ls = hostedLoopSettings(dev, ctx, size, false, false);
-        target = ctx.addTarget(hostedTarget(ls, false));
+        FrameLoopSettings ls = hostedLoopSettings(dev, ctx, size, HostedOutput::Colour, false);
+        target = ctx.addTarget(hostedTarget(ls, HostedOutput::Colour));
         createFrameLoop(dev, ls, *loop);
     }
 };
@@ -75,7 +75,7 @@ PassFigures PassTimer::finish() {
     if (f.counted) {
         ViewDesc view = m.view;
         view.collectStats = true;
-        ReadbackPresenter discard(false, [](uint64_t, HeadlessFrame&&, const PassTimes&) {});
+        ReadbackPresenter discard([](uint64_t, HeadlessFrame&&, const PassTimes&) {});
         renderFrame(*m.loop, discard, recordViews(m.ctx, m.target, {view}));
         finishFrames(*m.loop, discard);
         PassStats st = m.ctx.passStats(lastSlot(*m.loop));
@@ -106,12 +106,12 @@ std::vector<PassFigures> timeInterleaved(const Device& dev, const std::vector<Co
 }
 
 std::vector<double> renderCoverage(const Device& dev, Context& ctx, const Camera& cam, VkExtent2D size) {
-    FrameLoopSettings ls = hostedLoopSettings(dev, ctx, size, true, false);
-    TargetId target = ctx.addTarget(hostedTarget(ls, true));
+    FrameLoopSettings ls = hostedLoopSettings(dev, ctx, size, HostedOutput::Coverage, false);
+    TargetId target = ctx.addTarget(hostedTarget(ls, HostedOutput::Coverage));
     Owned<FrameLoop, destroyFrameLoop> loop(dev);
     createFrameLoop(dev, ls, *loop);
     std::vector<double> coverage;
-    ReadbackPresenter keep(true, [&](uint64_t, HeadlessFrame&& f, const PassTimes&) {
+    ReadbackPresenter keep([&](uint64_t, HeadlessFrame&& f, const PassTimes&) {
         coverage = coverageOf(f.samples);
     });
     renderFrame(*loop, keep, recordViews(ctx, target, {cameraViewDesc(cam, size, {}, false)}));

@@ -43,6 +43,8 @@ default airport when omitted) headless.
   --out FILE.png    output file (written whole or not at all)
   --coverage        write 16-bit greyscale linear coverage of the union of all visible
                     markings instead of colour (0 = none, 65535 = full)
+  --premultiplied   write the markings alone as 16-bit RGBA: premultiplied linear colour
+                    and alpha (their coverage), no ground or sky, for compositing
   --path NAME|FILE  render a camera path: approach, taxi, or a path file (lines of
                     TIME EX,EY,EZ TX,TY,TZ [FOV]); with --frames and --out-dir
   --frames N        frames to render along the path, evenly spaced in time
@@ -65,8 +67,8 @@ Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
 )";
 
 // The frame as a PNG, stamped with what rendered it (tarmac compare warns on a mismatch).
-PngImage toPng(HeadlessFrame&& f, bool coverage, const std::string& renderer) {
-    PngImage img{int(f.width), int(f.height), int(f.channels), coverage ? 16 : 8, std::move(f.samples), {}};
+PngImage toPng(HeadlessFrame&& f, const std::string& renderer) {
+    PngImage img{int(f.width), int(f.height), int(f.channels), int(f.bitDepth), std::move(f.samples), {}};
     stampRenderer(img, version(), renderer);
     return img;
 }
@@ -77,7 +79,7 @@ int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
                      "--path", "--frames", "--out-dir", "--airport", "--method", "--texel", "--frustum", "--approach"},
-                    {"--coverage", "--time", "--brute-force", "--no-cell-split", "--reverse-z"}};
+                    {"--coverage", "--premultiplied", "--time", "--brute-force", "--no-cell-split", "--reverse-z"}};
     ParsedArgs p = parseArgs(args, spec);
     bool sequence = p.has("--path");
     auto out = p.value("--out");
@@ -90,6 +92,8 @@ int runRender(const std::vector<std::string>& args) {
         throw InputError("render: --eye, --target, --approach and --fov do not combine with --path (the path sets the camera)");
     if (p.has("--approach") && (p.has("--eye") || p.has("--target")))
         throw InputError("render: --approach sets the camera: it does not combine with --eye or --target");
+    if (p.has("--coverage") && p.has("--premultiplied"))
+        throw InputError("render: --coverage and --premultiplied are two outputs: choose one");
     glm::uvec2 size = p.value("--size") ? parseSize("--size", *p.value("--size")) : glm::uvec2(1280, 720);
     int repeats = p.value("--repeat") ? parseCount("--repeat", *p.value("--repeat"), 1, 1000) : (p.has("--time") ? 5 : 1);
     int frames = p.value("--frames") ? parseCount("--frames", *p.value("--frames"), 1, 1000000) : 1;
@@ -140,11 +144,14 @@ int runRender(const std::vector<std::string>& args) {
     std::unique_ptr<Context> ctx = createHostedContext(session.dev);
     ctx->setScene(ready, sceneOptions);
     SceneInfo info = ctx->sceneInfo();
-    bool coverage = p.has("--coverage");
+    HostedOutput output = p.has("--coverage")        ? HostedOutput::Coverage
+                          : p.has("--premultiplied") ? HostedOutput::Premultiplied
+                                                     : HostedOutput::Colour;
+    const bool paintSky = output == HostedOutput::Colour;
     VkExtent2D extent{size.x, size.y};
     // Two frames in flight: while the GPU renders one, the CPU writes the last one's PNG.
-    FrameLoopSettings settings = hostedLoopSettings(session.dev, *ctx, extent, coverage, projection.reversedDepth);
-    TargetId target = ctx->addTarget(hostedTarget(settings, coverage));
+    FrameLoopSettings settings = hostedLoopSettings(session.dev, *ctx, extent, output, projection.reversedDepth);
+    TargetId target = ctx->addTarget(hostedTarget(settings, output));
     Owned<FrameLoop, destroyFrameLoop> loop(session.dev);
     createFrameLoop(session.dev, settings, *loop);
     auto clean = [&] { return session.dev.validation->errors.load() == 0; };
@@ -154,11 +161,11 @@ int runRender(const std::vector<std::string>& args) {
         std::vector<double> ms, ground;
         // Timed, a warm-up frame goes first (the cold one pays the uploads and first touches).
         const bool timed = p.has("--time");
-        ReadbackPresenter keepLast(coverage, [&](uint64_t frame, HeadlessFrame&& f, const PassTimes& t) {
+        ReadbackPresenter keepLast([&](uint64_t frame, HeadlessFrame&& f, const PassTimes& t) {
             if (!timed || frame > 0) ms.push_back(t.markingMs), ground.push_back(t.groundMs);
             last = std::move(f);
         });
-        ViewDesc view = cameraViewDesc(cam, extent, projection, !coverage);
+        ViewDesc view = cameraViewDesc(cam, extent, projection, paintSky);
         for (int i = 0; i < repeats + (timed ? 1 : 0); ++i) renderFrame(*loop, keepLast, recordViews(*ctx, target, {view}));
         finishFrames(*loop, keepLast);
         if (timed) {
@@ -173,7 +180,7 @@ int runRender(const std::vector<std::string>& args) {
             // Counted in a frame of its own: the counters' atomics would slow the timed ones.
             ViewDesc counted = view;
             counted.collectStats = true;
-            ReadbackPresenter discard(coverage, [](uint64_t, HeadlessFrame&&, const PassTimes&) {});
+            ReadbackPresenter discard([](uint64_t, HeadlessFrame&&, const PassTimes&) {});
             renderFrame(*loop, discard, recordViews(*ctx, target, {counted}));
             finishFrames(*loop, discard);
             PassStats st = ctx->passStats(lastSlot(*loop));
@@ -187,22 +194,22 @@ int runRender(const std::vector<std::string>& args) {
                         st.pixels ? double(st.listed) / double(st.pixels) : 0.0, st.maxListedPerPixel);
         }
         code = session.finish(0);
-        if (code == 0) writePng(*out, toPng(std::move(last), coverage, ctx->deviceName())); // nothing from a faulted run
+        if (code == 0) writePng(*out, toPng(std::move(last), ctx->deviceName())); // nothing from a faulted run
     } else {
         auto start = std::chrono::steady_clock::now();
         int digits = std::min(9, std::max(4, int(std::to_string(frames - 1).size())));
-        ReadbackPresenter writeFiles(coverage, [&](uint64_t i, HeadlessFrame&& f, const PassTimes&) {
+        ReadbackPresenter writeFiles([&](uint64_t i, HeadlessFrame&& f, const PassTimes&) {
             if (!clean()) return; // nothing from a faulted run
             char name[64];
             std::snprintf(name, sizeof name, "frame_%0*d.png", digits, int(i));
-            writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(f), coverage, ctx->deviceName()));
+            writePng((std::filesystem::path(*outDir) / name).string(), toPng(std::move(f), ctx->deviceName()));
             printProgress(int(i) + 1, frames, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                           "frames", true);
         });
         for (int i = 0; i < frames && clean(); ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;
             Camera c = evaluatePath(path, path.keys.front().time + t);
-            renderFrame(*loop, writeFiles, recordViews(*ctx, target, {cameraViewDesc(c, extent, projection, !coverage)}));
+            renderFrame(*loop, writeFiles, recordViews(*ctx, target, {cameraViewDesc(c, extent, projection, paintSky)}));
         }
         finishFrames(*loop, writeFiles);
         code = session.finish(0);

@@ -135,8 +135,10 @@ VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, Grou
     bool raised = kind == GroundKind::Raised;
     PipelineDesc d{spv_ground_vert, sizeof spv_ground_vert, spv_ground_frag, sizeof spv_ground_frag, &input, raised,
                    raised};
-    // Into a coverage target the ground writes depth only: what it hides reads 0.
-    d.writeColor = target.output != PassOutput::Coverage;
+    // Into a coverage or premultiplied target the ground writes depth only: what it hides
+    // reads 0, and the markings there are written, not blended, so a colour under them
+    // would be lost where they are translucent.
+    d.writeColor = target.output == PassOutput::BlendOver;
     return build(dev, layout, d, target.color, target.samples, target.depth);
 }
 

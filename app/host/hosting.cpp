@@ -53,11 +53,13 @@ ViewDesc cameraViewDesc(const Camera& cam, VkExtent2D extent, const Projection& 
     return v;
 }
 
-FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkExtent2D extent, bool coverage,
+FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkExtent2D extent, HostedOutput output,
                                      bool reversedDepth) {
     FrameLoopSettings s;
     s.extent = extent;
-    s.outputFormat = coverage ? VK_FORMAT_R16_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
+    s.outputFormat = output == HostedOutput::Coverage        ? VK_FORMAT_R16_UNORM
+                     : output == HostedOutput::Premultiplied ? VK_FORMAT_R16G16B16A16_UNORM
+                                                             : VK_FORMAT_R8G8B8A8_SRGB;
     s.depthFormat = VK_FORMAT_D32_SFLOAT;
     // Multisampling is for the silhouettes of raised geometry (buildings), which hide
     // markings and stand out against the sky. Flat polygons lie under the markings; drawn
@@ -65,12 +67,17 @@ FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkEx
     s.samples = ctx.sceneInfo().raisedGeometry ? multisampleCount(dev) : VK_SAMPLE_COUNT_1_BIT;
     s.reversedDepth = reversedDepth;
     std::array<float, 3> g = ctx.groundColor();
-    s.clearColor = coverage ? glm::vec4(0, 0, 0, 1) : glm::vec4(g[0], g[1], g[2], 1);
+    s.clearColor = output == HostedOutput::Coverage        ? glm::vec4(0, 0, 0, 1)
+                   : output == HostedOutput::Premultiplied ? glm::vec4(0)
+                                                           : glm::vec4(g[0], g[1], g[2], 1);
     return s;
 }
 
-TargetDesc hostedTarget(const FrameLoopSettings& s, bool coverage) {
-    return {s.outputFormat, s.depthFormat, s.samples, coverage ? OutputMode::Coverage : OutputMode::BlendOver};
+TargetDesc hostedTarget(const FrameLoopSettings& s, HostedOutput output) {
+    OutputMode mode = output == HostedOutput::Coverage        ? OutputMode::Coverage
+                      : output == HostedOutput::Premultiplied ? OutputMode::Premultiplied
+                                                              : OutputMode::BlendOver;
+    return {s.outputFormat, s.depthFormat, s.samples, mode};
 }
 
 FrameRecorder recordViews(Context& ctx, TargetId target, std::vector<ViewDesc> views) {

@@ -32,13 +32,19 @@ struct Projection {
 // The camera's view over the whole extent.
 ViewDesc cameraViewDesc(const Camera& cam, VkExtent2D extent, const Projection& projection, bool paintSky = true);
 
+// What the CLI's frames hold: the picture (8-bit sRGB, markings over the ground and sky),
+// the union's coverage (16-bit grey), or the markings alone as premultiplied linear
+// colour and alpha (16-bit RGBA, alpha their coverage), for a host's compositing and for
+// measuring colour against the reference.
+enum class HostedOutput { Colour, Coverage, Premultiplied };
+
 // The frame loop's settings for a context's scene: the output's format, the clear colour
-// (the scene's ground colour, or coverage 0), multisampling where the scene has raised
-// geometry, and the depth convention.
-FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkExtent2D extent, bool coverage,
+// (the scene's ground colour, coverage 0, or transparent), multisampling where the scene
+// has raised geometry, and the depth convention.
+FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkExtent2D extent, HostedOutput output,
                                      bool reversedDepth);
 // The context's target matching those settings.
-TargetDesc hostedTarget(const FrameLoopSettings& s, bool coverage);
+TargetDesc hostedTarget(const FrameLoopSettings& s, HostedOutput output);
 
 // Records the views into the frame loop's frame: beginFrame, the scene's ground, the
 // markings, endFrame.

@@ -1,5 +1,6 @@
 // The reference's driver: plan each pixel's footprint, sample it stratified and jittered,
-// and count the samples that land in any stroke (the union). Rows are shared between
+// and count the samples that land in any stroke (the union), or composite the markings
+// that hold each sample (the layers). Rows are shared between
 // threads on demand; each pixel draws its jitter from its own seed, so the image does
 // not depend on the thread count.
 #include "reference/reference.h"
@@ -29,56 +30,58 @@ struct Jitter {
     }
 };
 
-} // namespace
-
-std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, const Scene& scene, const Camera& cam,
-                                      int width, int height, const ReferenceOptions& opt, ReferenceStats* stats) {
+// Samples every pixel whose footprint can meet a stroke, handing each ground hit to a
+// fresh `Shade` (with the strokes near the footprint, in marking order), and stores what
+// it says per pixel, weighted by the sampled part of the pixel square.
+template <class Shade>
+void samplePixels(const std::vector<CurveSegment>& segs, const Scene& scene, const Camera& cam, int width, int height,
+                  const ReferenceOptions& opt, ReferenceStats* stats, const Shade& prototype,
+                  std::vector<typename Shade::Value>& out) {
     auto start = std::chrono::steady_clock::now();
     std::vector<StrokeTester> strokes;
     GroundBox all{glm::dvec2(std::numeric_limits<double>::infinity()), glm::dvec2(-std::numeric_limits<double>::infinity())};
-    for (const CurveSegment& s : segs) {
-        strokes.emplace_back(s, scene.markings[s.marking]);
+    // Marking order, so that a layered shade meets a marking's segments one after another.
+    std::vector<size_t> order(segs.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return segs[a].marking < segs[b].marking; });
+    for (size_t i : order) {
+        strokes.emplace_back(segs[i], scene.markings[segs[i].marking]);
         all.lo = glm::min(all.lo, strokes.back().box.lo), all.hi = glm::max(all.hi, strokes.back().box.hi);
     }
     FootprintPlanner planner(cam, width, height, all, opt);
     ScreenRect bounds = planner.screenBounds();
-    std::vector<double> out(size_t(width) * height, 0.0);
+    out.assign(size_t(width) * height, typename Shade::Value{});
     std::atomic<int> nextRow{int(bounds.y0)};
     std::mutex statsLock;
     ReferenceStats total;
     auto worker = [&] {
         ReferenceStats mine;
-        std::vector<size_t> near;
+        std::vector<const StrokeTester*> near;
         for (int y; (y = nextRow++) < int(bounds.y1);) {
             for (int x = int(bounds.x0); x < int(bounds.x1); ++x) {
                 PixelFootprint f = planner.pixel(x, y);
                 if (f.empty) continue;
                 near.clear();
-                for (size_t i = 0; i < segs.size(); ++i)
-                    if (strokes[i].box.meets(f.ground)) near.push_back(i);
+                for (const StrokeTester& t : strokes)
+                    if (t.box.meets(f.ground)) near.push_back(&t);
                 if (near.empty()) continue;
                 ++mine.sampledPixels;
                 mine.maxAcross = std::max(mine.maxAcross, f.across);
                 mine.maxAlong = std::max(mine.maxAlong, f.along);
                 Jitter rng{(uint64_t(opt.seed) << 40) ^ (uint64_t(y) << 20) ^ uint64_t(x)};
                 rng.next();
-                long long hits = 0;
+                Shade shade = prototype;
                 double w = f.rect.x1 - f.rect.x0, h = f.rect.y1 - f.rect.y0;
                 for (int sy = 0; sy < f.along; ++sy)
                     for (int sx = 0; sx < f.across; ++sx) {
                         double px = f.rect.x0 + w * (sx + rng.next()) / f.across;
                         double py = f.rect.y0 + h * (sy + rng.next()) / f.along;
                         glm::dvec2 p;
-                        if (!planner.ground(px, py, p)) continue;
-                        for (size_t i : near)
-                            if (strokes[i].contains(p)) {
-                                ++hits;
-                                break;
-                            }
+                        if (planner.ground(px, py, p)) shade.sample(p, near);
                     }
                 mine.samples += (long long)f.across * f.along;
                 // The rest of the pixel square sees no stroke: its rays miss the scene's box.
-                out[size_t(y) * width + x] = double(hits) / (double(f.across) * f.along) * w * h;
+                out[size_t(y) * width + x] = shade.mean(double(f.across) * f.along) * (w * h);
             }
         }
         std::lock_guard<std::mutex> lock(statsLock);
@@ -93,6 +96,63 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, con
     for (std::thread& t : pool) t.join();
     total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (stats) *stats = total;
+}
+
+// The union: a sample counts once, in the first stroke that holds it.
+struct UnionShade {
+    using Value = double;
+    long long hits = 0;
+    void sample(glm::dvec2 p, const std::vector<const StrokeTester*>& near) {
+        for (const StrokeTester* t : near)
+            if (t->contains(p)) {
+                ++hits;
+                return;
+            }
+    }
+    double mean(double samples) const { return double(hits) / samples; }
+};
+
+// Layers: each marking that holds the sample goes over the ones before it (premultiplied,
+// "over"), once however many of its segments hold it; the union's coverage beside it.
+struct LayerShade {
+    struct Value {
+        glm::dvec4 premultiplied{0};
+        double coverage = 0;
+        Value operator*(double k) const { return {premultiplied * k, coverage * k}; }
+    };
+    Value sum;
+    void sample(glm::dvec2 p, const std::vector<const StrokeTester*>& near) {
+        glm::dvec4 c(0);
+        uint32_t last = UINT32_MAX;
+        for (const StrokeTester* t : near) {
+            if (t->segment->marking == last || !t->contains(p)) continue;
+            last = t->segment->marking;
+            glm::dvec4 colour(t->style->color);
+            double a = glm::clamp(colour.w, 0.0, 1.0);
+            c = glm::dvec4(glm::dvec3(colour) * a, a) + (1.0 - a) * c;
+        }
+        if (last != UINT32_MAX) sum.premultiplied += c, sum.coverage += 1;
+    }
+    Value mean(double samples) const { return sum * (1.0 / samples); }
+};
+
+} // namespace
+
+std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segs, const Scene& scene, const Camera& cam,
+                                      int width, int height, const ReferenceOptions& opt, ReferenceStats* stats) {
+    std::vector<double> out;
+    samplePixels(segs, scene, cam, width, height, opt, stats, UnionShade{}, out);
+    return out;
+}
+
+ReferenceLayers referenceLayers(const std::vector<CurveSegment>& segs, const Scene& scene, const Camera& cam, int width,
+                                int height, const ReferenceOptions& opt, ReferenceStats* stats) {
+    std::vector<LayerShade::Value> values;
+    samplePixels(segs, scene, cam, width, height, opt, stats, LayerShade{}, values);
+    ReferenceLayers out;
+    out.coverage.reserve(values.size());
+    out.premultiplied.reserve(values.size());
+    for (const LayerShade::Value& v : values) out.coverage.push_back(v.coverage), out.premultiplied.push_back(v.premultiplied);
     return out;
 }
 

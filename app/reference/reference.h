@@ -40,6 +40,18 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segments,
                                       const Camera& cam, int width, int height, const ReferenceOptions& opt = {},
                                       ReferenceStats* stats = nullptr);
 
+// The markings alone as METHOD.md composites them, per pixel: each sample takes every
+// marking whose strokes hold it, over the ones before in file order (premultiplied linear
+// colour, the marking's alpha), and a pixel is the mean of its samples. `coverage` is the
+// union's, as referenceCoverage gives it for the same options.
+struct ReferenceLayers {
+    std::vector<double> coverage;
+    std::vector<glm::dvec4> premultiplied; // linear rgb times alpha, alpha
+};
+ReferenceLayers referenceLayers(const std::vector<CurveSegment>& segments, const Scene& scene, const Camera& cam,
+                                int width, int height, const ReferenceOptions& opt = {},
+                                ReferenceStats* stats = nullptr);
+
 // Exact distance from p to the segment's curve (and the chord-frame parameter of the
 // nearest point), and whether p lies in the segment's strokes as the style defines them.
 // With `within` finite only curve points within that distance are searched: a result

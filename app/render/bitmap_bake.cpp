@@ -47,7 +47,7 @@ BakedBitmap bakeBitmap(const Device& dev, const PreparedScene& scene, const Bitm
     settings.extent = extent;
     settings.outputFormat = kCoverageFormat;
     createFrameLoop(dev, settings, *loop);
-    ReadbackPresenter take(true, [&](uint64_t frame, HeadlessFrame&& f, const PassTimes&) {
+    ReadbackPresenter take([&](uint64_t frame, HeadlessFrame&& f, const PassTimes&) {
         uint32_t tile = plan.candidates[frame];
         std::vector<uint8_t> layer(size_t(L) * L);
         bool ink = false;

@@ -4,6 +4,7 @@
 
 #include "gpu/barriers.h"
 #include "gpu/vk_check.h"
+#include "render/readback.h"
 
 namespace tarmac {
 
@@ -19,7 +20,8 @@ void waitFence(const Device& dev, VkFence fence) {
 }
 
 VkDeviceSize readbackSize(VkExtent2D extent, VkFormat format) {
-    return VkDeviceSize(extent.width) * extent.height * (format == VK_FORMAT_R16_UNORM ? 2 : 4);
+    ReadbackLayout layout = readbackLayout(format);
+    return VkDeviceSize(extent.width) * extent.height * layout.channels * layout.bytesPerChannel;
 }
 
 void createTargets(FrameLoop& loop) {

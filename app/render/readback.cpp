@@ -1,6 +1,8 @@
 #include "render/readback.h"
 
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "gpu/barriers.h"
 
@@ -15,14 +17,26 @@ void recordReadback(VkCommandBuffer cmd, const FrameTarget& target, const Buffer
                   VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-HeadlessFrame readbackFrame(const Buffer& readback, VkExtent2D extent, bool coverage) {
+ReadbackLayout readbackLayout(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_R8G8B8A8_UNORM: return {4, 1};
+    case VK_FORMAT_R16_UNORM: return {1, 2};
+    case VK_FORMAT_R16G16B16A16_UNORM: return {4, 2};
+    default: throw std::logic_error("readback: no layout for output format " + std::to_string(int(format)));
+    }
+}
+
+HeadlessFrame readbackFrame(const Buffer& readback, const Image& output) {
+    ReadbackLayout layout = readbackLayout(output.format);
     HeadlessFrame out;
-    out.width = extent.width;
-    out.height = extent.height;
-    out.channels = coverage ? 1 : 4;
-    size_t count = size_t(extent.width) * extent.height * out.channels;
+    out.width = output.extent.width;
+    out.height = output.extent.height;
+    out.channels = layout.channels;
+    out.bitDepth = 8 * layout.bytesPerChannel;
+    size_t count = size_t(out.width) * out.height * out.channels;
     out.samples.resize(count);
-    if (coverage) {
+    if (layout.bytesPerChannel == 2) {
         std::memcpy(out.samples.data(), readback.mapped, count * 2);
     } else {
         const auto* bytes = static_cast<const uint8_t*>(readback.mapped);
@@ -36,7 +50,7 @@ void ReadbackPresenter::record(VkCommandBuffer cmd, uint32_t, const FrameLoopSlo
 }
 
 void ReadbackPresenter::finished(uint32_t, const FrameLoopSlot& s, const PassTimes& times) {
-    onFrame_(s.frame, readbackFrame(s.readback, s.target.extent, coverage_), times);
+    onFrame_(s.frame, readbackFrame(s.readback, s.target.output), times);
 }
 
 } // namespace tarmac

@@ -12,26 +12,33 @@ namespace tarmac {
 
 struct HeadlessFrame {
     uint32_t width = 0, height = 0;
-    std::vector<uint16_t> samples; // RGBA8 (sRGB) or one 16-bit coverage value per pixel
+    std::vector<uint16_t> samples; // RGBA8 (sRGB), one 16-bit coverage or 16-bit RGBA per pixel
     uint32_t channels = 0;
+    uint32_t bitDepth = 8;
 };
+
+// What the readback of an output format holds; throws std::logic_error for a format the
+// frame loop does not render into.
+struct ReadbackLayout {
+    uint32_t channels, bytesPerChannel;
+};
+ReadbackLayout readbackLayout(VkFormat outputFormat);
 
 // Copies the target's output (TRANSFER_SRC_OPTIMAL, as recordFrame leaves it) into
 // `readback`, made visible to the host.
 void recordReadback(VkCommandBuffer cmd, const FrameTarget& target, const Buffer& readback);
-HeadlessFrame readbackFrame(const Buffer& readback, VkExtent2D extent, bool coverage);
+HeadlessFrame readbackFrame(const Buffer& readback, const Image& output);
 
 // Reads every frame back and passes it, with its GPU pass times, to `onFrame` in the
 // order the frames were rendered.
 class ReadbackPresenter : public Presenter {
 public:
     using FrameHandler = std::function<void(uint64_t frame, HeadlessFrame&& pixels, const PassTimes& times)>;
-    ReadbackPresenter(bool coverage, FrameHandler onFrame) : coverage_(coverage), onFrame_(std::move(onFrame)) {}
+    explicit ReadbackPresenter(FrameHandler onFrame) : onFrame_(std::move(onFrame)) {}
     void record(VkCommandBuffer cmd, uint32_t slot, const FrameLoopSlot& s) override;
     void finished(uint32_t slot, const FrameLoopSlot& s, const PassTimes& times) override;
 
 private:
-    bool coverage_;
     FrameHandler onFrame_;
 };
 

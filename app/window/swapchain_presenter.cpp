@@ -92,8 +92,8 @@ void SwapchainPresenter::finished(uint32_t slot, const FrameLoopSlot& s, const P
     if (shot_[slot].empty()) return;
     std::string path = std::move(shot_[slot]);
     shot_[slot].clear();
-    HeadlessFrame f = readbackFrame(s.readback, s.target.extent, false);
-    writePng(path, PngImage{int(f.width), int(f.height), 4, 8, std::move(f.samples)});
+    HeadlessFrame f = readbackFrame(s.readback, s.target.output);
+    writePng(path, PngImage{int(f.width), int(f.height), int(f.channels), int(f.bitDepth), std::move(f.samples)});
     std::printf("screenshot: %s\n", path.c_str());
     std::fflush(stdout); // a script driving the window waits for this line
 }

@@ -238,8 +238,8 @@ int runViewer(const ReadyScene& ready, const ViewOptions& options) {
         in.presenter = &presenter;
         ScopeExit detach([&] { in.presenter = nullptr; }); // no callback reaches a destroyed presenter
         FrameLoopSettings settings =
-            hostedLoopSettings(dev, *ctx, presenter.extent(), false, options.projection.reversedDepth);
-        TargetId target = ctx->addTarget(hostedTarget(settings, false));
+            hostedLoopSettings(dev, *ctx, presenter.extent(), HostedOutput::Colour, options.projection.reversedDepth);
+        TargetId target = ctx->addTarget(hostedTarget(settings, HostedOutput::Colour));
         Owned<FrameLoop, destroyFrameLoop> loop(dev);
         createFrameLoop(dev, settings, *loop);
         run(window, options, dev, *ctx, target, *loop, presenter, in);

@@ -51,6 +51,24 @@ std::vector<BandFigures> BandErrors::figures() const {
     return out;
 }
 
+ColourFigures colourError(const std::vector<glm::dvec4>& tarmac, const std::vector<glm::dvec4>& reference) {
+    std::vector<double> e;
+    for (size_t i = 0; i < tarmac.size() && i < reference.size(); ++i) {
+        if (!(tarmac[i].w > 0 || reference[i].w > 0)) continue;
+        glm::dvec4 d = glm::abs(tarmac[i] - reference[i]);
+        e.push_back(std::max({d.x, d.y, d.z, d.w}));
+    }
+    std::sort(e.begin(), e.end());
+    ColourFigures f;
+    f.pixels = e.size();
+    if (e.empty()) return f;
+    for (double v : e) f.meanError += v;
+    f.meanError /= double(e.size());
+    f.p99Error = e[std::min(e.size() - 1, size_t(0.99 * double(e.size())))];
+    f.maxError = e.back();
+    return f;
+}
+
 double meanFrameChange(const std::vector<std::vector<double>>& frames) {
     double sum = 0;
     size_t n = 0;

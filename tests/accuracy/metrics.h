@@ -37,6 +37,16 @@ private:
     std::vector<double> inkT_, inkR_;
 };
 
+// Colour against the reference's layers (issue 17): per pixel the largest difference of
+// the linear premultiplied red, green, blue and alpha, over the pixels either image
+// covers. Alpha counts: composited over any ground, an error of alpha shows as much as
+// one of colour (a black border's excess has almost no colour, only alpha).
+struct ColourFigures {
+    size_t pixels = 0;
+    double meanError = 0, p99Error = 0, maxError = 0;
+};
+ColourFigures colourError(const std::vector<glm::dvec4>& tarmac, const std::vector<glm::dvec4>& reference);
+
 // Distance from the eye to the ground hit of the pixel centre's ray; negative for sky.
 double centreDistance(const CameraBasis& b, const Camera& cam, int width, int height, int x, int y);
 

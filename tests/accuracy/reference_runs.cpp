@@ -14,4 +14,12 @@ std::vector<std::vector<double>> referenceImages(const std::vector<Shot>& shots,
     return out;
 }
 
+std::vector<ReferenceLayers> referenceLayerImages(const std::vector<Shot>& shots, const Scene& scene,
+                                                  const std::vector<CurveSegment>& segs, int width, int height,
+                                                  const ReferenceOptions& opt) {
+    std::vector<ReferenceLayers> out;
+    for (const Shot& s : shots) out.push_back(referenceLayers(segs, scene, s.camera, width, height, opt));
+    return out;
+}
+
 } // namespace tarmac::accuracy

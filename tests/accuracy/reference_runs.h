@@ -16,4 +16,9 @@ std::vector<std::vector<double>> referenceImages(const std::vector<Shot>& shots,
                                                  const std::vector<CurveSegment>& segs, int width, int height,
                                                  const ReferenceOptions& opt, std::vector<ReferenceStats>* stats = nullptr);
 
+// The reference's layers (premultiplied colour and the union's coverage), one per shot.
+std::vector<ReferenceLayers> referenceLayerImages(const std::vector<Shot>& shots, const Scene& scene,
+                                                  const std::vector<CurveSegment>& segs, int width, int height,
+                                                  const ReferenceOptions& opt);
+
 } // namespace tarmac::accuracy

@@ -3,6 +3,7 @@
 // interpolation returns them unchanged), rendered by one `tarmac render --coverage` run
 // pinned to lavapipe and validation like every render test.
 #pragma once
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,15 @@ struct RenderResult {
 // `scene`: a glTF file, or empty for the built-in default airport. Images land in `dir`.
 RenderResult renderCoverage(const std::vector<Shot>& shots, int width, int height, const std::string& dir,
                             const std::string& scene = "");
+
+// The markings alone, as `tarmac render --premultiplied` writes them: premultiplied linear
+// colour and alpha per pixel, in [0, 1].
+struct LayerRenderResult {
+    bool ok = false;
+    std::string error;
+    std::vector<std::vector<glm::dvec4>> images;
+};
+LayerRenderResult renderPremultiplied(const std::vector<Shot>& shots, int width, int height, const std::string& dir,
+                                      const std::string& scene = "");
 
 } // namespace tarmac::accuracy

@@ -233,7 +233,9 @@ public:
     // before no longer use. `slot` is the host's frame-in-flight index (see HostDevice).
     void beginFrame(VkCommandBuffer cmd, uint32_t slot);
     // Inside the host's rendering into `target`: the scene's own ground (pavement,
-    // grass, raised geometry), when the host wants it drawn, and the markings.
+    // grass, raised geometry), when the host wants it drawn, and the markings. Into a
+    // Premultiplied or Coverage target the ground writes depth only: it hides markings
+    // behind raised geometry, and the output holds the markings alone.
     void recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc& view);
     void recordMarkings(VkCommandBuffer cmd, TargetId target, const ViewDesc& view);
     // After the frame's last rendering: makes the statistics readable by the host.
