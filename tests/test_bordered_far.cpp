@@ -59,6 +59,7 @@ std::vector<Shot> approach() {
 struct Figures {
     double ink = 0;
     ColourFigures colour;
+    double summedInk = 0; // the sum of every marking's own coverage over the union's (reference)
 };
 
 std::vector<Figures> measure(const Scene& scene, const std::vector<Shot>& shots, const std::string& name,
@@ -73,10 +74,11 @@ std::vector<Figures> measure(const Scene& scene, const std::vector<Shot>& shots,
     std::vector<ReferenceLayers> ref = referenceLayerImages(shots, scene, buildSegments(scene), kWidth, kHeight, {});
     std::vector<Figures> out;
     for (size_t i = 0; i < shots.size(); ++i) {
-        double t = 0, r = 0;
-        for (size_t p = 0; p < ref[i].coverage.size(); ++p) t += gpu.images[i][p], r += ref[i].coverage[p];
+        double t = 0, r = 0, summed = 0;
+        for (size_t p = 0; p < ref[i].coverage.size(); ++p)
+            t += gpu.images[i][p], r += ref[i].coverage[p], summed += ref[i].summed[p];
         EXPECT_GT(r, minPixels) << shots[i].name << ": the lines must cover pixels";
-        out.push_back({r > 0 ? t / r : 0, colourError(layers.images[i], ref[i].premultiplied)});
+        out.push_back({r > 0 ? t / r : 0, colourError(layers.images[i], ref[i].premultiplied), r > 0 ? summed / r : 0});
     }
     return out;
 }
@@ -137,10 +139,11 @@ TEST_P(BorderedAirport, ApproachInkAndColour) {
     ASSERT_EQ(rim.size(), 5u);
     ASSERT_EQ(sum.size(), 5u);
     for (size_t i = 0; i < 5; ++i) {
-        std::printf("[bordered] %s %5.0f m: ink %.4f with rims, %.4f as two markings; colour error mean %.4f p99 "
-                    "%.4f (%zu pixels) with rims, mean %.4f p99 %.4f without\n",
-                    a.icao, kApproach[i], rim[i].ink, sum[i].ink, rim[i].colour.meanError, rim[i].colour.p99Error,
-                    rim[i].colour.pixels, sum[i].colour.meanError, sum[i].colour.p99Error);
+        std::printf("[bordered] %s %5.0f m: ink %.4f with rims (coverages summed %.4f), %.4f as two markings (summed "
+                    "%.4f); colour error mean %.4f p99 %.4f (%zu pixels) with rims, mean %.4f p99 %.4f without\n",
+                    a.icao, kApproach[i], rim[i].ink, rim[i].summedInk, sum[i].ink, sum[i].summedInk,
+                    rim[i].colour.meanError, rim[i].colour.p99Error, rim[i].colour.pixels, sum[i].colour.meanError,
+                    sum[i].colour.p99Error);
         EXPECT_NEAR(rim[i].ink, 1.0, a.inkBound[i]) << kApproach[i] << " m";
         EXPECT_LE(rim[i].colour.meanError, 0.01) << kApproach[i] << " m: issue 17's colour target";
         EXPECT_LE(rim[i].colour.p99Error, 0.1) << kApproach[i] << " m: issue 17's colour target";

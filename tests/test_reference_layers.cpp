@@ -78,17 +78,20 @@ TEST(ReferenceLayers, LaterMarkingsGoOverEarlierOnesByTheirAlpha) {
     ReferenceOptions opt;
     opt.minPerAxis = 8;
     ReferenceLayers l = referenceLayers(buildSegments(scene), scene, kTop, kSize, kSize, opt);
-    auto expect = [&](glm::dvec4 want) {
-        return [&l, want](size_t i) {
+    // `summed`: how many markings hold the pixel (what the far model adds).
+    auto expect = [&](glm::dvec4 want, double summed) {
+        return [&l, want, summed](size_t i) {
             for (int c = 0; c < 4; ++c) EXPECT_NEAR(l.premultiplied[i][c], want[c], 1e-9) << "pixel " << i << " channel " << c;
             EXPECT_NEAR(l.coverage[i], 1.0, 1e-9);
+            EXPECT_NEAR(l.summed[i], summed, 1e-9);
         };
     };
     // Red alone, blue over red, blue alone (all above the green bar).
-    forPixelsWhere([](glm::dvec2 p) { return within(p, -30, -15, 0, 10); }, expect({1, 0, 0, 1}));
-    forPixelsWhere([](glm::dvec2 p) { return within(p, -15, 0, 0, 10); }, expect({0, 0, 1, 1}));
-    forPixelsWhere([](glm::dvec2 p) { return within(p, 0, 15, 0, 10); }, expect({0, 0, 1, 1}));
+    forPixelsWhere([](glm::dvec2 p) { return within(p, -30, -15, 0, 10); }, expect({1, 0, 0, 1}, 1));
+    forPixelsWhere([](glm::dvec2 p) { return within(p, -15, 0, 0, 10); }, expect({0, 0, 1, 1}, 2));
+    forPixelsWhere([](glm::dvec2 p) { return within(p, 0, 15, 0, 10); }, expect({0, 0, 1, 1}, 1));
     // Green at alpha 0.5 over red, and over blue: half of each.
-    forPixelsWhere([](glm::dvec2 p) { return within(p, -25, -15, -10, 0); }, expect({0.5, 0.5, 0, 1}));
-    forPixelsWhere([](glm::dvec2 p) { return within(p, -15, 10, -10, 0); }, expect({0, 0.5, 0.5, 1}));
+    forPixelsWhere([](glm::dvec2 p) { return within(p, -25, -15, -10, 0); }, expect({0.5, 0.5, 0, 1}, 2));
+    forPixelsWhere([](glm::dvec2 p) { return within(p, -15, 0, -10, 0); }, expect({0, 0.5, 0.5, 1}, 3));
+    forPixelsWhere([](glm::dvec2 p) { return within(p, 0, 10, -10, 0); }, expect({0, 0.5, 0.5, 1}, 2));
 }

@@ -117,8 +117,8 @@ struct UnionShade {
 struct LayerShade {
     struct Value {
         glm::dvec4 premultiplied{0};
-        double coverage = 0;
-        Value operator*(double k) const { return {premultiplied * k, coverage * k}; }
+        double coverage = 0, summed = 0;
+        Value operator*(double k) const { return {premultiplied * k, coverage * k, summed * k}; }
     };
     Value sum;
     void sample(glm::dvec2 p, const std::vector<const StrokeTester*>& near) {
@@ -127,6 +127,7 @@ struct LayerShade {
         for (const StrokeTester* t : near) {
             if (t->segment->marking == last || !t->contains(p)) continue;
             last = t->segment->marking;
+            if (t->style->rim.w <= 0) sum.summed += 1;
             glm::dvec4 colour(t->style->color);
             double a = glm::clamp(colour.w, 0.0, 1.0);
             c = glm::dvec4(glm::dvec3(colour) * a, a) + (1.0 - a) * c;
@@ -152,7 +153,12 @@ ReferenceLayers referenceLayers(const std::vector<CurveSegment>& segs, const Sce
     ReferenceLayers out;
     out.coverage.reserve(values.size());
     out.premultiplied.reserve(values.size());
-    for (const LayerShade::Value& v : values) out.coverage.push_back(v.coverage), out.premultiplied.push_back(v.premultiplied);
+    out.summed.reserve(values.size());
+    for (const LayerShade::Value& v : values) {
+        out.coverage.push_back(v.coverage);
+        out.premultiplied.push_back(v.premultiplied);
+        out.summed.push_back(v.summed);
+    }
     return out;
 }
 

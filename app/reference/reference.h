@@ -43,10 +43,13 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segments,
 // The markings alone as METHOD.md composites them, per pixel: each sample takes every
 // marking whose strokes hold it, over the ones before in file order (premultiplied linear
 // colour, the marking's alpha), and a pixel is the mean of its samples. `coverage` is the
-// union's, as referenceCoverage gives it for the same options.
+// union's, as referenceCoverage gives it for the same options. `summed` is what the
+// pass's far model means: every marking's own coverage added (a core that names its rim
+// adds none), so summed / coverage - 1 is what counting overlaps twice costs there.
 struct ReferenceLayers {
     std::vector<double> coverage;
     std::vector<glm::dvec4> premultiplied; // linear rgb times alpha, alpha
+    std::vector<double> summed;
 };
 ReferenceLayers referenceLayers(const std::vector<CurveSegment>& segments, const Scene& scene, const Camera& cam,
                                 int width, int height, const ReferenceOptions& opt = {},
