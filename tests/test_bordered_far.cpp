@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 
 #include "accuracy/metrics.h"
 #include "accuracy/reference_runs.h"
@@ -124,6 +125,9 @@ struct RealAirport {
     const char* icao;
     double inkBound[5]; // |ink - 1| per distance, about twice what was measured
 };
+
+// gtest names the instance by its airport, not by its bytes.
+void PrintTo(const RealAirport& a, std::ostream* os) { *os << a.icao; }
 
 const double kApproach[] = {30, 300, 1000, 3000, 8000};
 
