@@ -171,7 +171,12 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
     TM_Nearest n = tm_nearest(sh, p);
     tm_real sd = n.signedDistance;
     tm_real2 g = n.gradient;
-    tm_real inside = tm_real(1); // fraction of the footprint on the stroke's side of both cuts
+    // Fraction of the footprint on the stroke's side of both cuts: the two fractions added,
+    // less 1. Facing cuts cover the whole plane between them, so this is exact for a
+    // straight segment's parallel cuts; their product (the cuts as independent) counted
+    // a segment shorter than the footprint as a quarter of it at least, whatever its
+    // length (threshold stripes far away: 1.31 times their ink at 8 km).
+    tm_real inside = tm_real(1);
     tm_real caps = tm_real(0);   // coverage by the half discs of round caps
     tm_real area = abs(jx.x * jy.y - jx.y * jy.x);
     tm_real firstOffset = -tm_real(0.5) * tm_real(st.lines - 1u) * st.spacing;
@@ -197,7 +202,7 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
         tm_real2 cutNormal = corner ? cos(turn) * outward + sin(turn) * tm_real2(-outward.y, outward.x) : outward;
         tm_real ao = abs(dot(jx, cutNormal)), bo = abs(dot(jy, cutNormal));
         tm_real cut = tm_footprintCdf(-dot(rel, cutNormal), ao, bo);
-        inside *= cut;
+        inside += cut - tm_real(1);
         if ((flags & round) != 0u)
             for (uint k = 0u; k < st.lines; ++k) {
                 tm_real offset = firstOffset + tm_real(k) * st.spacing;
@@ -211,7 +216,7 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
         tm_real d = sd - (firstOffset + tm_real(k) * st.spacing);
         band += tm_footprintCdf(st.halfWidth - d, a, b) - tm_footprintCdf(-st.halfWidth - d, a, b);
     }
-    tm_real cover = clamp(band, tm_real(0), tm_real(1)) * inside + caps;
+    tm_real cover = clamp(band, tm_real(0), tm_real(1)) * max(inside, tm_real(0)) + caps;
     if (st.dashOn > tm_real(0)) {
         tm_real2 tangent = normalize(tm_real2(tm_real(1), n.slope));
         tm_real s = st.arcStart + n.x + sh.halfLength;

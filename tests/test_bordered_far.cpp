@@ -157,17 +157,18 @@ TEST_P(BorderedAirport, ApproachInkAndColour) {
 
 // Measured on 2026-12-20 (lavapipe, 160x90; the README's table has every figure): ink
 // with rims at 30 m, 300 m, 1 km, 3 km, 8 km
-//   FMEE 1.0005 1.0048 1.0091 1.0273 1.1060   LELL 1.0005 1.0248 1.0277 1.0585 1.0631
-//   KBIX 1.0005 1.0017 1.0079 1.0369 1.0926   KBJC 1.0005 1.0020 1.0124 1.0369 1.0818
-//   URSS 1.0005 1.0002 1.0093 1.0247 1.1073
-// What is left beyond 1 km is overlap the rim does not describe (lines crossing lines
-// and runway markings, touching strokes), which the sum model counts twice: URSS, with
-// few bordered lines, shows it as much with rims as without.
+//   FMEE 1.0003 1.0041 1.0056 1.0020 1.0158   LELL 1.0004 1.0160 1.0096 1.0224 1.0184
+//   KBIX 1.0004 1.0012 1.0039 1.0175 1.0107   KBJC 1.0002 1.0000 1.0049 1.0043 1.0004
+//   URSS 1.0003 0.9981 1.0013 1.0019 1.0294
+// (before a segment's two cuts were added instead of multiplied, 1.03-1.11 at 8 km). What
+// is left is mostly overlap the rim does not describe (lines crossing lines and runway
+// markings, touching strokes), which the sum model counts twice: the reference's summed
+// coverage is 1.005-1.024 there.
 INSTANTIATE_TEST_SUITE_P(
     Real, BorderedAirport,
-    ::testing::Values(RealAirport{"fmee_apt.dat", "FMEE", {0.01, 0.01, 0.02, 0.055, 0.21}},
-                      RealAirport{"xplane_airports_test_apt.dat", "LELL", {0.01, 0.05, 0.055, 0.12, 0.13}},
-                      RealAirport{"xplane_airports_test_apt.dat", "KBIX", {0.01, 0.01, 0.016, 0.075, 0.19}},
-                      RealAirport{"xplane_airports_test_apt.dat", "KBJC", {0.01, 0.01, 0.025, 0.075, 0.17}},
-                      RealAirport{"urss_apt.dat", "URSS", {0.01, 0.01, 0.019, 0.05, 0.21}}),
+    ::testing::Values(RealAirport{"fmee_apt.dat", "FMEE", {0.01, 0.01, 0.012, 0.01, 0.032}},
+                      RealAirport{"xplane_airports_test_apt.dat", "LELL", {0.01, 0.032, 0.02, 0.045, 0.037}},
+                      RealAirport{"xplane_airports_test_apt.dat", "KBIX", {0.01, 0.01, 0.01, 0.035, 0.022}},
+                      RealAirport{"xplane_airports_test_apt.dat", "KBJC", {0.01, 0.01, 0.01, 0.01, 0.01}},
+                      RealAirport{"urss_apt.dat", "URSS", {0.01, 0.01, 0.01, 0.01, 0.06}}),
     [](const auto& p) { return std::string(p.param.icao); });

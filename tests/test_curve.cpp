@@ -232,6 +232,31 @@ TEST(Coverage, ButtEndCutsFlush) {
     EXPECT_GT(cov({10.4, 0}, gpu::kSegRoundEnd), 0.3); // a round cap reaches past the end
 }
 
+// A bar shorter than the footprint along it (a threshold stripe 8 km out): both of its
+// cuts lie inside the footprint, and the fraction between them is the two fractions
+// added, less 1. Their product counted any bar as at least a quarter of the footprint
+// along it: 5.5 times the ink of a 1 m bar under a 20 m footprint.
+TEST(Coverage, ABarShorterThanTheFootprintKeepsItsInk) {
+    const double w = 20, halfWidth = 0.5;
+    uint32_t butt = gpu::kSegButtStart | gpu::kSegButtEnd;
+    for (double length : {0.5, 2.0, 10.0, 40.0}) {
+        CurveSegment s = makeSegment({0, 0}, {1, 0}, {length, 0}, {1, 0});
+        eval64::TM_Shape d{s.halfLength, s.c1, s.s1, s.c2, s.s2};
+        eval64::TM_Style st{halfWidth, 1u, 0.0, 0.0, 0.0, 0.0};
+        auto cov = [&](glm::dvec2 world) {
+            return eval64::tm_segmentCoverage(d, st, butt, toChordFrame(s, world), {w, 0}, {0, w});
+        };
+        // Centred: the bar's area over the footprint's, when it lies wholly inside.
+        if (length < w) EXPECT_NEAR(cov({0.5 * length, 0}), 2 * halfWidth * length / (w * w), 1e-12) << length;
+        // Over all footprint positions the coverage integrates to the bar's area (the
+        // ink a tiling of pixels adds up).
+        double step = w / 32, integral = 0;
+        for (double x = -w - length; x <= 2 * w + length; x += step)
+            for (double y = -w; y <= w; y += step) integral += cov({x, y}) * step * step;
+        EXPECT_NEAR(integral / (2 * halfWidth * length), 1.0, 0.01) << length << " m bar";
+    }
+}
+
 TEST(Coverage, FootprintCdfBandIsStableInFloat) {
     // A 15 cm line's band under a footprint whose projected edges differ by up to 10^6:
     // thin footprints far away. The band is a difference of two CDFs, so the float CDF
