@@ -45,16 +45,18 @@ TEST(HardCamera, EyeAt30cm) {
     expectMatchesReference(r, "eye-0.3m", 547, 0.016, 0.18);
 }
 
-// FAILS ON TODAY'S RENDERER (ink 1.069, mean 0.001, p99 0.006): 120 m footprints. Before
-// the far-field pyramid (05761f5) the ink was 0.13 (footprints shrunk to the 2 m margin);
-// now the ink is 7% high, over the 3% target.
-TEST(HardCamera, DISABLED_EyeAt20km) {
+// 120 m footprints. Before the far-field pyramid (05761f5) the ink was 0.13 (footprints
+// shrunk to the 2 m margin); after it 1.069 (mean 0.001, p99 0.006), until a segment's two
+// end cuts were added instead of multiplied: every bar shorter than a footprint counted a
+// quarter of it at least. Measured on 2026-12-20: 85 pixels, mean 0.0002, p99 0.0014, ink
+// 0.9937; bounded at about twice that.
+TEST(HardCamera, EyeAt20km) {
     // Straight down on the default airport from 20 km: every marking far below a pixel.
     std::ifstream in(sourcePath("assets/default_airport.gltf"));
     std::stringstream airport;
     airport << in.rdbuf();
     Rendered r = renderHardCase("eye-20km", airport.str(), {{0, 0, 20000}, {0, 0, 0}, 30}, 160, 90);
-    expectMatchesReference(r, "eye-20km", 76, 0.02, 0.2, 0.03);
+    expectMatchesReference(r, "eye-20km", 76, 0.0005, 0.003, 0.013);
 }
 
 TEST(HardCamera, EyeBelowTheGround) {
