@@ -30,6 +30,7 @@ add_dependencies(tarmac_accuracy tarmac)
 # airport.
 add_executable(tarmac_unit_tests test_curve.cpp test_gpu_image_check.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
   test_camera_path.cpp test_pyramid.cpp test_cell_split.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
+  test_apt_geometry.cpp test_apt_scene.cpp test_apt_real.cpp apt_test_support.cpp
   test_coverage_error.cpp test_seed_grid.cpp test_compare.cpp test_reference_layers.cpp)
 target_compile_definitions(tarmac_unit_tests PRIVATE TARMAC_GENERATED_AIRPORT="${TARMAC_GENERATED_AIRPORT}")
 target_link_libraries(tarmac_unit_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
@@ -107,7 +108,8 @@ target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB tarmac_shader_interface
   OpenGL::GLU PkgConfig::GEOGRAPHICLIB)
-add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_apt_dat.cpp test_support.cpp)
+add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_apt_dat.cpp test_apt_geometry.cpp
+  test_apt_scene.cpp test_apt_real.cpp apt_test_support.cpp test_support.cpp)
 target_include_directories(tarmac_loader_sanitized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tarmac_loader_sanitized_tests PRIVATE tarmac_loader_sanitized GTest::gtest_main)
 target_compile_definitions(tarmac_loader_sanitized_tests PRIVATE
