@@ -82,7 +82,7 @@ void flushMarking(inout Accum a) {
     a.marking = kEmptyCellKey;
 }
 
-void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) {
+void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, vec2 outline[4], float reach) {
     // Ids come from a buffer: one past its end is skipped, never read (robustBufferAccess
     // may be off on the host's device).
     if (id >= uint(segments.length())) return;
@@ -123,6 +123,8 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
     a.style.joinTurn1 = joinTurns.x;
     a.style.joinTurn2 = joinTurns.y;
     vec2 fx = vec2(dot(jx, s.dir), dot(jx, n)), fy = vec2(dot(jy, s.dir), dot(jy, n));
+    vec2 q[4];
+    for (int k = 0; k < 4; ++k) q[k] = vec2(dot(outline[k], s.dir), dot(outline[k], n));
     uint caps = s.flags & 0xFu;
     float scale = (s.flags >> kSegDensityShift) != 0u ? unpackHalf2x16(s.flags >> kSegDensityShift).x : 1.0;
     // Beside a sharp corner the two strokes overlap and are not cut (segment_eval.h):
@@ -136,7 +138,7 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, float reach) 
                  (abs(joinTurns.y) > TM_SHARP_HALF_TURN ? kSegButtEnd : 0u);
     float near = 0.0, cut = 0.0;
     for (uint pass = far < 1.0 ? 0u : 1u; pass < (far > 0.0 ? 2u : 1u); ++pass) {
-        float c = tm_segmentCoverage(sh, a.style, pass == 0u ? caps : flush, p, fx, fy);
+        float c = tm_segmentCoverageIn(sh, a.style, pass == 0u ? caps : flush, p, fx, fy, q[0], q[1], q[2], q[3]);
         if (pass == 0u) near = c;
         else cut = c;
     }
@@ -252,6 +254,28 @@ void main() {
             footprintAxes(frame, s, sx, sy);
             if (alongX) sx /= float(n); else sy /= float(n);
             float reach = 0.5 * (length(sx) + length(sy));
+            // The slice's own outline on the ground, from its corners' rays: neighbouring
+            // slices and pixels share its edges, where the parallelogram overlaps them by
+            // its first-order error (segment_eval.h). Near the horizon, where a corner
+            // misses the ground or lies much farther, the parallelogram.
+            vec2 outline[4];
+            outline[0] = -0.5 * (sx + sy);
+            outline[1] = 0.5 * (sx - sy);
+            outline[2] = 0.5 * (sx + sy);
+            outline[3] = 0.5 * (sy - sx);
+            {
+                float lo = offset - 0.5 / float(n), hi = offset + 0.5 / float(n);
+                vec2 corner[4];
+                bool usable = true;
+                for (int k = 0; k < 4; ++k) {
+                    vec2 along = vec2(k == 1 || k == 2 ? hi : lo, k < 2 ? -0.5 : 0.5);
+                    GroundHit c = groundHit(frame, gl_FragCoord.xy + (alongX ? along : along.yx));
+                    usable = usable && c.hit && c.t <= 4.0 * s.t;
+                    corner[k] = c.p0 - s.p0;
+                }
+                if (usable)
+                    for (int k = 0; k < 4; ++k) outline[k] = corner[k];
+            }
             Accum a;
             a.overColor = vec3(0.0);
             a.overAlpha = 0.0;
@@ -270,7 +294,7 @@ void main() {
             listed += range.y;
             a.stopWhenOpaque = reach <= kNearReach;
             for (uint j = range.y; j > 0u; --j) {
-                addSegment(a, cellLists[range.x + j - 1u], s.p0, sx, sy, reach);
+                addSegment(a, cellLists[range.x + j - 1u], s.p0, sx, sy, outline, reach);
                 if (a.stopWhenOpaque && a.marking == kEmptyCellKey && a.overAlpha >= kOpaque) break;
             }
             flushMarking(a);

@@ -98,6 +98,67 @@ TM_FN tm_real tm_footprintCdf(tm_real s, tm_real a, tm_real b) {
     return s / hi + tm_real(0.5);
 }
 
+// The part [t.x, t.y] of the line a + t d's parameter interval t where dot(x, n) <= o.
+TM_FN tm_real2 tm_clipInterval(tm_real2 t, tm_real2 a, tm_real2 d, tm_real2 n, tm_real o) {
+    tm_real den = dot(d, n), num = o - dot(a, n);
+    tm_real r = num / (den != tm_real(0) ? den : tm_real(1));
+    if (den > tm_real(0)) t.y = min(t.y, r);
+    else if (den < tm_real(0)) t.x = max(t.x, r);
+    else if (num < tm_real(0)) t = tm_real2(1, 0); // parallel, wholly outside
+    return t;
+}
+
+// Whether the edge from v along e lies on the line dot(x, n) = o (n unit), within
+// rounding: what treating it so leaves out or keeps twice is a sliver 1e-5 of its size.
+TM_FN bool tm_edgeOnLine(tm_real2 v, tm_real2 e, tm_real2 n, tm_real o) {
+    tm_real extent = abs(e.x) + abs(e.y); // norms without square roots: this runs often
+    return abs(dot(e, n)) <= tm_real(1e-5) * extent &&
+           abs(dot(v, n) - o) <= tm_real(1e-5) * (abs(v.x) + abs(v.y) + extent + abs(o));
+}
+
+// Twice the area of the convex quad q0..q3 (counter-clockwise) within the four
+// half-planes dot(x, n_k) <= o_k (n_k unit, or 0 with o_k > 0 for none), by Green's
+// theorem over the boundary of the intersection: the quad's edges where they lie within
+// the half-planes, and the half-planes' lines where they lie within the quad and the other
+// three. Each piece of a line a + t d adds cross(a, d) times its length in t. A line along
+// one of the quad's edges is that edge, counted once, when the quad lies on its inner
+// side (and cancels it when the quad lies outside). No arrays and no data-dependent
+// loops, so lavapipe keeps it in registers.
+TM_FN tm_real tm_quadWithin(tm_real2 q0, tm_real2 q1, tm_real2 q2, tm_real2 q3, tm_real2 n0, tm_real o0,
+                            tm_real2 n1, tm_real o1, tm_real2 n2, tm_real o2, tm_real2 n3, tm_real o3) {
+    tm_real twice = tm_real(0);
+    for (int i = 0; i < 4; ++i) {
+        tm_real2 a = i == 0 ? q0 : i == 1 ? q1 : i == 2 ? q2 : q3;
+        tm_real2 d = (i == 0 ? q1 : i == 1 ? q2 : i == 2 ? q3 : q0) - a;
+        tm_real2 t = tm_real2(0, 1);
+        for (int k = 0; k < 4; ++k) {
+            tm_real2 n = k == 0 ? n0 : k == 1 ? n1 : k == 2 ? n2 : n3;
+            tm_real o = k == 0 ? o0 : k == 1 ? o1 : k == 2 ? o2 : o3;
+            if (!tm_edgeOnLine(a, d, n, o)) t = tm_clipInterval(t, a, d, n, o);
+        }
+        twice += (a.x * d.y - a.y * d.x) * max(t.y - t.x, tm_real(0));
+    }
+    for (int k = 0; k < 4; ++k) {
+        tm_real2 n = k == 0 ? n0 : k == 1 ? n1 : k == 2 ? n2 : n3;
+        tm_real o = k == 0 ? o0 : k == 1 ? o1 : k == 2 ? o2 : o3;
+        tm_real2 a = o * n, d = tm_real2(-n.y, n.x); // the interior on the left
+        tm_real2 t = tm_real2(-1e30, 1e30);
+        for (int i = 0; i < 4; ++i) {
+            tm_real2 v = i == 0 ? q0 : i == 1 ? q1 : i == 2 ? q2 : q3;
+            tm_real2 e = (i == 0 ? q1 : i == 1 ? q2 : i == 2 ? q3 : q0) - v;
+            tm_real2 outward = tm_real2(e.y, -e.x);
+            if (!tm_edgeOnLine(v, e, n, o)) t = tm_clipInterval(t, a, d, outward, dot(v, outward));
+            else if (dot(n, outward) > tm_real(0)) t = tm_real2(1, 0);
+        }
+        for (int m = 0; m < 4; ++m)
+            if (m != k)
+                t = tm_clipInterval(t, a, d, m == 0 ? n0 : m == 1 ? n1 : m == 2 ? n2 : n3,
+                                    m == 0 ? o0 : m == 1 ? o1 : m == 2 ? o2 : o3);
+        twice += (a.x * d.y - a.y * d.x) * max(t.y - t.x, tm_real(0));
+    }
+    return twice;
+}
+
 // A marking's style as the coverage needs it.
 struct TM_Style {
     tm_real halfWidth;
@@ -167,7 +228,14 @@ TM_FN tm_real tm_dashCoverage(tm_real s, tm_real on, tm_real off, tm_real a, tm_
 // add: at a smooth join the stroke runs on straight to the cut, at a corner the clamped
 // distance's disc gives the round join, halved by the cut. Parallel copies share the
 // nearest point (offset curves share normals) and do not overlap.
-TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 p, tm_real2 jx, tm_real2 jy) {
+//
+// `quad` is the footprint's own outline (corners in order, relative to p): the pixel's
+// square projected on the ground, which neighbouring footprints share edges with. The
+// parallelogram is its first-order model; where the covered part is cut out exactly
+// (below) the outline is used, so that footprints tile the ground and a feature on the
+// seam between two of them is counted once, not by both parallelograms' overlap.
+TM_FN tm_real tm_segmentCoverageIn(TM_Shape sh, TM_Style st, uint flags, tm_real2 p, tm_real2 jx, tm_real2 jy,
+                                   tm_real2 q0, tm_real2 q1, tm_real2 q2, tm_real2 q3) {
     TM_Nearest n = tm_nearest(sh, p);
     tm_real sd = n.signedDistance;
     tm_real2 g = n.gradient;
@@ -178,7 +246,12 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
     // length (threshold stripes far away: 1.31 times their ink at 8 km).
     tm_real inside = tm_real(1);
     tm_real caps = tm_real(0);   // coverage by the half discs of round caps
+    // The cuts as half-planes of the footprint, centred on p: dot(X, normal) <= offset
+    // (a zero normal for none).
+    tm_real2 cutNormal0 = tm_real2(0), cutNormal1 = tm_real2(0);
+    tm_real cutOffset0 = tm_real(1), cutOffset1 = tm_real(1);
     tm_real area = abs(jx.x * jy.y - jx.y * jy.x);
+    tm_real reach = tm_real(0.5) * (length(jx) + length(jy));
     tm_real firstOffset = -tm_real(0.5) * tm_real(st.lines - 1u) * st.spacing;
     for (int end = 0; end < 2; ++end) {
         uint butt = end == 0 ? kSegButtStart : kSegButtEnd;
@@ -192,17 +265,30 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
         tm_real2 outward = normalize(tm_real2(tm_real(1), ce.dy)) * (end == 0 ? tm_real(-1) : tm_real(1));
         tm_real2 edgeNormal = tm_real2(-outward.y, outward.x) * (end == 0 ? tm_real(-1) : tm_real(1));
         tm_real2 rel = p - tm_real2(xe, ce.y);
-        if (!corner && dot(rel, outward) > tm_real(0) && n.x == xe) {
+        if (dot(rel, outward) > tm_real(0) && n.x == xe) {
             // Past the cut the width is measured from the end tangent line, not from the
             // end point: the stroke's edges run on straight to the cut (and, at a join,
-            // into the neighbour, whose edges continue them).
-            sd = dot(rel, edgeNormal);
-            g = edgeNormal;
+            // into the neighbour, whose edges continue them). At a corner the end point's
+            // disc makes the round join close up; but a footprint much wider than the
+            // stroke would see that disc's edge as a straight band across its whole
+            // width, along the cut (smooth lines at 1 km: 1.07 times their ink, against
+            // 1.03 with the line), so there the edges run on straight to the cut too, a
+            // mitre that differs from the round join by hw^2 (tan t - t) per corner.
+            tm_real line = corner ? smoothstep(st.halfWidth, tm_real(4) * st.halfWidth, reach) : tm_real(1);
+            sd = mix(sd, dot(rel, edgeNormal), line);
+            g = normalize(mix(g, edgeNormal, line));
         }
         tm_real2 cutNormal = corner ? cos(turn) * outward + sin(turn) * tm_real2(-outward.y, outward.x) : outward;
         tm_real ao = abs(dot(jx, cutNormal)), bo = abs(dot(jy, cutNormal));
         tm_real cut = tm_footprintCdf(-dot(rel, cutNormal), ao, bo);
         inside += cut - tm_real(1);
+        if (end == 0) {
+            cutNormal0 = cutNormal;
+            cutOffset0 = -dot(rel, cutNormal);
+        } else {
+            cutNormal1 = cutNormal;
+            cutOffset1 = -dot(rel, cutNormal);
+        }
         if ((flags & round) != 0u)
             for (uint k = 0u; k < st.lines; ++k) {
                 tm_real offset = firstOffset + tm_real(k) * st.spacing;
@@ -216,7 +302,36 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
         tm_real d = sd - (firstOffset + tm_real(k) * st.spacing);
         band += tm_footprintCdf(st.halfWidth - d, a, b) - tm_footprintCdf(-st.halfWidth - d, a, b);
     }
-    tm_real cover = clamp(band, tm_real(0), tm_real(1)) * max(inside, tm_real(0)) + caps;
+    band = clamp(band, tm_real(0), tm_real(1));
+    inside = max(inside, tm_real(0));
+    // Where the footprint straddles both a cut and an edge, its parts along and across the
+    // stroke are not independent: the product of the two fractions is exact only for a
+    // footprint square to the stroke, and an oblique one far away saw a bar's corners
+    // counted up to 1.4 times (a threshold stripe 30 degrees from the view, lattice-summed).
+    // There the covered part is the footprint cut by both edges and both cuts, exactly.
+    tm_real body = band * inside;
+    bool degenerate = area <= tm_real(1e-3) * length(jx) * length(jy); // a degenerate footprint: the product's limit
+    bool straddles = band > tm_real(0) && band < tm_real(1) && inside > tm_real(0) && inside < tm_real(1) && !degenerate;
+    // (On lavapipe this costs every evaluation, taken or not: it runs every instruction
+    // for its group of pixels under a mask; a loop that no pixel entered cost the same.
+    // The bench's views took 0-23% longer, against the bitmap's time in the same run.)
+    if (straddles) {
+        tm_real2 d0 = q2 - q0, d1 = q3 - q1;
+        tm_real twiceOutline = d0.x * d1.y - d0.y * d1.x;
+        if (twiceOutline < tm_real(0)) { // clockwise on the ground: reversed
+            tm_real2 swap = q1;
+            q1 = q3;
+            q3 = swap;
+        }
+        tm_real covered = tm_real(0);
+        for (uint k = 0u; k < st.lines; ++k) {
+            tm_real d = sd - (firstOffset + tm_real(k) * st.spacing);
+            covered += tm_quadWithin(q0, q1, q2, q3, cutNormal0, cutOffset0, cutNormal1, cutOffset1, g, st.halfWidth - d,
+                                     -g, st.halfWidth + d);
+        }
+        body = clamp(covered / max(abs(twiceOutline), tm_real(1e-30)), tm_real(0), tm_real(1));
+    }
+    tm_real cover = body + caps;
     if (st.dashOn > tm_real(0)) {
         tm_real2 tangent = normalize(tm_real2(tm_real(1), n.slope));
         tm_real s = st.arcStart + n.x + sh.halfLength;
@@ -227,4 +342,10 @@ TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 
         cover *= tm_dashCoverage(s, st.dashOn, st.dashOff, abs(dot(jx, tangent)), abs(dot(jy, tangent)), lo, hi);
     }
     return clamp(cover, tm_real(0), tm_real(1));
+}
+
+// The same with the footprint's outline the parallelogram itself.
+TM_FN tm_real tm_segmentCoverage(TM_Shape sh, TM_Style st, uint flags, tm_real2 p, tm_real2 jx, tm_real2 jy) {
+    return tm_segmentCoverageIn(sh, st, flags, p, jx, jy, tm_real(-0.5) * (jx + jy), tm_real(0.5) * (jx - jy),
+                                tm_real(0.5) * (jx + jy), tm_real(0.5) * (jy - jx));
 }

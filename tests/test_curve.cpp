@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 
 #include <glm/gtc/packing.hpp>
 
@@ -254,6 +255,113 @@ TEST(Coverage, ABarShorterThanTheFootprintKeepsItsInk) {
         for (double x = -w - length; x <= 2 * w + length; x += step)
             for (double y = -w; y <= w; y += step) integral += cov({x, y}) * step * step;
         EXPECT_NEAR(integral / (2 * halfWidth * length), 1.0, 0.01) << length << " m bar";
+    }
+}
+
+// Ink a tiling of footprints (edges jx, jy) adds up over every segment of the scene's
+// markings: the coverage summed over a lattice of footprint centres, times a footprint's
+// area. Footprints that tile the plane count every point once, so this is the painted
+// area exactly when each footprint's coverage is the fraction of it painted.
+template <typename Eval>
+double latticeInk(const Scene& scene, glm::dvec2 jx, glm::dvec2 jy, int steps, Eval eval) {
+    double sum = 0, area = std::abs(jx.x * jy.y - jx.y * jy.x);
+    for (const CurveSegment& s : buildSegments(scene)) {
+        const Marking& m = scene.markings[s.marking];
+        glm::dvec2 n{-s.dir.y, s.dir.x};
+        glm::dvec2 fx{glm::dot(jx, s.dir), glm::dot(jx, n)}, fy{glm::dot(jy, s.dir), glm::dot(jy, n)};
+        for (int i = -steps; i <= steps; ++i)
+            for (int j = -steps; j <= steps; ++j) {
+                glm::dvec2 p = double(i) * jx + double(j) * jy + glm::dvec2(0.37, 0.71);
+                sum += eval(s, m, toChordFrame(s, p), fx, fy) * area;
+            }
+    }
+    return sum;
+}
+
+double coverage64(const CurveSegment& s, const Marking& m, glm::dvec2 p, glm::dvec2 fx, glm::dvec2 fy) {
+    eval64::TM_Shape d{s.halfLength, s.c1, s.s1, s.c2, s.s2};
+    eval64::TM_Style st{s.halfWidth, 1u, 0.0, m.dashOn, m.dashOff, s.arcStart, s.joinTurn1, s.joinTurn2};
+    return eval64::tm_segmentCoverage(d, st, s.flags & 0xFu, p, fx, fy);
+}
+
+double coverage32(const CurveSegment& s, const Marking& m, glm::dvec2 p, glm::dvec2 fx, glm::dvec2 fy) {
+    eval32::TM_Shape d{float(s.halfLength), float(s.c1), float(s.s1), float(s.c2), float(s.s2)};
+    eval32::TM_Style st{float(s.halfWidth), 1u, 0.0f, float(m.dashOn), float(m.dashOff), float(s.arcStart),
+                        float(s.joinTurn1), float(s.joinTurn2)};
+    return eval32::tm_segmentCoverage(d, st, s.flags & 0xFu, glm::vec2(p), glm::vec2(fx), glm::vec2(fy));
+}
+
+TEST(Coverage, QuadWithinHalfPlanesIsTheClippedArea) {
+    // The exact cut of a footprint (a convex quad) by half-planes, against counting
+    // a dense grid of its points: random quads and lines, some of them inactive (a zero
+    // normal), some through the quad's corners or along its edges.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int cases = 0;
+    for (int c = 0; c < 60; ++c) {
+        glm::dvec2 jx{2 + u(rng), u(rng)}, jy{u(rng), 2 + u(rng)}, skew{0.3 * u(rng), 0.3 * u(rng)};
+        glm::dvec2 q[4] = {-0.5 * (jx + jy), 0.5 * (jx - jy) + skew, 0.5 * (jx + jy), 0.5 * (jy - jx) - skew};
+        glm::dvec2 n[3];
+        double o[3];
+        for (int k = 0; k < 3; ++k) {
+            double a = M_PI * u(rng);
+            n[k] = {std::cos(a), std::sin(a)};
+            o[k] = u(rng);
+            if (c % 5 == k) n[k] = {0, 0}, o[k] = 1;                               // none
+            if (c % 7 == k) o[k] = glm::dot(q[k], n[k]);                           // through a corner
+            if (c % 11 == k) n[k] = glm::normalize(glm::dvec2(q[1].y - q[0].y, q[0].x - q[1].x)), o[k] = glm::dot(q[0], n[k]);
+        }
+        double twice = eval64::tm_quadWithin(q[0], q[1], q[2], q[3], n[0], o[0], n[1], o[1], n[2], o[2], {0, 0}, 1);
+        // The grid's count over the quad's parallelogram cell (u, v in [0, 1]) of the bilinear map.
+        const int g = 600;
+        double inside = 0, total = 0;
+        for (int i = 0; i < g; ++i)
+            for (int j = 0; j < g; ++j) {
+                double s = (i + 0.5) / g, t = (j + 0.5) / g;
+                glm::dvec2 p = (1 - s) * (1 - t) * q[0] + s * (1 - t) * q[1] + s * t * q[2] + (1 - s) * t * q[3];
+                glm::dvec2 ds = (1 - t) * (q[1] - q[0]) + t * (q[2] - q[3]), dt = (1 - s) * (q[3] - q[0]) + s * (q[2] - q[1]);
+                double jac = std::abs(ds.x * dt.y - ds.y * dt.x);
+                total += jac;
+                if (glm::dot(p, n[0]) <= o[0] && glm::dot(p, n[1]) <= o[1] && glm::dot(p, n[2]) <= o[2]) inside += jac;
+            }
+        double quad = 0.5 * std::abs((q[2] - q[0]).x * (q[3] - q[1]).y - (q[2] - q[0]).y * (q[3] - q[1]).x);
+        EXPECT_NEAR(0.5 * twice / quad, inside / total, 5e-3) << "case " << c;
+        cases += inside > 0 && inside < total;
+    }
+    EXPECT_GT(cases, 20); // most cases cut the quad
+}
+
+TEST(Coverage, AnObliqueBarUnderALargeFootprintKeepsItsInk) {
+    // A threshold stripe (45.7 x 1.75 m) under the footprints of an approach 8 km out
+    // (46 m across, 110 m along, slightly sheared), turned from the view: the product of
+    // the fractions along and across counted 1.04-1.39 times its area from 10 to 60
+    // degrees (both parts of the footprint straddled, and they are not independent).
+    for (double deg : {0.0, 10.0, 30.0, 60.0, 90.0}) {
+        double a = deg * M_PI / 180;
+        glm::dvec2 along{std::sin(a), std::cos(a)};
+        Scene scene;
+        scene.markings.push_back({.points = {-22.85 * along, 22.85 * along}, .smooth = false, .width = 1.75,
+                                  .cap = Cap::Butt});
+        double ink = 45.7 * 1.75;
+        EXPECT_NEAR(latticeInk(scene, {46, 0}, {8, 110}, 3, coverage64) / ink, 1.0, 1e-9) << deg << " degrees";
+        EXPECT_NEAR(latticeInk(scene, {46, 0}, {8, 110}, 3, coverage32) / ink, 1.0, 1e-4) << deg << " degrees, float";
+    }
+}
+
+TEST(Coverage, ACornerUnderAWideFootprintKeepsItsInk) {
+    // A 15 cm line turning 50 degrees at a corner (a coarse level's straight pieces of a
+    // curve), under footprints 20 and 80 times its width: the end point's disc, seen as a
+    // straight band across the whole footprint, counted the corner's far side many times
+    // over. Far away the edges run on to the cut (a mitre): the ink is the two strips'
+    // area plus the mitre's, within 0.1% (the round join's area differs by hw^2 (tan t - t)).
+    double turn = 50 * M_PI / 180, hw = 0.075;
+    Scene scene;
+    scene.markings.push_back({.points = {{-20, 0}, {0, 0}, {20 * std::cos(turn), 20 * std::sin(turn)}},
+                              .smooth = false, .width = 2 * hw, .cap = Cap::Butt});
+    double ink = 2 * hw * 40; // each piece runs to the bisector through the corner: 2 hw L exactly
+    for (double size : {3.0, 12.0}) {
+        double measured = latticeInk(scene, {size, 0.3 * size}, {-0.2 * size, 1.1 * size}, int(80 / size), coverage64);
+        EXPECT_NEAR(measured / ink, 1.0, 1e-3) << size << " m footprints";
     }
 }
 

@@ -25,17 +25,18 @@ const int kWidth = 160, kHeight = 90;
 const double kMaxMean = 0.02, kMaxP99 = 0.2, kMaxInk = 0.03, kMaxFlicker = 1.2;
 // The targets are 10-20 times what tarmac measures, so a tenfold regression
 // would pass them: each band is also held to about twice its figures as measured
-// (lavapipe, Mesa 22.3.6, 2026-12-20; in brackets), ink to at least 0.2%. The 1-10 km
+// (lavapipe, Mesa 22.3.6, 2026-12-22; in brackets), ink to at least 0.2%. The 1-10 km
 // band was mean 0.0008, p99 0.0123, ink 1.0237 before a segment's two cuts were added
-// instead of multiplied (bars shorter than the footprint counted too much).
+// instead of multiplied (bars shorter than the footprint counted too much), and mean
+// 0.0005, p99 0.0063 before a footprint straddling an end and an edge was cut exactly.
 struct BandBound {
     double mean, p99, ink;
 };
 const BandBound kBandBounds[] = {
     {0.003, 0.085, 0.002}, // 2-10 m:      mean 0.0014, p99 0.0421, ink 1.0010
-    {0.005, 0.033, 0.0025}, // 10-100 m:   mean 0.0023, p99 0.0163, ink 1.0011
-    {0.003, 0.022, 0.002}, // 100 m-1 km:  mean 0.0014, p99 0.0105, ink 1.0002
-    {0.0012, 0.013, 0.006}, // 1-10 km:    mean 0.0005, p99 0.0063, ink 1.0030
+    {0.005, 0.025, 0.0025}, // 10-100 m:   mean 0.0022, p99 0.0115, ink 1.0011
+    {0.003, 0.016, 0.002}, // 100 m-1 km:  mean 0.0012, p99 0.0078, ink 1.0002
+    {0.0012, 0.008, 0.007}, // 1-10 km:    mean 0.0004, p99 0.0035, ink 1.0035
 };
 // Flicker runs: 3 m moves at each distance before the threshold, each through a lens whose
 // pixels span about as much ground across the view as 30 degrees do at 300 m, so the

@@ -21,6 +21,8 @@
     using glm::length;                                                                                          \
     using glm::max;                                                                                             \
     using glm::min;                                                                                             \
+    using glm::mix;                                                                                             \
+    using glm::smoothstep;                                                                                      \
     using glm::normalize;                                                                                       \
     using std::abs;                                                                                             \
     using std::cos;                                                                                             \
