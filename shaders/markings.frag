@@ -254,28 +254,6 @@ void main() {
             footprintAxes(frame, s, sx, sy);
             if (alongX) sx /= float(n); else sy /= float(n);
             float reach = 0.5 * (length(sx) + length(sy));
-            // The slice's own outline on the ground, from its corners' rays: neighbouring
-            // slices and pixels share its edges, where the parallelogram overlaps them by
-            // its first-order error (segment_eval.h). Near the horizon, where a corner
-            // misses the ground or lies much farther, the parallelogram.
-            vec2 outline[4];
-            outline[0] = -0.5 * (sx + sy);
-            outline[1] = 0.5 * (sx - sy);
-            outline[2] = 0.5 * (sx + sy);
-            outline[3] = 0.5 * (sy - sx);
-            {
-                float lo = offset - 0.5 / float(n), hi = offset + 0.5 / float(n);
-                vec2 corner[4];
-                bool usable = true;
-                for (int k = 0; k < 4; ++k) {
-                    vec2 along = vec2(k == 1 || k == 2 ? hi : lo, k < 2 ? -0.5 : 0.5);
-                    GroundHit c = groundHit(frame, gl_FragCoord.xy + (alongX ? along : along.yx));
-                    usable = usable && c.hit && c.t <= 4.0 * s.t;
-                    corner[k] = c.p0 - s.p0;
-                }
-                if (usable)
-                    for (int k = 0; k < 4; ++k) outline[k] = corner[k];
-            }
             Accum a;
             a.overColor = vec3(0.0);
             a.overAlpha = 0.0;
@@ -293,6 +271,29 @@ void main() {
             uvec2 range = footprintList(s.p0, sx, sy, reach);
             listed += range.y;
             a.stopWhenOpaque = reach <= kNearReach;
+            // The slice's own outline on the ground, from its corners' rays: neighbouring
+            // slices and pixels share its edges, where the parallelogram overlaps them by
+            // its first-order error (segment_eval.h). Near the horizon, where a corner
+            // misses the ground or lies much farther, the parallelogram.
+            vec2 outline[4];
+            outline[0] = -0.5 * (sx + sy);
+            outline[1] = 0.5 * (sx - sy);
+            outline[2] = 0.5 * (sx + sy);
+            outline[3] = 0.5 * (sy - sx);
+            // Only where there is something to cut.
+            if (range.y > 0u) {
+                float lo = offset - 0.5 / float(n), hi = offset + 0.5 / float(n);
+                vec2 corner[4];
+                bool usable = true;
+                for (int k = 0; k < 4; ++k) {
+                    vec2 along = vec2(k == 1 || k == 2 ? hi : lo, k < 2 ? -0.5 : 0.5);
+                    GroundHit c = groundHit(frame, gl_FragCoord.xy + (alongX ? along : along.yx));
+                    usable = usable && c.hit && c.t <= 4.0 * s.t;
+                    corner[k] = c.p0 - s.p0;
+                }
+                if (usable)
+                    for (int k = 0; k < 4; ++k) outline[k] = corner[k];
+            }
             for (uint j = range.y; j > 0u; --j) {
                 addSegment(a, cellLists[range.x + j - 1u], s.p0, sx, sy, outline, reach);
                 if (a.stopWhenOpaque && a.marking == kEmptyCellKey && a.overAlpha >= kOpaque) break;

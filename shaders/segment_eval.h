@@ -229,7 +229,7 @@ TM_FN tm_real tm_dashCoverage(tm_real s, tm_real on, tm_real off, tm_real a, tm_
 // distance's disc gives the round join, halved by the cut. Parallel copies share the
 // nearest point (offset curves share normals) and do not overlap.
 //
-// `quad` is the footprint's own outline (corners in order, relative to p): the pixel's
+// q0..q3 are the footprint's own outline (its corners in order, relative to p): the pixel's
 // square projected on the ground, which neighbouring footprints share edges with. The
 // parallelogram is its first-order model; where the covered part is cut out exactly
 // (below) the outline is used, so that footprints tile the ground and a feature on the
