@@ -129,7 +129,9 @@ struct Segment {
     // two tangents, 0 at a smooth (C1) join; unused at open ends. Both ends as half floats
     // (packHalf2x16: end 1 low): 0.05% of the angle moves a cut 0.3 mm a metre out.
     uint joinTurns;
-    uint pad0;
+    // The fraction of its ink no later marking paints over (marking/overlap.h): where the
+    // pass sums coverages, far away, it adds only that.
+    float farShare;
 };
 
 // (c, s) of a support circle from t = s / (1 + c), the tangent of half its angle.

@@ -126,14 +126,18 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, vec2 outline[
     vec2 q[4];
     for (int k = 0; k < 4; ++k) q[k] = vec2(dot(outline[k], s.dir), dot(outline[k], n));
     uint caps = s.flags & 0xFu;
-    float scale = (s.flags >> kSegDensityShift) != 0u ? unpackHalf2x16(s.flags >> kSegDensityShift).x : 1.0;
+    // Where coverages are summed (far away) a segment adds only what later markings leave
+    // showing; as layers (close up) all of it, since the layers resolve the overlap.
+    float farWeight = smoothstep(kNearReach, kFarReach, reach);
+    float scale = ((s.flags >> kSegDensityShift) != 0u ? unpackHalf2x16(s.flags >> kSegDensityShift).x : 1.0) *
+                  mix(1.0, s.farShare, farWeight);
     // Beside a sharp corner the two strokes overlap and are not cut (segment_eval.h):
     // close up, where the overlap is resolved, the larger coverage wins; far away, where
     // ink must add up, each stroke is cut flush at its own end, as a butt end would be.
     // Both are the one evaluation below, run once or twice: pixels run in lockstep, and
     // one call site costs a group its longest loop, not every branch any pixel takes.
     bool sharp = (s.flags & kSegSharpJoin) != 0u;
-    float far = sharp ? smoothstep(kNearReach, kFarReach, reach) : 0.0;
+    float far = sharp ? farWeight : 0.0;
     uint flush = caps | (abs(joinTurns.x) > TM_SHARP_HALF_TURN ? kSegButtStart : 0u) |
                  (abs(joinTurns.y) > TM_SHARP_HALF_TURN ? kSegButtEnd : 0u);
     float near = 0.0, cut = 0.0;

@@ -28,7 +28,7 @@ add_dependencies(tarmac_accuracy tarmac)
 
 # Unit tests link the layers below the GPU only: math, grid, loaders, paths, flight model,
 # airport.
-add_executable(tarmac_unit_tests test_curve.cpp test_gpu_image_check.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
+add_executable(tarmac_unit_tests test_curve.cpp test_overlap.cpp test_gpu_image_check.cpp test_grid.cpp test_loader.cpp test_hostile.cpp test_airport.cpp
   test_camera_path.cpp test_pyramid.cpp test_cell_split.cpp test_flight.cpp test_reference_convergence.cpp test_apt_dat.cpp
   test_apt_geometry.cpp test_apt_scene.cpp test_apt_real.cpp apt_test_support.cpp
   test_coverage_error.cpp test_seed_grid.cpp test_compare.cpp test_reference_layers.cpp)

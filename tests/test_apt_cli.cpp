@@ -3,6 +3,7 @@
 // rendered.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -31,6 +32,23 @@ TEST(AptCli, InfoPrintsTheDatumAndTheImport) {
     EXPECT_NE(r.out.find("datum: 41.52083333, 2.10500000 (1302 datum)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("import: LELL: 1 runways, 37 pavements, 354 linear features"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("runway 13/31"), std::string::npos) << r.out;
+}
+
+// LELL's lines cross and meet at nodes: hundreds of its segments lie under later
+// markings, whose shares info counts, and --no-overlap-shares measures none.
+TEST(AptCli, InfoCountsOverlapSharesUnlessTurnedOff) {
+    test::RunResult on = test::runTarmac({"info", sharedFile(), "--airport", "LELL"});
+    ASSERT_EQ(on.exitCode, 0) << on.err;
+    size_t at = on.out.find("overlap shares: ");
+    ASSERT_NE(at, std::string::npos) << on.out;
+    size_t segments = 0, pairs = 0;
+    ASSERT_EQ(std::sscanf(on.out.c_str() + at, "overlap shares: %zu segments near later markings, %zu pairs", &segments, &pairs), 2)
+        << on.out.substr(at, 80);
+    EXPECT_GT(segments, 100u);
+    EXPECT_GE(pairs, segments);
+    test::RunResult off = test::runTarmac({"info", sharedFile(), "--airport", "LELL", "--no-overlap-shares"});
+    ASSERT_EQ(off.exitCode, 0) << off.err;
+    EXPECT_EQ(off.out.find("overlap shares"), std::string::npos) << off.out;
 }
 
 TEST(AptCli, RefusalsAreOneLineWithExit2) {

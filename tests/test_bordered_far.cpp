@@ -2,9 +2,11 @@
 // border and its yellow core on it; where coverages add (far away), both were counted, so
 // bordered lines thickened and darkened with distance (ink 1.28-1.34 of the union from
 // 300 m on). A core that names its rim (Marking::rim) adds only the colour it changes
-// there, and the pair counts the border's coverage once. Measured against the CPU
-// reference on the approach, with and without the rim named: ink against its union, and
-// the markings' premultiplied colour (`tarmac render --premultiplied`) against its layers.
+// there, and the pair counts the border's coverage once; what other markings paint over
+// (crossings, lines meeting at a node) each segment leaves out far away by its share
+// (marking/overlap.h). Measured against the CPU reference on the approach, with and
+// without the rim named: ink against its union, and the markings' premultiplied colour
+// (`tarmac render --premultiplied`) against its layers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -108,12 +110,12 @@ TEST(BorderedFar, ARimCountsTheBorderOnce) {
         EXPECT_LE(rim[i].colour.meanError, 0.01) << kDistances[i] << " m: issue 17's colour target";
         EXPECT_LE(rim[i].colour.p99Error, 0.1) << kDistances[i] << " m: issue 17's colour target";
     }
-    // The defect the rim removes is there without it, far away (the test can fail).
-    EXPECT_GT(sum[1].ink, 1.1);
-    EXPECT_GT(sum[2].ink, 1.1);
-    EXPECT_GT(sum[3].ink, 1.1);
-    // And the colour measure sees it: the excess border is alpha over the ground.
-    for (size_t i = 0; i < 4; ++i) EXPECT_GT(sum[i].colour.meanError, 0.02) << kDistances[i] << " m";
+    // Without the rim named the core is a marking over the border: far away the border
+    // adds only the ring the core leaves showing (marking/overlap.h), but where the pass
+    // blends in its layers (50 m), independent layers count the core's area twice, and the
+    // colour is worse at every distance (the test can fail: the rim must win).
+    EXPECT_GT(sum[0].ink, 1.03);
+    for (size_t i = 0; i < 4; ++i) EXPECT_GT(sum[i].colour.meanError, rim[i].colour.meanError) << kDistances[i] << " m";
 }
 
 // Real airports' approaches, as the far-field harness frames them (30 degrees), with the
@@ -123,7 +125,7 @@ TEST(BorderedFar, ARimCountsTheBorderOnce) {
 struct RealAirport {
     const char* file;
     const char* icao;
-    double inkBound[5]; // |ink - 1| per distance, about twice what was measured
+    double inkBound[5]; // |ink - 1| per distance
 };
 
 // gtest names the instance by its airport, not by its bytes.
@@ -151,27 +153,27 @@ TEST_P(BorderedAirport, ApproachInkAndColour) {
         EXPECT_NEAR(rim[i].ink, 1.0, a.inkBound[i]) << kApproach[i] << " m";
         EXPECT_LE(rim[i].colour.meanError, 0.01) << kApproach[i] << " m: issue 17's colour target";
         EXPECT_LE(rim[i].colour.p99Error, 0.1) << kApproach[i] << " m: issue 17's colour target";
-        EXPECT_LE(rim[i].ink, sum[i].ink + 1e-3) << kApproach[i] << " m: a rim never adds ink";
+        EXPECT_LE(std::abs(rim[i].ink - 1), std::abs(sum[i].ink - 1) + 2e-3) << kApproach[i] << " m: a rim never costs accuracy";
     }
 }
 
 // Measured on 2026-12-22 (lavapipe, 160x90; the README's table has every figure): ink
 // with rims at 30 m, 300 m, 1 km, 3 km, 8 km
-//   FMEE 1.0005 1.0050 1.0093 1.0085 1.0120   LELL 1.0005 1.0175 1.0256 1.0298 1.0167
-//   KBIX 1.0005 1.0019 1.0090 1.0175 1.0103   KBJC 1.0004 1.0004 1.0096 1.0088 1.0045
-//   URSS 1.0004 1.0006 1.0062 1.0012 1.0004
-// since a footprint's covered part is cut out exactly where it straddles an end and an
-// edge, and a corner's edges run on to the cut far away (URSS at 8 km was 1.0294, its
-// crossing runway's stripes 1.43). What is left follows the reference's summed coverage
-// (1.005-1.024): overlap the rim does not describe (lines crossing lines and runway
-// markings, touching strokes), which the sum model counts twice.
+//   FMEE 0.9997 1.0011 1.0009 1.0007 1.0046   LELL 1.0002 1.0031 1.0008 1.0054 0.9926
+//   KBIX 1.0002 1.0002 0.9997 1.0034 0.9956   KBJC 1.0001 0.9966 1.0012 1.0009 0.9969
+//   URSS 1.0002 0.9990 1.0029 0.9964 0.9954
+// since each segment adds, far away, only the share of its ink later markings leave
+// showing (marking/overlap.h). Before, the excess followed the reference's summed coverage
+// (LELL 1.0175-1.0298 from 300 m on, KBIX 1.0175 at 3 km): lines crossing lines and
+// runway markings, lines meeting at nodes, touching strokes, all counted twice. The bound
+// is issue 17's target, 1% at every band.
 INSTANTIATE_TEST_SUITE_P(
     Real, BorderedAirport,
-    ::testing::Values(RealAirport{"fmee_apt.dat", "FMEE", {0.01, 0.01, 0.02, 0.02, 0.025}},
-                      RealAirport{"xplane_airports_test_apt.dat", "LELL", {0.01, 0.035, 0.05, 0.06, 0.035}},
-                      RealAirport{"xplane_airports_test_apt.dat", "KBIX", {0.01, 0.01, 0.02, 0.035, 0.02}},
-                      RealAirport{"xplane_airports_test_apt.dat", "KBJC", {0.01, 0.01, 0.02, 0.02, 0.01}},
-                      RealAirport{"urss_apt.dat", "URSS", {0.01, 0.01, 0.012, 0.01, 0.01}}),
+    ::testing::Values(RealAirport{"fmee_apt.dat", "FMEE", {0.01, 0.01, 0.01, 0.01, 0.01}},
+                      RealAirport{"xplane_airports_test_apt.dat", "LELL", {0.01, 0.01, 0.01, 0.01, 0.01}},
+                      RealAirport{"xplane_airports_test_apt.dat", "KBIX", {0.01, 0.01, 0.01, 0.01, 0.01}},
+                      RealAirport{"xplane_airports_test_apt.dat", "KBJC", {0.01, 0.01, 0.01, 0.01, 0.01}},
+                      RealAirport{"urss_apt.dat", "URSS", {0.01, 0.01, 0.01, 0.01, 0.01}}),
     [](const auto& p) { return std::string(p.param.icao); });
 
 

@@ -128,6 +128,7 @@ ReadyScene prepareScene(const SceneData& scene, const PrepareOptions& options) {
     g.cellSize = options.cellSize;
     g.filterMargin = options.filterMargin;
     g.splitDenseCells = options.splitDenseCells;
+    g.overlapShares = options.overlapShares;
     if (!(g.cellSize == 0 || g.cellSize >= 0.01)) throw InputError("cell size: must be at least 0.01 m");
     if (!(g.filterMargin >= 0 && g.filterMargin <= 1000)) throw InputError("filter margin: must be 0 to 1000 m");
     auto impl = std::make_shared<ReadyScene::Impl>();

@@ -51,7 +51,8 @@ scaling.csv and the plots speed_error.png, scaling_segments.png, scaling_size.pn
   --quick            a run of under a minute, to check the instrument, not to quote:
                      160x90 views and error pass, 3 repeats, texel 0.5, scaling at
                      100 and 1000 segments at 160x90
-  --cell-size M, --filter-margin M, --no-cell-split   the grid's options, as for render
+  --cell-size M, --filter-margin M, --no-cell-split, --no-overlap-shares
+                     the grid's options, as for render
 
 Figures, not tests: the machine's load moves the times; compare within one run.
 Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
@@ -71,7 +72,7 @@ int runBench(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kBenchHelp), 0;
     OptionSpec spec{{"--airport", "--size", "--error-size", "--repeats", "--methods", "--texels", "--segments",
                      "--out-dir", "--cell-size", "--filter-margin"},
-                    {"--quick", "--no-scaling", "--no-cell-split"}};
+                    {"--quick", "--no-scaling", "--no-cell-split", "--no-overlap-shares"}};
     ParsedArgs p = parseArgs(args, spec);
     bool quick = p.has("--quick");
     BenchOptions o;

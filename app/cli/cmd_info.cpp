@@ -26,20 +26,21 @@ std::string peakMemory() {
 }
 
 const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--airport ICAO] [--cell-size M] [--filter-margin M]
-                   [--no-cell-split]
+                   [--no-cell-split] [--no-overlap-shares]
 
 Prints the scene's segment count, extent, ground geometry, domain grid (cell size, cells,
-segments per cell), the bytes of every GPU buffer, the preprocessing time per phase and the
-peak memory (VmHWM). SCENE
-defaults to the built-in default airport; an X-Plane apt.dat file (FILE.dat) needs
---airport ICAO, and info then also prints the airport's datum (the origin of its x east,
-y north frame) and what the import drew and skipped.
+segments per cell), the bytes of every GPU buffer, how many segments later markings
+overlap (far away each adds only what they leave showing; --no-overlap-shares: all of
+it), the preprocessing time per phase and the peak memory (VmHWM). SCENE defaults to
+the built-in default airport; an X-Plane apt.dat file (FILE.dat) needs --airport ICAO,
+and info then also prints the airport's datum (the origin of its x east, y north frame)
+and what the import drew and skipped.
 )";
 }
 
 int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kInfoHelp), 0;
-    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin", "--airport"}, {"--no-cell-split"}});
+    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin", "--airport"}, {"--no-cell-split", "--no-overlap-shares"}});
     std::vector<std::string> details;
     PreparedScene s = prepareScene(loadScene(p, &details), gridOptions(p));
     const Grid& g = s.grid.levels[0];
@@ -87,6 +88,13 @@ int runInfo(const std::vector<std::string>& args) {
         std::printf("per scene segment: %.1f B of segment data (%zu stand-ins beside the %zu segments), %.1f B of cells\n",
                     double(segBytes) / double(s.segments.size()), s.grid.standIns.size(), s.segments.size(),
                     double(tableBytes + listBytes + levelBytes) / double(s.segments.size()));
+    if (!p.has("--no-overlap-shares"))
+    {
+        if (s.overlaps.measured)
+            std::printf("overlap shares: %zu segments near later markings, %zu pairs\n", s.overlaps.segments, s.overlaps.pairs);
+        else
+            std::printf("overlap shares: not measured, over %zu pairs: far away overlaps add twice\n", kMaxOverlapPairs);
+    }
     std::printf("preprocessing: %.2f ms\n", s.prepareMs);
     // Per phase, summed over the pyramid's levels ("level 3 cells" counts as "cells").
     std::vector<std::pair<std::string, double>> phases;

@@ -61,6 +61,8 @@ default airport when omitted) headless.
   --filter-margin M largest footprint half-extent the grid serves, metres (default 2)
   --no-cell-split   keep dense cells whole (they are split into up to 16 x 16 children
                     where that shortens their lists), to compare
+  --no-overlap-shares  far away, add every marking's whole ink, also where a later
+                    marking paints over it (crossings, lines meeting at a node), to compare
 
 Limits: files up to 256 MiB, and 4194304 line points and triangle indices.
 Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
@@ -79,7 +81,7 @@ int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
                      "--path", "--frames", "--out-dir", "--airport", "--method", "--texel", "--frustum", "--approach"},
-                    {"--coverage", "--premultiplied", "--time", "--brute-force", "--no-cell-split", "--reverse-z"}};
+                    {"--coverage", "--premultiplied", "--time", "--brute-force", "--no-cell-split", "--no-overlap-shares", "--reverse-z"}};
     ParsedArgs p = parseArgs(args, spec);
     bool sequence = p.has("--path");
     auto out = p.value("--out");

@@ -70,6 +70,7 @@ GridOptions gridOptions(const ParsedArgs& p) {
         if (g.filterMargin < 0 || g.filterMargin > 1000) throw InputError("--filter-margin: must be 0 to 1000 m");
     }
     g.splitDenseCells = !p.has("--no-cell-split");
+    g.overlapShares = !p.has("--no-overlap-shares");
     return g;
 }
 
@@ -79,6 +80,7 @@ PrepareOptions prepareOptions(const ParsedArgs& p) {
     o.cellSize = g.cellSize;
     o.filterMargin = g.filterMargin;
     o.splitDenseCells = g.splitDenseCells;
+    o.overlapShares = g.overlapShares;
     return o;
 }
 

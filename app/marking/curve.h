@@ -24,6 +24,9 @@ struct CurveSegment {
     // neighbour (half the turn between their tangents; 0 where the curve is C1).
     double joinTurn1 = 0, joinTurn2 = 0;
     double density = 1; // stand-ins: the painted fraction of the area they cover
+    // The fraction of its ink that later markings leave showing (marking/overlap.h): what
+    // it adds where coverages are summed, far away.
+    double farShare = 1;
 };
 
 // Unit tangent of the curve at p1 (end 0) or p2 (end 1), along the chord's direction.

@@ -25,6 +25,9 @@ struct GridOptions {
     unsigned threads = 0;
     // Split dense cells into finer children (marking/cell_split.h); off only to compare.
     bool splitDenseCells = true;
+    // Far away each segment adds only the share of its ink later markings leave showing
+    // (marking/overlap.h); off only to compare.
+    bool overlapShares = true;
 };
 
 struct Grid {

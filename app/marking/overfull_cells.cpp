@@ -106,19 +106,19 @@ void Polylines::prepare(const Scene& scene, const GridPyramid& p, const std::vec
             const CurveSegment& s = p.standIns[fresh[f]];
             if (at[f] == SIZE_MAX) {
                 // The hull's vertices are curvePoint's at the same parameters, and every
-                // second one is arcLength's sample: the same ink as segmentInk(s, m).
+                // second one is arcLength's sample: the same ink as strokeInk(s, m).
                 const glm::dvec2* v = rowPoints[base + f];
                 double arc = 0;
                 for (int q = 1; q < kHullVertices; q += 2) arc += glm::length(v[q + 1] - v[q - 1]);
                 outlines[base + f] = outlineOf({v, size_t(kHullVertices)});
-                inks[base + f] = segmentInk(s, styleOf(s, scene), arc);
+                inks[base + f] = strokeInk(s, styleOf(s, scene), arc);
                 continue;
             }
             glm::dvec2* v = block + at[f] * kHullVertices;
             for (int k = 0; k <= 16; ++k) v[k] = curvePoint(s, s.halfLength * (-1.0 + k / 8.0));
             rowPoints[base + f] = v;
             outlines[base + f] = outlineOf({v, size_t(kHullVertices)});
-            inks[base + f] = segmentInk(s, styleOf(s, scene));
+            inks[base + f] = strokeInk(s, styleOf(s, scene));
         }
     });
     if (sceneOutlines.empty()) sceneOutlines.resize(sceneCount);
@@ -138,7 +138,7 @@ const Outline& Polylines::outline(uint32_t id) const {
 }
 
 double Polylines::ink(uint32_t id, const CurveSegment& s, const Scene& scene) const {
-    return id < sceneCount ? segmentInk(s, styleOf(s, scene), (*sceneArcs)[id]) : inks[row[id - sceneCount]];
+    return id < sceneCount ? strokeInk(s, styleOf(s, scene), (*sceneArcs)[id]) : inks[row[id - sceneCount]];
 }
 
 InkByColour inkInBox(std::span<const uint32_t> list, glm::dvec2 lo, glm::dvec2 hi, const Scene& scene,

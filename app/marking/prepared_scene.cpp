@@ -69,6 +69,8 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     p.scene = std::move(scene);
     p.segments = buildSegments(p.scene);
     clock.mark("curves");
+    if (gridOptions.overlapShares) p.overlaps = shareOverlaps(p.scene, p.segments, gridOptions.threads);
+    clock.mark("overlaps");
     p.grid = buildPyramid(p.scene, p.segments, gridOptions);
     clock.mark("");
     p.phases.pop_back();
@@ -95,6 +97,7 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
             g.arcStart = float(s.arcStart);
             g.reach = float(s.reach);
             g.joinTurns = glm::packHalf2x16(glm::vec2(float(s.joinTurn1), float(s.joinTurn2)));
+            g.farShare = float(s.farShare);
             p.gpuSegments[i] = g;
         }
     });

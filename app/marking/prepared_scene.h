@@ -5,6 +5,7 @@
 
 #include "marking/curve.h"
 #include "marking/grid_pyramid.h"
+#include "marking/overlap.h"
 #include "layout.h"
 #include "scene/scene.h"
 
@@ -31,6 +32,7 @@ struct PreparedScene {
     std::vector<GroundDraw> flatDraws;   // lying on z = 0: painter's order, no depth
     std::vector<GroundDraw> raisedDraws; // standing above it: depth-tested, hide markings
     size_t groundTriangles = 0, droppedTriangles = 0; // dropped: wholly below the ground
+    OverlapStats overlaps; // what far away each segment adds of its ink (marking/overlap.h)
     double prepareMs = 0;
     std::vector<PhaseTime> phases; // curves, the pyramid's phases, GPU images, ground
 };

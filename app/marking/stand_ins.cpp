@@ -94,8 +94,8 @@ std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, cons
         }
         merged = true;
         glm::dvec2 a = segs[i].p1, b = segs[j - 1].p2;
-        double arc = 0;
-        for (size_t k = i; k < j; ++k) arc += arcOf(segs, cs, k);
+        double arc = 0, shown = 0;
+        for (size_t k = i; k < j; ++k) arc += arcOf(segs, cs, k), shown += arcOf(segs, cs, k) * segs[k].farShare;
         glm::dvec2 dir = glm::normalize(b - a);
         CurveSegment p = makeSegment(a, dir, b, dir);
         // Keeps the ink; the sleeve bounds how much shorter the chord can be.
@@ -104,6 +104,7 @@ std::vector<CurveSegment> mergeChain(const std::vector<CurveSegment>& segs, cons
         p.reach = segs[i].reach - segs[i].halfWidth + p.halfWidth;
         p.arcStart = segs[i].arcStart;
         p.marking = segs[i].marking;
+        p.farShare = arc > 0 ? shown / arc : 1.0;
         p.flags = (segs[i].flags & (gpu::kSegButtStart | gpu::kSegRoundStart)) |
                   (segs[j - 1].flags & (gpu::kSegButtEnd | gpu::kSegRoundEnd));  // setJoinCut adds sharpness
         pieces.push_back(p);
@@ -152,11 +153,14 @@ std::vector<MarkingSummary> summariseMarkings(const Scene& scene, const std::vec
 } // namespace
 
 double segmentInk(const CurveSegment& s, const Marking* m) { return segmentInk(s, m, arcLength(s)); }
+double strokeInk(const CurveSegment& s, const Marking* m) { return strokeInk(s, m, arcLength(s)); }
 
-double segmentInk(const CurveSegment& s, const Marking* m, double arc) {
+double strokeInk(const CurveSegment& s, const Marking* m, double arc) {
     double duty = m && m->dashOn > 0 ? m->dashOn / (m->dashOn + m->dashOff) : 1.0;
     return arc * 2 * s.halfWidth * (m ? m->lines : 1) * duty * s.density;
 }
+
+double segmentInk(const CurveSegment& s, const Marking* m, double arc) { return strokeInk(s, m, arc) * s.farShare; }
 
 glm::dvec2 CurveSamples::point(const std::vector<CurveSegment>& segs, size_t k, int q) const {
     return sampleOf(segs, this, k, q);

@@ -66,8 +66,13 @@ LevelSegments levelSegments(const Scene& scene, const std::vector<CurveSegment>&
                             const CurveSamples* samples = nullptr, unsigned threads = 1);
 
 // Ink (covered area, square metres) of a segment's strokes, dashes counted by duty cycle,
-// scaled by its density. `m` is its marking (unused for boxes, which have no style).
+// scaled by its density and by the share later markings leave showing (far away, where
+// every level above level 0 serves). `m` is its marking (unused for boxes, which have no style).
 double segmentInk(const CurveSegment& s, const Marking* m);
 double segmentInk(const CurveSegment& s, const Marking* m, double arcLength);
+// The same with overlaps counted in full: what a pile's union model (overfull_cells.h)
+// starts from, since it accounts for overlap itself.
+double strokeInk(const CurveSegment& s, const Marking* m);
+double strokeInk(const CurveSegment& s, const Marking* m, double arcLength);
 
 } // namespace tarmac

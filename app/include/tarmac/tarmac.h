@@ -117,6 +117,9 @@ struct PrepareOptions {
     double cellSize = 0;       // metres; 0 chooses from the scene
     double filterMargin = 2.0; // the largest footprint half-extent the finest grid serves
     bool splitDenseCells = true;
+    // Far away, where coverages add, each segment adds only what later markings leave
+    // showing (crossings, lines meeting at a node); off only to compare.
+    bool overlapShares = true;
 };
 
 // A scene prepared for the GPU (segments, grid pyramid), on the CPU. Cheap to copy.
