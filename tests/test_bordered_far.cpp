@@ -205,3 +205,34 @@ TEST(FarBars, ThresholdStripesKeepTheirInkAtAnyHeading) {
         }
     }
 }
+
+// Dashed lines far away, along the view and at 45 degrees to it, with periods from a
+// hold line's 0.3 m to a centre line's 7.6 m: each footprint's dashes are the duty cycle
+// of the dash pattern over its extent (tm_dashCoverage). Measured on 2026-12-22 at 300 m,
+// 1 km and 3 km: ink 0.990-1.009 of the reference's; bounded at 2%.
+TEST(FarDashes, DashedLinesKeepTheirInkAtAnyHeadingAndPeriod) {
+    for (double deg : {0.0, 45.0})
+        for (double period : {0.3, 1.0, 7.6}) {
+            double a = deg * M_PI / 180;
+            glm::dvec2 along{std::sin(a), std::cos(a)}, across{along.y, -along.x};
+            Scene s;
+            s.source = "<dashed lines>";
+            for (int k = 0; k < 12; ++k) {
+                glm::dvec2 at = (k - 5.5) * 1.5 * across;
+                s.markings.push_back(Marking{.name = "dashed", .points = {at - 200.0 * along, at + 200.0 * along},
+                                             .smooth = false, .width = 0.15, .cap = Cap::Butt, .dashOn = period,
+                                             .dashOff = period});
+            }
+            std::vector<Shot> shots;
+            for (double d : {300.0, 1000.0, 3000.0})
+                shots.push_back({std::to_string(int(d)) + " m",
+                                 Camera{{0, -d, d * std::tan(3 * M_PI / 180)}, {0, 0, 0}, 30 * std::min(1.0, 300 / d)}});
+            std::string name = "far-dashes-" + std::to_string(int(deg)) + "-" + std::to_string(int(10 * period));
+            std::vector<Figures> f = measure(s, shots, name, 0.02);
+            ASSERT_EQ(f.size(), shots.size());
+            for (size_t i = 0; i < f.size(); ++i) {
+                std::printf("[far dashes] %2.0f degrees, period %.1f m, %s: ink %.4f\n", deg, period, shots[i].name.c_str(), f[i].ink);
+                EXPECT_NEAR(f[i].ink, 1.0, 0.02) << deg << " degrees, period " << period << ", " << shots[i].name;
+            }
+        }
+}
