@@ -169,31 +169,37 @@ uvec2 cellRange(uint level, vec2 p0) {
     uint slot = tm_cellHash(key) & l.hashMask;
     uint slots = uint(cellTable.length());
     if (l.tableOffset >= slots || l.hashMask >= slots - l.tableOffset) return uvec2(0u);
-    uint words = uint(cellLists.length());
+    // The probe finds the key's slot and nothing else: lavapipe runs a loop's whole body
+    // for a group of pixels as often as its longest probe, so what follows a match runs
+    // once, after the loop (inside it, the pass took 2-6% longer on the bench's views).
+    bool found = false;
+    uint at = 0u;
     for (uint probe = 0u; probe <= min(l.maxProbe, l.hashMask); ++probe) {
         uvec2 e = cellTable[l.tableOffset + slot];
         if (e.x == key) {
-            // A dense cell is split into n x n children: the one holding p0.
-            uint at = e.y;
-            if (at >= words) return uvec2(0u);
-            uint head = cellLists[at];
-            if (head >= kCellSplit) {
-                if ((head & 0xFu) > kMaxSplitLog2) return uvec2(0u);
-                uint n = 1u << (head & 0xFu);
-                uvec2 c = min(uvec2((g - floor(g)) * float(n)), uvec2(n - 1u));
-                uint child = 1u + c.y * n + c.x;
-                if (child >= words - at) return uvec2(0u);
-                uint offset = cellLists[at + child];
-                if (offset >= words - at) return uvec2(0u);
-                at += offset;
-                if (cellLists[at] >= kCellSplit) return uvec2(0u); // children are not split
-            }
-            return listAt(at, frame.longestCellList);
+            found = true;
+            at = e.y;
+            break;
         }
         if (e.x == kEmptyCellKey) break;
         slot = (slot + 1u) & l.hashMask;
     }
-    return uvec2(0u);
+    uint words = uint(cellLists.length());
+    if (!found || at >= words) return uvec2(0u);
+    // A dense cell is split into n x n children: the one holding p0.
+    uint head = cellLists[at];
+    if (head >= kCellSplit) {
+        if ((head & 0xFu) > kMaxSplitLog2) return uvec2(0u);
+        uint n = 1u << (head & 0xFu);
+        uvec2 c = min(uvec2((g - floor(g)) * float(n)), uvec2(n - 1u));
+        uint child = 1u + c.y * n + c.x;
+        if (child >= words - at) return uvec2(0u);
+        uint offset = cellLists[at + child];
+        if (offset >= words - at) return uvec2(0u);
+        at += offset;
+        if (cellLists[at] >= kCellSplit) return uvec2(0u); // children are not split
+    }
+    return listAt(at, frame.longestCellList);
 }
 
 // The finest level whose margin covers `reach`, or levelCount when none does.
