@@ -68,3 +68,18 @@ TEST(Overlap, ACoreOnItsRimHidesNothingAndATranslucentTopHidesByItsOpacity) {
     EXPECT_NEAR(hidden[1] / (0.5 * 0.15 * 0.3), 1.0, 0.02) << "the core, under the bar";
     EXPECT_EQ(hidden[2], 0.0);
 }
+
+// The shares' limit: a stroke longer than any airport's (20 km) is neither measured nor a
+// candidate, so a hostile scene costs no more than its bins. Under it, what it crosses
+// keeps its whole ink, and so does it.
+TEST(Overlap, AStrokeLongerThanAnyAirportIsLeftOut) {
+    Scene s;
+    s.markings.push_back(bar({-30000, 0}, {30000, 0}, 0.45));
+    s.markings.push_back(bar({0, -10}, {0, 10}, 0.15));
+    s.markings.push_back(bar({-10, 5}, {10, 5}, 0.15));
+    s.markings.push_back(bar({-30000, 5}, {30000, 5}, 0.45));
+    std::vector<double> hidden = hiddenInk(s);
+    EXPECT_EQ(hidden[0], 0.0) << "not measured";
+    EXPECT_NEAR(hidden[1] / (0.15 * 0.15), 1.0, 0.02) << "the short bars still share their crossing";
+    EXPECT_EQ(hidden[2], 0.0) << "the long one over it is no candidate";
+}

@@ -19,6 +19,10 @@ constexpr double kPastEndReach = 1.2;
 constexpr double kBinSize = 8.0;
 // The smallest square, per half width of the thinnest stroke involved.
 constexpr double kLeafPerHalfWidth = 1.0;
+// Strokes whose slab is longer or wider than this (metres) are left out of the shares, and
+// so is a segment needing more than kMostSquares first squares along it.
+constexpr double kLongestStroke = 20000.0;
+constexpr size_t kMostSquares = size_t(1) << 20;
 // Coverages of a smallest square this close (or this close to complements) are an edge
 // both strokes share.
 constexpr double kSharedEdge = 1e-3;
@@ -75,6 +79,8 @@ double squareCoverage(const CurveSegment& s, const Marking& m, glm::dvec2 c, glm
 std::vector<int64_t> binsOf(const Slab& r) {
     std::vector<int64_t> keys;
     const double reach = r.half.y + 0.5 * kBinSize;
+    // A stroke longer or wider than any airport's is neither a candidate nor measured.
+    if (!(r.half.x <= kLongestStroke && reach <= kLongestStroke)) return keys;
     const int steps = int(std::ceil(2 * r.half.x / (0.5 * kBinSize)));
     for (int k = 0; k <= steps; ++k) {
         glm::dvec2 p = r.centre + (-r.half.x + 2 * r.half.x * k / std::max(steps, 1)) * r.dir;
@@ -181,6 +187,7 @@ struct HiddenArea {
         // One row of squares (top spans the slab across); each lists the candidates whose
         // rectangle reaches its stretch of the chord, in ascending order.
         const size_t count = size_t(std::ceil(2 * half.x / top));
+        if (count > kMostSquares) return 0; // a hair-thin stroke kilometres long: not measured
         std::vector<std::vector<uint32_t>> lists(count);
         for (uint32_t i : found) {
             const Slab& r = slabs[i];
