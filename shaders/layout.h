@@ -63,6 +63,15 @@ constexpr float kSharpHalfTurn = 0.5235988f;
 #else
 const float kSharpHalfTurn = 0.5235988;
 #endif
+// Past the end of a segment its stroke runs on to the join's cut, at most 30 degrees from
+// the end's normal (sharper joins are not cut): within 1.155 reach of the chord's frame
+// box on either axis (reach (tan 30 sin + cos) <= reach sqrt(4/3)). The pass rejects
+// segments beyond it, and the overlap shares look no further (marking/overlap.cpp).
+#ifdef __cplusplus
+constexpr float kPastEndReach = 1.2f;
+#else
+const float kPastEndReach = 1.2;
+#endif
 // The upper 16 bits scale the segment's coverage: 0 for scene segments (density 1), else
 // the IEEE half-float bits of a stand-in's density, the painted fraction of its area.
 TM_CONST kSegDensityShift = 16u;

@@ -22,10 +22,6 @@ layout(std430, binding = kBindingStats) buffer StatsBlock { PassStats stats; };
 
 layout(location = 0) out vec4 outColor;
 
-// Past the end of a segment its stroke runs on to the join's cut, at most 30 degrees from
-// the end's normal (sharper joins are not cut): within 1.155 reach of the chord's frame
-// box on either axis (reach (tan 30 sin + cos) <= reach sqrt(4/3)).
-const float kPastEndReach = 1.2;
 // Footprints shorter than this (metres) along their long axis are not sliced: the
 // straight-edge model is exact enough there, and slicing costs a lookup per slice.
 const float kMinSliceLength = 0.5;
@@ -49,6 +45,7 @@ struct Accum {
     TM_Style style;      // its style
     uint evaluated;      // segment evaluations, for PassStats
     bool stopWhenOpaque; // the slice is near (layers alone): stop under an opaque layer
+    float farWeight;     // how far the slice uses the sum model: 0 layers alone, 1 sums alone
 };
 
 // Alpha at which what lies under a layer no longer shows in 16 bits.
@@ -128,16 +125,15 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, vec2 outline[
     uint caps = s.flags & 0xFu;
     // Where coverages are summed (far away) a segment adds only what later markings leave
     // showing; as layers (close up) all of it, since the layers resolve the overlap.
-    float farWeight = smoothstep(kNearReach, kFarReach, reach);
     float scale = ((s.flags >> kSegDensityShift) != 0u ? unpackHalf2x16(s.flags >> kSegDensityShift).x : 1.0) *
-                  mix(1.0, s.farShare, farWeight);
+                  mix(1.0, s.farShare, a.farWeight);
     // Beside a sharp corner the two strokes overlap and are not cut (segment_eval.h):
     // close up, where the overlap is resolved, the larger coverage wins; far away, where
     // ink must add up, each stroke is cut flush at its own end, as a butt end would be.
     // Both are the one evaluation below, run once or twice: pixels run in lockstep, and
     // one call site costs a group its longest loop, not every branch any pixel takes.
     bool sharp = (s.flags & kSegSharpJoin) != 0u;
-    float far = sharp ? farWeight : 0.0;
+    float far = sharp ? a.farWeight : 0.0;
     uint flush = caps | (abs(joinTurns.x) > TM_SHARP_HALF_TURN ? kSegButtStart : 0u) |
                  (abs(joinTurns.y) > TM_SHARP_HALF_TURN ? kSegButtEnd : 0u);
     float near = 0.0, cut = 0.0;
@@ -281,6 +277,7 @@ void main() {
             uvec2 range = footprintList(s.p0, sx, sy, reach);
             listed += range.y;
             a.stopWhenOpaque = reach <= kNearReach;
+            a.farWeight = smoothstep(kNearReach, kFarReach, reach);
             // The slice's own outline on the ground, from its corners' rays: neighbouring
             // slices and pixels share its edges, where the parallelogram overlaps them by
             // its first-order error (segment_eval.h). Near the horizon, where a corner
@@ -310,11 +307,10 @@ void main() {
             }
             flushMarking(a);
             evaluated += a.evaluated;
-            float far = smoothstep(kNearReach, kFarReach, reach);
             float sumScale = a.sumAlpha > 1.0 ? 1.0 / a.sumAlpha : 1.0;
-            color += mix(a.overColor, a.sumColor * sumScale, far);
-            alpha += mix(a.overAlpha, min(a.sumAlpha, 1.0), far);
-            coverage += mix(a.overCoverage, min(a.sumCoverage, 1.0), far);
+            color += mix(a.overColor, a.sumColor * sumScale, a.farWeight);
+            alpha += mix(a.overAlpha, min(a.sumAlpha, 1.0), a.farWeight);
+            coverage += mix(a.overCoverage, min(a.sumCoverage, 1.0), a.farWeight);
         }
         float inv = n > 0u ? 1.0 / float(n) : 0.0;
         color = max(color, vec3(0.0)) * inv; // a core's rim correction is negative where its rim is not listed

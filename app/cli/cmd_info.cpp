@@ -42,7 +42,8 @@ int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kInfoHelp), 0;
     ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin", "--airport"}, {"--no-cell-split", "--no-overlap-shares"}});
     std::vector<std::string> details;
-    PreparedScene s = prepareScene(loadScene(p, &details), gridOptions(p));
+    const GridOptions options = gridOptions(p);
+    PreparedScene s = prepareScene(loadScene(p, &details), options);
     const Grid& g = s.grid.levels[0];
     size_t segBytes = s.gpuSegments.size() * sizeof(gpu::Segment);
     size_t markBytes = s.gpuMarkings.size() * sizeof(gpu::Marking);
@@ -88,13 +89,10 @@ int runInfo(const std::vector<std::string>& args) {
         std::printf("per scene segment: %.1f B of segment data (%zu stand-ins beside the %zu segments), %.1f B of cells\n",
                     double(segBytes) / double(s.segments.size()), s.grid.standIns.size(), s.segments.size(),
                     double(tableBytes + listBytes + levelBytes) / double(s.segments.size()));
-    if (!p.has("--no-overlap-shares"))
-    {
-        if (s.overlaps.measured)
-            std::printf("overlap shares: %zu segments near later markings, %zu pairs\n", s.overlaps.segments, s.overlaps.pairs);
-        else
-            std::printf("overlap shares: not measured, over %zu pairs: far away overlaps add twice\n", kMaxOverlapPairs);
-    }
+    if (options.overlapShares && s.overlaps.measured)
+        std::printf("overlap shares: %zu segments near later markings, %zu pairs\n", s.overlaps.segments, s.overlaps.pairs);
+    else if (options.overlapShares)
+        std::printf("overlap shares: not measured, over %zu pairs: far away overlaps add twice\n", kMaxOverlapPairs);
     std::printf("preprocessing: %.2f ms\n", s.prepareMs);
     // Per phase, summed over the pyramid's levels ("level 3 cells" counts as "cells").
     std::vector<std::pair<std::string, double>> phases;

@@ -13,8 +13,6 @@ namespace tarmac {
 
 namespace {
 
-// As the shader's: past an end a stroke runs on to its join's cut, within 1.2 reach.
-constexpr double kPastEndReach = 1.2;
 // Candidates are found through a uniform grid of this cell size (metres).
 constexpr double kBinSize = 8.0;
 // The smallest square, per half width of the thinnest stroke involved.
@@ -41,7 +39,7 @@ struct Slab {
 };
 
 Slab strokeSlab(const CurveSegment& s) {
-    double pad = kPastEndReach * s.reach;
+    double pad = gpu::kPastEndReach * s.reach;
     return {s.mid, s.dir, {s.halfLength + pad, bulgeOf(s) + pad}};
 }
 
@@ -181,7 +179,8 @@ struct HiddenArea {
         double thinnest = s.halfWidth;
         for (uint32_t i : found) thinnest = std::min(thinnest, segs[i].halfWidth);
         leaf = std::max(thinnest / kLeafPerHalfWidth, 1e-4);
-        const glm::dvec2 half{s.halfLength + kPastEndReach * s.reach, bulgeOf(s) + kPastEndReach * s.reach};
+        const Slab own = strokeSlab(s);
+        const glm::dvec2 half = own.half;
         const double top = leaf * std::exp2(std::ceil(std::log2(std::max(2 * half.y, leaf) / leaf)));
         const glm::dvec2 origin = s.mid - half.x * s.dir - half.y * n;
         // One row of squares (top spans the slab across); each lists the candidates whose
