@@ -32,6 +32,7 @@ TM_CONST kBindingCellLists = 4; // readonly buffer uint[] (list2: count, then se
 TM_CONST kBindingUnused5 = 5;   // (was the ground image: the pass now blends and depth-tests)
 TM_CONST kBindingLevels = 6;    // readonly buffer GridLevel[] (the grid pyramid, finest first)
 TM_CONST kBindingStats = 7;     // buffer PassStats: segments evaluated, when asked for
+TM_CONST kBindingTileLists = 8; // readonly buffer uint[]: the frame slot's views' screen tiles
 // Set 1, ground pass only: the material's base colour texture.
 TM_CONST kBindingMaterialTexture = 0;
 // Set 2, the bitmap method's marking pass only (shaders/bitmap.frag).
@@ -83,6 +84,12 @@ TM_CONST kMaxLinesPerMarking = 8u;
 // A pixel's footprint is cut into at most this many slices along its long screen axis,
 // each looked up and filtered on its own (bounded work per pixel).
 TM_CONST kMaxSlices = 8u;
+
+// The marking pass is drawn as square tiles of this many pixels (render/screen_tiles.h):
+// those no marking can reach run the pass without its lookups.
+TM_CONST kScreenTile = 16u;
+// markings.frag's specialisation constant: false in the variant for those tiles.
+TM_CONST kSpecEvaluateMarkings = 0u;
 
 // A cell key no real cell can have (cells are 16-bit per axis).
 TM_CONST kEmptyCellKey = 0xFFFFFFFFu;
@@ -225,6 +232,16 @@ struct FrameUniforms {
     uint paintSky;     // 1: rays that miss the ground paint skyColor at depthFar; 0: leave them
     float depthFar;    // the view's depth at infinity: 0 with reversed Z, 1 with standard
     uint longestCellList; // the longest list a cell lookup can return: a count read past it is not believed
+    // The marking pass is drawn as screen tiles (render/screen_tiles.h). With tilesListed,
+    // tile k (packed x | y << 16, from the view's corner) is tileLists[tileListOffset + k],
+    // the first reachedTiles of them those some marking may reach; without, tile k is the
+    // k-th in rows and every tile runs the whole pass.
+    vec2 viewOrigin;       // framebuffer position of the view's corner (its viewport's offset)
+    uint tileListOffset;
+    uint reachedTiles;
+    uint tilesListed;
+    uint showSkippedTiles; // 1: tiles without lookups are tinted (kOutputColor) or full (kOutputCoverage)
+    uint pad0, pad1;
 };
 
 // The bitmap's geometry (std140). Fine texel (i, j) covers scene-local
@@ -271,7 +288,7 @@ static_assert(sizeof(Segment) == 56, "Segment must match std430");
 static_assert(sizeof(GridLevel) == 48, "GridLevel must match std430");
 static_assert(sizeof(PassStats) == 48, "PassStats must match std430");
 static_assert(sizeof(Marking) == 48, "Marking must match std430");
-static_assert(sizeof(FrameUniforms) == 224, "FrameUniforms must match std140");
+static_assert(sizeof(FrameUniforms) == 256, "FrameUniforms must match std140");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
 static_assert(sizeof(BitmapInfo) == 48, "BitmapInfo must match std140");
 static_assert(offsetof(BitmapInfo, columns) == 16 && offsetof(BitmapInfo, coarseSize) == 40, "BitmapInfo offsets");
@@ -282,7 +299,8 @@ static_assert(offsetof(Segment, halfLength) == 16 && offsetof(Segment, joinTurns
 static_assert(offsetof(GridLevel, cellSize) == 8 && offsetof(GridLevel, columns) == 16, "GridLevel offsets");
 static_assert(offsetof(Marking, dashOn) == 16 && offsetof(Marking, lines) == 28, "Marking offsets");
 static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, rayBase) == 80 && offsetof(FrameUniforms, sceneLo) == 160 &&
-                  offsetof(FrameUniforms, imageSize) == 176 && offsetof(FrameUniforms, variant) == 200,
+                  offsetof(FrameUniforms, imageSize) == 176 && offsetof(FrameUniforms, variant) == 200 &&
+                  offsetof(FrameUniforms, viewOrigin) == 224,
               "FrameUniforms offsets");
 static_assert(offsetof(GroundPush, raised) == 16, "GroundPush offsets");
 static_assert(offsetof(OverlayPush, viewport) == 16 && offsetof(OverlayPush, offset) == 24, "OverlayPush offsets");

@@ -22,6 +22,10 @@ layout(std430, binding = kBindingStats) buffer StatsBlock { PassStats stats; };
 
 layout(location = 0) out vec4 outColor;
 
+// False in the variant drawn over the screen tiles that no marking reaches (tiles.vert):
+// there every list is empty, so the whole block below would add nothing.
+layout(constant_id = kSpecEvaluateMarkings) const bool kEvaluateMarkings = true;
+
 // Footprints shorter than this (metres) along their long axis are not sliced: the
 // straight-edge model is exact enough there, and slicing costs a lookup per slice.
 const float kMinSliceLength = 0.5;
@@ -232,7 +236,7 @@ void main() {
     vec3 color = vec3(0.0); // premultiplied, mean over the slices
     float alpha = 0.0, coverage = 0.0;
     uint evaluated = 0u, sliceCount = 0u, listed = 0u;
-    {
+    if (kEvaluateMarkings) {
         vec2 jx, jy;
         footprintAxes(frame, h, jx, jy);
         bool alongX = length(jx) >= length(jy);
@@ -316,6 +320,11 @@ void main() {
         color = max(color, vec3(0.0)) * inv; // a core's rim correction is negative where its rim is not listed
         alpha *= inv;
         coverage *= inv;
+    }
+    if (!kEvaluateMarkings && frame.showSkippedTiles != 0u) {
+        color = vec3(0.0, 0.05, 0.25);
+        alpha = 0.25;
+        coverage = 1.0;
     }
     if (frame.collectStats != 0u && sliceCount > 0u) {
         TM_ATOMIC_ADD64(stats.evaluatedLo, stats.evaluatedHi, evaluated)

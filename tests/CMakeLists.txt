@@ -53,7 +53,8 @@ target_compile_options(tarmac_vulkan_probe PRIVATE ${TARMAC_WARNINGS})
 
 add_executable(tarmac_render_tests test_render_accuracy.cpp test_goldens.cpp test_cli.cpp test_ground.cpp test_view.cpp
   test_validation.cpp test_hard_cases.cpp test_hard_cameras.cpp test_hard_offsets.cpp hard_case_support.cpp
-  test_apt_cli.cpp test_bench.cpp test_bitmap_render.cpp test_seed.cpp test_big_scene.cpp test_hosting.cpp)
+  test_apt_cli.cpp test_bench.cpp test_bitmap_render.cpp test_seed.cpp test_big_scene.cpp test_hosting.cpp
+  test_screen_tiles.cpp)
 target_link_libraries(tarmac_render_tests PRIVATE tarmac_airport tarmac_reference tarmac_test_support GTest::gtest_main)
 target_compile_definitions(tarmac_render_tests PRIVATE TARMAC_VULKAN_PROBE="$<TARGET_FILE:tarmac_vulkan_probe>"
   TARMAC_MINIMAL_HOST="$<TARGET_FILE:tarmac_minimal_host>"

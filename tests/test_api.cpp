@@ -375,7 +375,8 @@ TEST_F(ApiHost, HostsOwnLoaderIsUsedForEveryCall) {
     Frames frames(d, *ctx, 1);
     int before = hookedDraws.load();
     uint32_t s = frames.render(camera());
-    EXPECT_EQ(hookedDraws.load() - before, 1); // the marking pass's one full-screen draw
+    // The marking pass's two draws: the screen tiles the line may reach, and the rest (the sky).
+    EXPECT_EQ(hookedDraws.load() - before, 2);
     EXPECT_GT(frames.ink(s), 100);
     // Back to the linked loader for the contexts after this one on the same device.
     tarmac::Context::create(example::hostDevice(d));

@@ -374,11 +374,13 @@ void Context::beginFrame(VkCommandBuffer cmd, uint32_t slot) {
 namespace {
 
 template <typename Record>
-void recordView(Context::Impl& m, SceneGpu& s, TargetId target, const ViewDesc& v, Record record) {
+void recordView(Context::Impl& m, SceneGpu& s, TargetId target, const ViewDesc& v, bool marking, Record record) {
     const TargetFormat& t = m.targets[target];
     uint32_t kind = t.output == PassOutput::Coverage ? gpu::kOutputCoverage : gpu::kOutputColor;
     ViewSetup setup = viewSetup(s.method.renderer, m.matrices(v), kind, s.method.variant, v.paintSky);
     setup.uniforms.collectStats = v.collectStats ? 1u : 0u;
+    setup.uniforms.tilesListed = marking && v.skipEmptyTiles ? 1u : 0u; // the ground pass draws no tiles
+    setup.uniforms.showSkippedTiles = v.showSkippedTiles ? 1u : 0u;
     m.statsThisFrame |= v.collectStats;
     Renderer& renderer = s.method.renderer; // its slot's uniforms are the frame's
     uint32_t offset = writeView(renderer, uint32_t(m.slot), setup.uniforms);
@@ -391,7 +393,7 @@ void Context::recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc&
     Impl& m = *impl_;
     SceneGpu* s = m.drawable(target, "recordGround");
     if (!s) return;
-    recordView(m, *s, target, view, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
+    recordView(m, *s, target, view, false, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
         recordGroundPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);
     });
 }
@@ -400,7 +402,7 @@ void Context::recordMarkings(VkCommandBuffer cmd, TargetId target, const ViewDes
     Impl& m = *impl_;
     SceneGpu* s = m.drawable(target, "recordMarkings");
     if (!s) return;
-    recordView(m, *s, target, view, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
+    recordView(m, *s, target, view, true, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
         recordMarkingPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);
     });
 }
@@ -434,6 +436,9 @@ PassStats Context::passStats(uint32_t slot) const {
     out.listed = gpu::passStatTotal(s.listedLo, s.listedHi);
     out.maxEvaluatedPerPixel = s.maxPerPixel;
     out.maxListedPerPixel = s.maxListedPerPixel;
+    const FrameSlot& f = m.current->method.renderer.slots.at(slot);
+    out.tiles = f.tilesInViews;
+    out.tilesReached = f.tilesReached;
     return out;
 }
 

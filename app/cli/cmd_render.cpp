@@ -63,6 +63,10 @@ default airport when omitted) headless.
                     where that shortens their lists), to compare
   --no-overlap-shares  far away, add every marking's whole ink, also where a later
                     marking paints over it (crossings, lines meeting at a node), to compare
+  --every-tile      run the whole marking pass on every 16x16 screen tile, also those no
+                    marking can reach (which otherwise skip its lookups), to compare: the
+                    image is the same
+  --show-tiles      tint the tiles that skip the lookups (full coverage with --coverage)
 
 Limits: files up to 256 MiB, and 4194304 line points and triangle indices.
 Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
@@ -81,7 +85,8 @@ int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
                      "--path", "--frames", "--out-dir", "--airport", "--method", "--texel", "--frustum", "--approach"},
-                    {"--coverage", "--premultiplied", "--time", "--brute-force", "--no-cell-split", "--no-overlap-shares", "--reverse-z"}};
+                    {"--coverage", "--premultiplied", "--time", "--brute-force", "--no-cell-split", "--no-overlap-shares", "--reverse-z",
+                     "--every-tile", "--show-tiles"}};
     ParsedArgs p = parseArgs(args, spec);
     bool sequence = p.has("--path");
     auto out = p.value("--out");
@@ -151,6 +156,12 @@ int runRender(const std::vector<std::string>& args) {
                                                      : HostedOutput::Colour;
     const bool paintSky = output == HostedOutput::Colour;
     VkExtent2D extent{size.x, size.y};
+    auto viewOf = [&](const Camera& c) {
+        ViewDesc v = cameraViewDesc(c, extent, projection, paintSky);
+        v.skipEmptyTiles = !p.has("--every-tile");
+        v.showSkippedTiles = p.has("--show-tiles");
+        return v;
+    };
     // Two frames in flight: while the GPU renders one, the CPU writes the last one's PNG.
     FrameLoopSettings settings = hostedLoopSettings(session.dev, *ctx, extent, output, projection.reversedDepth);
     TargetId target = ctx->addTarget(hostedTarget(settings, output));
@@ -167,7 +178,7 @@ int runRender(const std::vector<std::string>& args) {
             if (!timed || frame > 0) ms.push_back(t.markingMs), ground.push_back(t.groundMs);
             last = std::move(f);
         });
-        ViewDesc view = cameraViewDesc(cam, extent, projection, paintSky);
+        ViewDesc view = viewOf(cam);
         for (int i = 0; i < repeats + (timed ? 1 : 0); ++i) renderFrame(*loop, keepLast, recordViews(*ctx, target, {view}));
         finishFrames(*loop, keepLast);
         if (timed) {
@@ -194,6 +205,11 @@ int runRender(const std::vector<std::string>& args) {
             std::printf("segments listed per pixel: mean %.2f, max %u (each listed one is loaded; most are rejected "
                         "before evaluation)\n",
                         st.pixels ? double(st.listed) / double(st.pixels) : 0.0, st.maxListedPerPixel);
+            if (st.tiles > 0)
+                std::printf("screen tiles a marking may reach: %llu of %llu (%.1f%%; the rest skip the lookups%s)\n",
+                            (unsigned long long)st.tilesReached, (unsigned long long)st.tiles,
+                            100.0 * double(st.tilesReached) / double(st.tiles),
+                            view.skipEmptyTiles ? "" : ", but not with --every-tile");
         }
         code = session.finish(0);
         if (code == 0) writePng(*out, toPng(std::move(last), ctx->deviceName())); // nothing from a faulted run
@@ -211,7 +227,7 @@ int runRender(const std::vector<std::string>& args) {
         for (int i = 0; i < frames && clean(); ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;
             Camera c = evaluatePath(path, path.keys.front().time + t);
-            renderFrame(*loop, writeFiles, recordViews(*ctx, target, {cameraViewDesc(c, extent, projection, paintSky)}));
+            renderFrame(*loop, writeFiles, recordViews(*ctx, target, {viewOf(c)}));
         }
         finishFrames(*loop, writeFiles);
         code = session.finish(0);

@@ -29,6 +29,7 @@ struct PipelineDesc {
     bool depthWrite;
     enum class Blend { None, Straight, Premultiplied } blend = Blend::None;
     bool writeColor = true;
+    const VkSpecializationInfo* specialization = nullptr; // both stages
 };
 
 VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc& d, VkFormat format,
@@ -43,6 +44,7 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = frag;
     stages[1].pName = "main";
+    stages[0].pSpecializationInfo = stages[1].pSpecializationInfo = d.specialization;
     VkPipelineVertexInputStateCreateInfo noInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
@@ -109,12 +111,18 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
 } // namespace
 
 VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, const TargetFormat& target,
-                                 MarkingShader shader) {
+                                 MarkingShader shader, TileClass tiles) {
     PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert, spv_markings_frag, sizeof spv_markings_frag,
                    nullptr, true, false};
     if (target.output == PassOutput::BlendOver) d.blend = PipelineDesc::Blend::Premultiplied;
+    const VkBool32 evaluate = tiles == TileClass::Reached ? VK_TRUE : VK_FALSE;
+    const VkSpecializationMapEntry entry{gpu::kSpecEvaluateMarkings, 0, sizeof evaluate};
+    const VkSpecializationInfo specialization{1, &entry, sizeof evaluate, &evaluate};
     switch (shader) {
-    case MarkingShader::Tarmac: break;
+    case MarkingShader::Tarmac:
+        d.vert = spv_tiles_vert, d.vertBytes = sizeof spv_tiles_vert;
+        d.specialization = &specialization;
+        break;
     case MarkingShader::Seed: d.frag = spv_seed_frag, d.fragBytes = sizeof spv_seed_frag; break;
     case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;
     case MarkingShader::Bitmap: d.frag = spv_bitmap_frag, d.fragBytes = sizeof spv_bitmap_frag; break;

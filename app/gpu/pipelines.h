@@ -29,10 +29,15 @@ struct TargetFormat {
     bool operator==(const TargetFormat&) const = default;
 };
 
-// The marking pass: a full-screen triangle into one colour attachment, depth-tested (not
-// written) against the target's depth, with the compare op set per view.
+// tarmac's pass is drawn as screen tiles (shaders/tiles.vert), by two pipelines: the whole
+// pass over the tiles some marking may reach, and a variant without lookups over the rest.
+enum class TileClass { Reached, Unreached };
+
+// The marking pass into one colour attachment, depth-tested (not written) against the
+// target's depth, with the compare op set per view: tarmac's over the tiles of `tiles`,
+// the other shaders as a full-screen triangle (`tiles` ignored).
 VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, const TargetFormat& target,
-                                 MarkingShader shader = MarkingShader::Tarmac);
+                                 MarkingShader shader = MarkingShader::Tarmac, TileClass tiles = TileClass::Reached);
 // Ground triangles: flat ones paint in order without depth; raised ones test and write
 // depth (compare op set per view).
 VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, const TargetFormat& target);

@@ -1,4 +1,5 @@
 #include "marking/prepared_scene.h"
+#include "marking/tile_occupancy.h"
 
 #include <algorithm>
 #include <chrono>
@@ -131,6 +132,7 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     GpuImageCheck check = checkGpuImages(p);
     if (!check.problem.empty()) throw std::logic_error("the prepared scene's GPU buffers are inconsistent: " + check.problem);
     p.longestCellList = check.longestCellList;
+    p.tileOccupancy = buildTileOccupancy(p);
     clock.mark("GPU images");
     prepareGround(p);
     clock.mark("ground");
@@ -152,6 +154,7 @@ size_t hostBytes(const PreparedScene& p) {
     n += bytesOf(p.segments) + bytesOf(p.grid.levels) + bytesOf(p.grid.standIns) + bytesOf(p.grid.paints) +
          bytesOf(p.grid.table) + bytesOf(p.grid.lists) + bytesOf(p.grid.tableOffsets);
     for (const Grid& g : p.grid.levels) n += bytesOf(g.table) + bytesOf(g.lists);
+    for (const LevelOccupancy& l : p.tileOccupancy.levels) n += bytesOf(l.sums);
     n += bytesOf(p.gpuSegments) + bytesOf(p.gpuMarkings) + bytesOf(p.gpuLevels) + bytesOf(p.groundVertices) +
          bytesOf(p.groundIndices) + bytesOf(p.flatDraws) + bytesOf(p.raisedDraws);
     return n;

@@ -6,6 +6,7 @@
 #include "marking/curve.h"
 #include "marking/grid_pyramid.h"
 #include "marking/overlap.h"
+#include "marking/tile_occupancy.h"
 #include "layout.h"
 #include "scene/scene.h"
 
@@ -25,6 +26,7 @@ struct PreparedScene {
     std::vector<gpu::Segment> gpuSegments;
     std::vector<gpu::Marking> gpuMarkings;
     std::vector<gpu::GridLevel> gpuLevels; // the pyramid's levels, scene-local
+    TileOccupancy tileOccupancy;           // where the levels list anything, for skipping screen tiles
     uint32_t longestCellList = 0;          // the longest list a cell lookup returns (the coarsest set included)
     glm::dvec2 strokeLo{0}, strokeHi{0};   // world bounds of every stroke with its reach
     std::vector<gpu::GroundVertex> groundVertices; // scene-local

@@ -1,1 +1,1 @@
-tarmac_layer(render SOURCES bitmap.cpp bitmap_bake.cpp bitmap_mips.cpp bitmap_plan.cpp frame_loop.cpp view.cpp ground.cpp method.cpp readback.cpp renderer.cpp LAYERS gpu marking camera)
+tarmac_layer(render SOURCES bitmap.cpp bitmap_bake.cpp bitmap_mips.cpp bitmap_plan.cpp frame_loop.cpp screen_tiles.cpp view.cpp ground.cpp method.cpp readback.cpp renderer.cpp LAYERS gpu marking camera)

@@ -8,6 +8,7 @@
 
 #include "gpu/pipelines.h"
 #include "gpu/vk_check.h"
+#include "render/screen_tiles.h"
 
 namespace tarmac {
 
@@ -40,7 +41,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
 
     const uint32_t bindingIds[] = {gpu::kBindingFrame,    gpu::kBindingSegments, gpu::kBindingMarkings,
                                    gpu::kBindingCellTable, gpu::kBindingCellLists, gpu::kBindingLevels,
-                                   gpu::kBindingStats};
+                                   gpu::kBindingStats,     gpu::kBindingTileLists};
     constexpr uint32_t kSetBindings = std::size(bindingIds);
     VkDescriptorSetLayoutBinding bindings[kSetBindings]{};
     for (uint32_t i = 0; i < kSetBindings; ++i) {
@@ -48,7 +49,9 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
         bool frame = bindingIds[i] == gpu::kBindingFrame;
         bindings[i].descriptorType = frame ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         bindings[i].descriptorCount = 1;
-        bindings[i].stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT | (frame ? VK_SHADER_STAGE_VERTEX_BIT : 0);
+        // The tiles' vertex shader reads the frame and the tile lists.
+        bool vertex = frame || bindingIds[i] == gpu::kBindingTileLists;
+        bindings[i].stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT | (vertex ? VK_SHADER_STAGE_VERTEX_BIT : 0);
     }
     VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     li.bindingCount = kSetBindings;
@@ -73,7 +76,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     r.raisedDraws = scene.raisedDraws;
 
     VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, slots},
-                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6 * slots}};
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7 * slots}};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     dpi.maxSets = slots;
     dpi.poolSizeCount = 2;
@@ -83,6 +86,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     for (FrameSlot& slot : r.slots) {
         slot.uniforms = createHostBuffer(dev, r.uniformStride * kMaxViewsPerFrame, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
         slot.stats = createHostBuffer(dev, sizeof(gpu::PassStats), ssbo | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        slot.tiles = createHostBuffer(dev, kTileListWords * sizeof(uint32_t), ssbo);
         VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
         ai.descriptorPool = r.descriptorPool;
         ai.descriptorSetCount = 1;
@@ -92,7 +96,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
             {gpu::kBindingFrame, &slot.uniforms}, {gpu::kBindingSegments, &r.segments},
             {gpu::kBindingMarkings, &r.markings}, {gpu::kBindingCellTable, &r.cellTable},
             {gpu::kBindingCellLists, &r.cellLists}, {gpu::kBindingLevels, &r.levels},
-            {gpu::kBindingStats, &slot.stats}};
+            {gpu::kBindingStats, &slot.stats}, {gpu::kBindingTileLists, &slot.tiles}};
         constexpr uint32_t n = std::size(buffers);
         VkDescriptorBufferInfo infos[n];
         VkWriteDescriptorSet writes[n];
@@ -121,10 +125,12 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     u.sceneList = scene.grid.sceneList;
     u.segmentCount = uint32_t(scene.gpuSegments.size());
     u.longestCellList = scene.longestCellList;
+    r.tileOccupancy = scene.tileOccupancy;
 }
 
 void destroyRenderer(const Device& dev, Renderer& r) {
     for (FrameSlot& slot : r.slots) {
+        destroyBuffer(dev, slot.tiles);
         destroyBuffer(dev, slot.stats);
         destroyBuffer(dev, slot.uniforms);
     }
@@ -152,7 +158,9 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
     try {
         p.flat = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Flat, target);
         p.raised = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Raised, target);
-        p.marking = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader);
+        p.marking = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Reached);
+        if (r.shader == MarkingShader::Tarmac)
+            p.markingUnreached = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Unreached);
     } catch (...) {
         destroyPassPipelines(dev, p);
         throw;
@@ -161,7 +169,7 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
 }
 
 void destroyPassPipelines(const Device& dev, PassPipelines& p) {
-    for (VkPipeline* q : {&p.marking, &p.raised, &p.flat}) {
+    for (VkPipeline* q : {&p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
         vkDestroyPipeline(dev.device, *q, dev.allocator);
         *q = VK_NULL_HANDLE;
     }
@@ -170,6 +178,8 @@ void destroyPassPipelines(const Device& dev, PassPipelines& p) {
 void beginSlot(Renderer& r, uint32_t slot) {
     FrameSlot& s = r.slots.at(slot);
     s.views = 0;
+    s.tileWords = 0;
+    s.tilesInViews = s.tilesReached = 0;
     std::memset(s.stats.mapped, 0, sizeof(gpu::PassStats)); // the slot is idle: host order suffices
 }
 
@@ -178,7 +188,22 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
     if (s.views >= kMaxViewsPerFrame)
         throw InputError("more than " + std::to_string(kMaxViewsPerFrame) + " views in one frame slot");
     uint32_t offset = uint32_t(r.uniformStride * s.views++);
-    std::memcpy(static_cast<char*>(s.uniforms.mapped) + offset, &uniforms, sizeof uniforms);
+    gpu::FrameUniforms u = uniforms;
+    const bool listed = u.tilesListed != 0 && r.shader == MarkingShader::Tarmac && u.variant == gpu::kVariantGrid;
+    u.tilesListed = 0;
+    if (listed) {
+        const uint32_t tiles = viewTiles(u);
+        if (tiles <= kTileListWords - s.tileWords) {
+            uint32_t* list = static_cast<uint32_t*>(s.tiles.mapped) + s.tileWords;
+            u.reachedTiles = listTiles(r.tileOccupancy, u, {list, tiles});
+            u.tileListOffset = s.tileWords;
+            u.tilesListed = u.collectStats == 0 ? 1u : 0u;
+            s.tileWords += tiles;
+            s.tilesInViews += tiles;
+            s.tilesReached += u.reachedTiles;
+        }
+    }
+    std::memcpy(static_cast<char*>(s.uniforms.mapped) + offset, &u, sizeof u);
     return offset;
 }
 
@@ -237,7 +262,17 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, true);
     if (r.extraSet)
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 2, 1, &r.extraSet, 0, nullptr);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    if (!p.markingUnreached) return vkCmdDraw(cmd, 3, 1, 0, 0);
+    // The view's tiles, six vertices each: those a marking may reach through the whole
+    // pass, the rest (listed after them) through its variant without lookups.
+    gpu::FrameUniforms u;
+    std::memcpy(&u, static_cast<const char*>(r.slots.at(slot).uniforms.mapped) + viewOffset, sizeof u);
+    const uint32_t tiles = viewTiles(u), reached = u.tilesListed ? u.reachedTiles : tiles;
+    if (reached > 0) vkCmdDraw(cmd, 6 * reached, 1, 0, 0);
+    if (reached < tiles) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingUnreached);
+        vkCmdDraw(cmd, 6 * (tiles - reached), 1, 6 * reached, 0);
+    }
 }
 
 gpu::PassStats passStats(const Renderer& r, uint32_t slot) {

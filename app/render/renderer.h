@@ -20,11 +20,19 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB; // linear shader outp
 constexpr VkFormat kCoverageFormat = VK_FORMAT_R16_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+// Words of screen tile lists a frame slot holds for all its views: 16 views of
+// 1920x1080 (8,160 tiles each) or 8 of 3840x2160. A view that does not fit runs the
+// whole pass on every tile (the same image, slower).
+constexpr uint32_t kTileListWords = uint32_t(1) << 18;
+
 struct FrameSlot {
     Buffer uniforms; // kMaxViewsPerFrame FrameUniforms, uniformStride apart
     Buffer stats;    // gpu::PassStats of every view, host-visible: read after the slot's frame
+    Buffer tiles;    // kTileListWords: the views' screen tiles (render/screen_tiles.h)
     VkDescriptorSet set = VK_NULL_HANDLE;
-    uint32_t views = 0; // views written since the slot began
+    uint32_t views = 0;     // views written since the slot began
+    uint32_t tileWords = 0; // of `tiles`, used since then
+    uint64_t tilesInViews = 0, tilesReached = 0; // since then: what listTiles found
 };
 
 struct RendererOptions {
@@ -50,12 +58,14 @@ struct Renderer {
     glm::dvec2 localOrigin{0};
     gpu::FrameUniforms sceneUniforms{}; // the scene's part of the uniforms
     VkDescriptorSet extraSet = VK_NULL_HANDLE; // RendererOptions::extraSet
+    TileOccupancy tileOccupancy; // the scene's, for listing each view's tiles
 };
 
 // The pipelines of one renderer for one target format.
 struct PassPipelines {
     TargetFormat target;
     VkPipeline flat = VK_NULL_HANDLE, raised = VK_NULL_HANDLE, marking = VK_NULL_HANDLE;
+    VkPipeline markingUnreached = VK_NULL_HANDLE; // tarmac's pass over tiles no marking reaches
 };
 
 void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, const RendererOptions& options = {});
@@ -69,6 +79,8 @@ void destroyPassPipelines(const Device& dev, PassPipelines& p);
 // The slot's previous frame is done: its views start over and its statistics are zeroed.
 void beginSlot(Renderer& r, uint32_t slot);
 // Writes one view's uniforms into the slot; returns the dynamic offset its passes bind.
+// tarmac's pass lists the view's screen tiles there too, if uniforms.tilesListed asks
+// for it and the view does not collect statistics (whose counts are per pixel).
 uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniforms);
 
 // Inside a rendering whose attachments match p.target: the scene's ground triangles, and

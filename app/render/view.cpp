@@ -73,6 +73,8 @@ ViewSetup viewSetup(const Renderer& r, const ViewMatrices& v, uint32_t outputKin
     u.outputKind = outputKind;
     u.variant = variant;
     u.paintSky = paintSky ? 1u : 0u;
+    u.viewOrigin = glm::vec2(float(v.viewport.offset.x), float(v.viewport.offset.y));
+    u.tilesListed = 1u; // asked for: writeView lists the tiles where it can
     out.reversedDepth = depthAt(P, 2.0) < depthAt(P, 1.0);
     // Depth at infinity: the limit of clip z / w along the axis.
     double far = row3(P, 3).z != 0 ? row3(P, 2).z / row3(P, 3).z : (out.reversedDepth ? 0.0 : 1.0);

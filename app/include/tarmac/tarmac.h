@@ -173,7 +173,13 @@ struct ViewDesc {
     Matrix projection{};
     VkRect2D viewport{};   // the view's rectangle in the target's attachments
     bool paintSky = false; // rays that miss the ground paint the scene's sky (at the far depth)
+    // Counts the pass's work into passStats; every screen tile then runs the whole pass,
+    // so the counts are those of the per-pixel method.
     bool collectStats = false;
+    // Screen tiles that no marking can reach run the pass without its lookups: the same
+    // image, much cheaper where markings are sparse. Off only to compare.
+    bool skipEmptyTiles = true;
+    bool showSkippedTiles = false; // tints those tiles (full coverage in Coverage output), to see them
 };
 
 enum class OutputMode {
@@ -199,6 +205,10 @@ struct PassStats {
     uint64_t slices = 0;    // footprint slices looked up
     uint64_t listed = 0;    // list entries read
     uint32_t maxEvaluatedPerPixel = 0, maxListedPerPixel = 0;
+    // Screen tiles (16 x 16 pixels) of the slot's views, and those of them some marking
+    // may reach: where a view skips empty tiles (and collects no statistics), only these
+    // run the whole pass. Counted for every view, on the CPU.
+    uint64_t tiles = 0, tilesReached = 0;
 };
 
 // ---- The context ----------------------------------------------------------------------

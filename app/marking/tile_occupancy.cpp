@@ -1,0 +1,54 @@
+#include "marking/tile_occupancy.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "marking/prepared_scene.h"
+
+namespace tarmac {
+
+TileOccupancy buildTileOccupancy(const PreparedScene& p) {
+    const std::vector<glm::uvec2>& table = p.grid.table;
+    const std::vector<uint32_t>& lists = p.grid.lists;
+    TileOccupancy out;
+    out.coarsestListed = p.grid.coarsestList < lists.size() && lists[p.grid.coarsestList] > 0;
+    for (const gpu::GridLevel& l : p.gpuLevels) {
+        LevelOccupancy o;
+        o.origin = glm::dvec2(l.origin);
+        o.cellSize = l.cellSize;
+        o.margin = l.margin;
+        o.columns = l.columns;
+        o.rows = l.rows;
+        auto blocks = [&](uint32_t cells) { return (uint64_t(cells) + (uint64_t(1) << o.shift) - 1) >> o.shift; };
+        while (blocks(l.columns) * blocks(l.rows) > kMaxOccupancyBlocks) ++o.shift;
+        const uint64_t columns = blocks(l.columns), rows = blocks(l.rows);
+        o.stride = uint32_t(columns + 1);
+        std::vector<uint8_t> occupied(columns * rows, 0);
+        for (uint64_t slot = 0; slot <= l.hashMask && l.tableOffset + slot < table.size(); ++slot) {
+            glm::uvec2 e = table[l.tableOffset + slot];
+            if (e.x == gpu::kEmptyCellKey || e.y >= lists.size() || lists[e.y] == 0) continue;
+            uint32_t column = e.x & 0xFFFFu, row = e.x >> 16;
+            if (column < l.columns && row < l.rows) occupied[(row >> o.shift) * columns + (column >> o.shift)] = 1;
+        }
+        o.sums.assign(o.stride * (rows + 1), 0u);
+        for (uint64_t y = 0; y < rows; ++y)
+            for (uint64_t x = 0; x < columns; ++x)
+                o.sums[(y + 1) * o.stride + x + 1] = occupied[y * columns + x] + o.sums[y * o.stride + x + 1] +
+                                                     o.sums[(y + 1) * o.stride + x] - o.sums[y * o.stride + x];
+        out.levels.push_back(std::move(o));
+    }
+    return out;
+}
+
+bool occupiedUnder(const LevelOccupancy& l, glm::dvec2 lo, glm::dvec2 hi) {
+    glm::dvec2 g0 = (lo - l.origin) / l.cellSize, g1 = (hi - l.origin) / l.cellSize;
+    if (l.columns == 0 || l.rows == 0 || g1.x < 0 || g1.y < 0 || g0.x >= l.columns || g0.y >= l.rows) return false;
+    auto block = [&](double g, uint32_t cells) { return uint32_t(std::clamp(g, 0.0, double(cells - 1))) >> l.shift; };
+    uint32_t x0 = block(g0.x, l.columns), x1 = block(g1.x, l.columns);
+    uint32_t y0 = block(g0.y, l.rows), y1 = block(g1.y, l.rows);
+    const uint32_t* s = l.sums.data();
+    uint64_t w = l.stride;
+    return s[(y1 + 1) * w + x1 + 1] - s[y0 * w + x1 + 1] - s[(y1 + 1) * w + x0] + s[y0 * w + x0] != 0;
+}
+
+} // namespace tarmac

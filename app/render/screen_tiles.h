@@ -1,0 +1,36 @@
+// Which screen tiles of a view the marking pass must evaluate. lavapipe (and any GPU whose
+// lanes run in lockstep) runs a fragment shader's every loop and branch for a group of
+// pixels even where none of them takes it, so a pixel far from any marking paid nearly
+// the whole pass (issue 21); only not rasterising it is free. So the pass is drawn as
+// tiles of kScreenTile pixels (shaders/tiles.vert): the tiles where some pixel may read a
+// non-empty cell list run the whole pass, the rest a variant without the lookups, whose
+// output there is the same.
+//
+// A tile is skipped only where that is proven, in double precision with room for the
+// shader's float rounding: the ground under it is the convex quadrilateral of its
+// corners' hits (a plane seen through a rectangle); a slice's reach is bounded from the
+// corners, since each footprint axis is an affine function over the square of the ray's
+// depth (ray.h: d p0 = t (dv - v dv.z / v.z) with t = eye.z / -v.z), so the largest
+// numerator and the smallest denominator lie at corners; and no cell, of the levels
+// those reaches choose, lists anything under the quadrilateral's box. Anything unproven
+// (the horizon crossing a tile, a range near the pass's cut-off) runs the whole pass.
+#pragma once
+#include <cstdint>
+#include <span>
+
+#include "layout.h"
+#include "marking/tile_occupancy.h"
+
+namespace tarmac {
+
+// The view's tiles in rows, packed x | y << 16 from its corner.
+uint32_t viewTiles(const gpu::FrameUniforms& view);
+
+// Can any pixel of the view's tile (x, y) read a non-empty cell list?
+bool tileMayReach(const TileOccupancy& occupancy, const gpu::FrameUniforms& view, uint32_t x, uint32_t y);
+
+// Writes every tile of the view into `out` (viewTiles(view) words), those that may reach a
+// marking first, and returns how many those are.
+uint32_t listTiles(const TileOccupancy& occupancy, const gpu::FrameUniforms& view, std::span<uint32_t> out);
+
+} // namespace tarmac

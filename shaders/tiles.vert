@@ -1,0 +1,31 @@
+#version 460
+// The marking pass as screen tiles of kScreenTile pixels, six vertices (two triangles)
+// each: tile k of the view is tileLists[tileListOffset + k] where the CPU listed them
+// (render/screen_tiles.h: the first reachedTiles some marking may reach), else the k-th
+// in rows. Two draws cover them: the whole pass over the reached ones, its variant without
+// lookups over the rest.
+#extension GL_GOOGLE_include_directive : require
+#include "layout.h"
+
+layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
+layout(std430, binding = kBindingTileLists) readonly buffer TileBlock { uint tileLists[]; };
+
+void main() {
+    uint k = uint(gl_VertexIndex) / 6u, v = uint(gl_VertexIndex) % 6u;
+    uint columns = max((frame.imageSize.x + kScreenTile - 1u) / kScreenTile, 1u);
+    uvec2 tile = uvec2(k % columns, k / columns);
+    if (frame.tilesListed != 0u) {
+        // The list comes from a buffer: an entry past it draws nothing.
+        uint at = frame.tileListOffset + k;
+        uint packed = at < uint(tileLists.length()) && at >= frame.tileListOffset ? tileLists[at] : 0xFFFFFFFFu;
+        tile = uvec2(packed & 0xFFFFu, packed >> 16u);
+    }
+    vec2 lo = vec2(tile * kScreenTile);
+    vec2 hi = min(lo + float(kScreenTile), vec2(frame.imageSize));
+    // Two triangles: (0,0) (1,0) (0,1) and (0,1) (1,0) (1,1). A tile past the view has
+    // lo >= hi: all six collapse to one point and nothing is drawn.
+    vec2 corner = vec2(v == 1u || v == 4u || v == 5u ? 1.0 : 0.0, v == 2u || v == 3u || v == 5u ? 1.0 : 0.0);
+    vec2 pixel = mix(lo, max(hi, lo), corner);
+    if (any(greaterThanEqual(lo, vec2(frame.imageSize)))) pixel = vec2(0.0);
+    gl_Position = vec4(pixel / vec2(frame.imageSize) * 2.0 - 1.0, 0.0, 1.0);
+}
