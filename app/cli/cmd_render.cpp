@@ -206,10 +206,11 @@ int runRender(const std::vector<std::string>& args) {
                         "before evaluation)\n",
                         st.pixels ? double(st.listed) / double(st.pixels) : 0.0, st.maxListedPerPixel);
             if (st.tiles > 0)
-                std::printf("screen tiles a marking may reach: %llu of %llu (%.1f%%; the rest skip the lookups%s)\n",
+                std::printf("screen tiles a marking may reach: %llu of %llu (%.1f%%; the rest skip the lookups%s), "
+                            "listed in %.3f ms of CPU\n",
                             (unsigned long long)st.tilesReached, (unsigned long long)st.tiles,
                             100.0 * double(st.tilesReached) / double(st.tiles),
-                            view.skipEmptyTiles ? "" : ", but not with --every-tile");
+                            view.skipEmptyTiles ? "" : ", but not with --every-tile", st.tileListMs);
         }
         code = session.finish(0);
         if (code == 0) writePng(*out, toPng(std::move(last), ctx->deviceName())); // nothing from a faulted run

@@ -132,8 +132,9 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     GpuImageCheck check = checkGpuImages(p);
     if (!check.problem.empty()) throw std::logic_error("the prepared scene's GPU buffers are inconsistent: " + check.problem);
     p.longestCellList = check.longestCellList;
-    p.tileOccupancy = buildTileOccupancy(p);
     clock.mark("GPU images");
+    p.tileOccupancy = buildTileOccupancy(p);
+    clock.mark("tile occupancy");
     prepareGround(p);
     clock.mark("ground");
     p.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <string>
 #include <iterator>
@@ -125,7 +126,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     u.sceneList = scene.grid.sceneList;
     u.segmentCount = uint32_t(scene.gpuSegments.size());
     u.longestCellList = scene.longestCellList;
-    r.tileOccupancy = scene.tileOccupancy;
+    r.scene = &scene;
 }
 
 void destroyRenderer(const Device& dev, Renderer& r) {
@@ -180,6 +181,7 @@ void beginSlot(Renderer& r, uint32_t slot) {
     s.views = 0;
     s.tileWords = 0;
     s.tilesInViews = s.tilesReached = 0;
+    s.tileListMs = 0;
     std::memset(s.stats.mapped, 0, sizeof(gpu::PassStats)); // the slot is idle: host order suffices
 }
 
@@ -195,7 +197,9 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
         const uint32_t tiles = viewTiles(u);
         if (tiles <= kTileListWords - s.tileWords) {
             uint32_t* list = static_cast<uint32_t*>(s.tiles.mapped) + s.tileWords;
-            u.reachedTiles = listTiles(r.tileOccupancy, u, {list, tiles});
+            auto start = std::chrono::steady_clock::now();
+            u.reachedTiles = listTiles(*r.scene, u, {list, tiles});
+            s.tileListMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             u.tileListOffset = s.tileWords;
             u.tilesListed = u.collectStats == 0 ? 1u : 0u;
             s.tileWords += tiles;

@@ -33,6 +33,7 @@ struct FrameSlot {
     uint32_t views = 0;     // views written since the slot began
     uint32_t tileWords = 0; // of `tiles`, used since then
     uint64_t tilesInViews = 0, tilesReached = 0; // since then: what listTiles found
+    double tileListMs = 0;                       // and the CPU time it took
 };
 
 struct RendererOptions {
@@ -58,7 +59,9 @@ struct Renderer {
     glm::dvec2 localOrigin{0};
     gpu::FrameUniforms sceneUniforms{}; // the scene's part of the uniforms
     VkDescriptorSet extraSet = VK_NULL_HANDLE; // RendererOptions::extraSet
-    TileOccupancy tileOccupancy; // the scene's, for listing each view's tiles
+    // The scene it was made from, read to list each view's screen tiles: it must outlive
+    // the renderer (its hosts keep it: the context's ready scene, the bench's methods).
+    const PreparedScene* scene = nullptr;
 };
 
 // The pipelines of one renderer for one target format.

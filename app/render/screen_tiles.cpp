@@ -8,6 +8,81 @@ namespace tarmac {
 namespace {
 
 constexpr double kMaxRange = 1.0e7; // ray.h's: farther hits are the horizon
+// Up to this many cells of a level under a tile are looked into segment by segment;
+// beyond, the level's occupancy alone decides.
+constexpr uint64_t kMaxCellsLookedInto = 16;
+
+// Calls f(segment id) for every id the pass can find in cell (column, row) of level
+// `level` (markings.frag's cellRange: the hash probe, then every child of a split cell),
+// bounded by the buffers as the pass is (a superset of what one point finds). Returns
+// false when it cannot tell, and the caller assumes the worst.
+template <class F> bool forListed(const PreparedScene& p, const gpu::GridLevel& l, uint32_t column, uint32_t row, F f) {
+    const std::vector<glm::uvec2>& table = p.grid.table;
+    const std::vector<uint32_t>& lists = p.grid.lists;
+    if (l.tableOffset >= table.size() || l.hashMask >= table.size() - l.tableOffset) return true; // the pass finds nothing
+    const uint32_t key = gpu::tm_cellKey(column, row);
+    uint32_t slot = gpu::tm_cellHash(key) & l.hashMask;
+    for (uint32_t probe = 0; probe <= std::min(l.maxProbe, l.hashMask); ++probe) {
+        glm::uvec2 e = table[l.tableOffset + slot];
+        if (e.x == gpu::kEmptyCellKey) return true;
+        if (e.x != key) {
+            slot = (slot + 1) & l.hashMask;
+            continue;
+        }
+        auto list = [&](size_t at) {
+            if (at >= lists.size() || lists[at] >= gpu::kCellSplit) return true; // the pass reads an empty list
+            size_t count = std::min<size_t>(lists[at], lists.size() - at - 1);
+            for (size_t i = 0; i < count; ++i) f(lists[at + 1 + i]);
+            return true;
+        };
+        if (e.y >= lists.size()) return true;
+        uint32_t head = lists[e.y];
+        if (head < gpu::kCellSplit) return list(e.y);
+        if ((head & 0xFu) > gpu::kMaxSplitLog2) return true;
+        const size_t children = size_t(1) << (2 * (head & 0xFu));
+        for (size_t c = 0; c < children; ++c) {
+            if (e.y + 1 + c >= lists.size()) return false;
+            if (!list(e.y + size_t(lists[e.y + 1 + c]))) return false;
+        }
+        return true;
+    }
+    return true;
+}
+
+// Can a slice centred in the convex quadrilateral `quad` (scene-local, each point within
+// `pad` of it) with a reach of at most `reach` find, in the level's cells under the box
+// [lo, hi], a segment its pre-test (markings.frag's addSegment) does not reject?
+bool listedMayReach(const PreparedScene& p, const gpu::GridLevel& l, const glm::dvec2 quad[4], glm::dvec2 lo,
+                    glm::dvec2 hi, double reach, double pad) {
+    const double size = l.cellSize;
+    glm::dvec2 g0 = glm::max((lo - glm::dvec2(l.origin)) / size, glm::dvec2(0));
+    glm::dvec2 g1 = glm::min((hi - glm::dvec2(l.origin)) / size, glm::dvec2(l.columns - 1, l.rows - 1));
+    const uint32_t c0 = uint32_t(g0.x), c1 = uint32_t(g1.x), r0 = uint32_t(g0.y), r1 = uint32_t(g1.y);
+    if (uint64_t(c1 - c0 + 1) * (r1 - r0 + 1) > kMaxCellsLookedInto) return true;
+    bool reached = false;
+    auto test = [&](uint32_t id) {
+        if (reached) return;
+        if (id >= p.gpuSegments.size()) return; // the pass skips it
+        const gpu::Segment& s = p.gpuSegments[id];
+        if (s.marking >= p.gpuMarkings.size()) return;
+        const glm::dvec2 mid(s.mid), dir(s.dir), n(-dir.y, dir.x);
+        // The pre-test's box, widened by the largest reach and the quadrilateral's slack.
+        const double widen = double(gpu::kPastEndReach) * s.reach + reach + 1.5 * pad;
+        const double x = (s.halfLength + widen) * (1 + 1e-4);
+        const double y = (s.halfLength * std::max(std::abs(s.halfTan1), std::abs(s.halfTan2)) + widen) * (1 + 1e-4);
+        double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
+        for (int k = 0; k < 4; ++k) {
+            glm::dvec2 r = quad[k] - mid;
+            double px = glm::dot(r, dir), py = glm::dot(r, n);
+            xlo = std::min(xlo, px), xhi = std::max(xhi, px), ylo = std::min(ylo, py), yhi = std::max(yhi, py);
+        }
+        if (!(xlo > x || xhi < -x || ylo > y || yhi < -y)) reached = true;
+    };
+    for (uint32_t row = r0; row <= r1 && !reached; ++row)
+        for (uint32_t column = c0; column <= c1 && !reached; ++column)
+            if (!forListed(p, l, column, row, test)) return true;
+    return reached;
+}
 
 glm::uvec2 tileCounts(const gpu::FrameUniforms& v) {
     return (v.imageSize + gpu::kScreenTile - 1u) / gpu::kScreenTile;
@@ -20,7 +95,8 @@ uint32_t viewTiles(const gpu::FrameUniforms& view) {
     return n.x * n.y;
 }
 
-bool tileMayReach(const TileOccupancy& occupancy, const gpu::FrameUniforms& v, uint32_t x, uint32_t y) {
+bool tileMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, uint32_t x, uint32_t y) {
+    const TileOccupancy& occupancy = scene.tileOccupancy;
     const glm::dvec3 eye(v.eye), base(v.rayBase), ax(v.rayDx), ay(v.rayDy);
     if (!(eye.z > 0)) return false; // every ray misses the ground: sky or nothing, either way
     const glm::dvec2 origin(v.viewOrigin);
@@ -39,12 +115,14 @@ bool tileMayReach(const TileOccupancy& occupancy, const gpu::FrameUniforms& v, u
     }
     if (allUp) return false;   // sky alone
     if (!allDown) return true; // the horizon crosses it
-    glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0);
+    glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), quad[4];
     double range = 0, depth2 = 1e300;
-    for (const glm::dvec3& dk : d) {
+    for (int k = 0; k < 4; ++k) {
+        const glm::dvec3& dk = d[k];
         double t = eye.z / -dk.z;
         range = std::max(range, t * glm::length(dk));
         glm::dvec2 p = glm::dvec2(eye) + glm::dvec2(dk) * t;
+        quad[k] = p;
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
         nx = glm::max(nx, glm::abs(glm::dvec2(ax) * dk.z - glm::dvec2(dk) * ax.z));
@@ -61,10 +139,11 @@ bool tileMayReach(const TileOccupancy& occupancy, const gpu::FrameUniforms& v, u
     if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return true;
     // A slice reads the first level whose margin covers its reach (markings.frag's
     // levelFor): those up to the one that covers `reach`.
-    const size_t count = std::min<size_t>(v.levelCount, occupancy.levels.size());
+    const size_t count = std::min({size_t(v.levelCount), occupancy.levels.size(), scene.gpuLevels.size()});
     for (size_t level = 0; level < count; ++level) {
         const LevelOccupancy& l = occupancy.levels[level];
-        if (occupiedUnder(l, lo, hi)) return true;
+        if (occupiedUnder(l, lo, hi) && listedMayReach(scene, scene.gpuLevels[level], quad, lo, hi, reach, pad))
+            return true;
         if (l.margin >= reach) return false;
     }
     if (count < v.levelCount) return true; // a level the CPU does not know
@@ -75,13 +154,13 @@ bool tileMayReach(const TileOccupancy& occupancy, const gpu::FrameUniforms& v, u
            hi.x + reach >= sceneLo.x && hi.y + reach >= sceneLo.y;
 }
 
-uint32_t listTiles(const TileOccupancy& occupancy, const gpu::FrameUniforms& view, std::span<uint32_t> out) {
+uint32_t listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out) {
     const glm::uvec2 n = tileCounts(view);
     size_t front = 0, back = size_t(n.x) * n.y;
     for (uint32_t y = 0; y < n.y; ++y)
         for (uint32_t x = 0; x < n.x; ++x) {
             uint32_t packed = x | (y << 16);
-            if (tileMayReach(occupancy, view, x, y)) out[front++] = packed;
+            if (tileMayReach(scene, view, x, y)) out[front++] = packed;
             else out[--back] = packed;
         }
     return uint32_t(front);

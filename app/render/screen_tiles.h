@@ -11,15 +11,19 @@
 // corners' hits (a plane seen through a rectangle); a slice's reach is bounded from the
 // corners, since each footprint axis is an affine function over the square of the ray's
 // depth (ray.h: d p0 = t (dv - v dv.z / v.z) with t = eye.z / -v.z), so the largest
-// numerator and the smallest denominator lie at corners; and no cell, of the levels
-// those reaches choose, lists anything under the quadrilateral's box. Anything unproven
-// (the horizon crossing a tile, a range near the pass's cut-off) runs the whole pass.
+// numerator and the smallest denominator lie at corners; and under the quadrilateral's
+// box, in the levels those reaches choose, no cell lists anything (the level's
+// occupancy) or, where few cells lie under it, every segment they list is rejected by
+// the pass's own pre-test (its box around the stroke, widened by the largest reach) for
+// every point of the quadrilateral, so it adds nothing. Anything unproven (the horizon
+// crossing a tile, a range near the pass's cut-off, a buffer the CPU cannot read as the
+// pass does) runs the whole pass.
 #pragma once
 #include <cstdint>
 #include <span>
 
 #include "layout.h"
-#include "marking/tile_occupancy.h"
+#include "marking/prepared_scene.h"
 
 namespace tarmac {
 
@@ -27,10 +31,10 @@ namespace tarmac {
 uint32_t viewTiles(const gpu::FrameUniforms& view);
 
 // Can any pixel of the view's tile (x, y) read a non-empty cell list?
-bool tileMayReach(const TileOccupancy& occupancy, const gpu::FrameUniforms& view, uint32_t x, uint32_t y);
+bool tileMayReach(const PreparedScene& scene, const gpu::FrameUniforms& view, uint32_t x, uint32_t y);
 
 // Writes every tile of the view into `out` (viewTiles(view) words), those that may reach a
 // marking first, and returns how many those are.
-uint32_t listTiles(const TileOccupancy& occupancy, const gpu::FrameUniforms& view, std::span<uint32_t> out);
+uint32_t listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out);
 
 } // namespace tarmac

@@ -209,6 +209,7 @@ struct PassStats {
     // may reach: where a view skips empty tiles (and collects no statistics), only these
     // run the whole pass. Counted for every view, on the CPU.
     uint64_t tiles = 0, tilesReached = 0;
+    double tileListMs = 0; // the CPU time that listing them took, in recordMarkings
 };
 
 // ---- The context ----------------------------------------------------------------------
