@@ -233,15 +233,17 @@ struct FrameUniforms {
     float depthFar;    // the view's depth at infinity: 0 with reversed Z, 1 with standard
     uint longestCellList; // the longest list a cell lookup can return: a count read past it is not believed
     // The marking pass is drawn as screen tiles (render/screen_tiles.h). With tilesListed,
-    // tile k (packed x | y << 16, from the view's corner) is tileLists[tileListOffset + k],
-    // the first reachedTiles of them those some marking may reach; without, tile k is the
-    // k-th in rows and every tile runs the whole pass.
+    // tile k (packed x | y << 16, from the view's corner) is tileLists[tileListOffset + k]:
+    // first the reachedTiles some marking may reach, then groundTiles wholly on the
+    // ground that none reaches, then the sky's; without, tile k is the k-th in rows and
+    // every tile runs the whole pass.
     vec2 viewOrigin;       // framebuffer position of the view's corner (its viewport's offset)
     uint tileListOffset;
     uint reachedTiles;
     uint tilesListed;
     uint showSkippedTiles; // 1: tiles without lookups are tinted (kOutputColor) or full (kOutputCoverage)
-    uint pad0, pad1;
+    uint groundTiles;
+    uint pad0;
 };
 
 // The bitmap's geometry (std140). Fine texel (i, j) covers scene-local

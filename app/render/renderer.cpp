@@ -198,7 +198,9 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
         if (tiles <= kTileListWords - s.tileWords) {
             uint32_t* list = static_cast<uint32_t*>(s.tiles.mapped) + s.tileWords;
             auto start = std::chrono::steady_clock::now();
-            u.reachedTiles = listTiles(*r.scene, u, {list, tiles});
+            TileCounts counts = listTiles(*r.scene, u, {list, tiles});
+            u.reachedTiles = counts.reached;
+            u.groundTiles = counts.ground;
             s.tileListMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             u.tileListOffset = s.tileWords;
             u.tilesListed = u.collectStats == 0 ? 1u : 0u;
@@ -272,10 +274,18 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     gpu::FrameUniforms u;
     std::memcpy(&u, static_cast<const char*>(r.slots.at(slot).uniforms.mapped) + viewOffset, sizeof u);
     const uint32_t tiles = viewTiles(u), reached = u.tilesListed ? u.reachedTiles : tiles;
+    uint32_t first = reached, end = tiles; // the unreached tiles drawn
+    if (u.tilesListed && p.target.output == PassOutput::BlendOver && !u.showSkippedTiles) {
+        // Blended over, what they would add is nothing: transparent black on the ground
+        // (ONE, ONE_MINUS_SRC_ALPHA leaves the colour as it is), and the sky only where
+        // the view paints it.
+        first = reached + u.groundTiles;
+        if (!u.paintSky) end = first;
+    }
     if (reached > 0) vkCmdDraw(cmd, 6 * reached, 1, 0, 0);
-    if (reached < tiles) {
+    if (first < end) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingUnreached);
-        vkCmdDraw(cmd, 6 * (tiles - reached), 1, 6 * reached, 0);
+        vkCmdDraw(cmd, 6 * (end - first), 1, 6 * first, 0);
     }
 }
 

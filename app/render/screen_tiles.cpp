@@ -95,10 +95,10 @@ uint32_t viewTiles(const gpu::FrameUniforms& view) {
     return n.x * n.y;
 }
 
-bool tileMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, uint32_t x, uint32_t y) {
+TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, uint32_t x, uint32_t y) {
     const TileOccupancy& occupancy = scene.tileOccupancy;
     const glm::dvec3 eye(v.eye), base(v.rayBase), ax(v.rayDx), ay(v.rayDy);
-    if (!(eye.z > 0)) return false; // every ray misses the ground: sky or nothing, either way
+    if (!(eye.z > 0)) return TileKind::Sky; // every ray misses the ground
     const glm::dvec2 origin(v.viewOrigin);
     const glm::dvec2 f0 = origin + glm::dvec2(x, y) * double(gpu::kScreenTile);
     const glm::dvec2 f1 = origin + glm::min(glm::dvec2(x + 1, y + 1) * double(gpu::kScreenTile), glm::dvec2(v.imageSize));
@@ -113,8 +113,8 @@ bool tileMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, uint3
         allUp = allUp && d[k].z >= tolerance;
         allDown = allDown && d[k].z <= -tolerance;
     }
-    if (allUp) return false;   // sky alone
-    if (!allDown) return true; // the horizon crosses it
+    if (allUp) return TileKind::Sky;
+    if (!allDown) return TileKind::Reached; // the horizon crosses it
     glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), quad[4];
     double range = 0, depth2 = 1e300;
     for (int k = 0; k < 4; ++k) {
@@ -129,41 +129,50 @@ bool tileMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, uint3
         ny = glm::max(ny, glm::abs(glm::dvec2(ay) * dk.z - glm::dvec2(dk) * ay.z));
         depth2 = std::min(depth2, dk.z * dk.z);
     }
-    if (!(range < 0.5 * kMaxRange)) return true; // near the pass's cut-off
+    // Near the pass's cut-off; below it every ray of the tile hits the ground.
+    if (!(range < 0.5 * kMaxRange)) return TileKind::Reached;
     // Every slice's reach, 0.5 (|sx| + |sy|), is at most the pixel's, bounded here; 1%
     // covers the shader's rounding of it.
     const double reach = 1.01 * 0.5 * eye.z * (glm::length(nx) + glm::length(ny)) / depth2 + 1e-6;
     const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye)));
     lo -= pad;
     hi += pad;
-    if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return true;
+    if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return TileKind::Reached;
     // A slice reads the first level whose margin covers its reach (markings.frag's
     // levelFor): those up to the one that covers `reach`.
     const size_t count = std::min({size_t(v.levelCount), occupancy.levels.size(), scene.gpuLevels.size()});
     for (size_t level = 0; level < count; ++level) {
         const LevelOccupancy& l = occupancy.levels[level];
         if (occupiedUnder(l, lo, hi) && listedMayReach(scene, scene.gpuLevels[level], quad, lo, hi, reach, pad))
-            return true;
-        if (l.margin >= reach) return false;
+            return TileKind::Reached;
+        if (l.margin >= reach) return TileKind::Ground;
     }
-    if (count < v.levelCount) return true; // a level the CPU does not know
+    if (count < v.levelCount) return TileKind::Reached; // a level the CPU does not know
     // Past the coarsest margin a slice reads the coarsest level's whole set, where its
     // footprint meets the scene's box.
     const glm::dvec2 sceneLo(v.sceneLo), sceneHi(v.sceneHi);
-    return occupancy.coarsestListed && lo.x - reach <= sceneHi.x && lo.y - reach <= sceneHi.y &&
-           hi.x + reach >= sceneLo.x && hi.y + reach >= sceneLo.y;
+    bool meets = occupancy.coarsestListed && lo.x - reach <= sceneHi.x && lo.y - reach <= sceneHi.y &&
+                 hi.x + reach >= sceneLo.x && hi.y + reach >= sceneLo.y;
+    return meets ? TileKind::Reached : TileKind::Ground;
 }
 
-uint32_t listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out) {
+TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out) {
     const glm::uvec2 n = tileCounts(view);
+    // Reached tiles from the front, the sky's from the back, the ground's between (kept
+    // apart from the others until the end).
+    std::vector<uint32_t> ground;
     size_t front = 0, back = size_t(n.x) * n.y;
     for (uint32_t y = 0; y < n.y; ++y)
         for (uint32_t x = 0; x < n.x; ++x) {
             uint32_t packed = x | (y << 16);
-            if (tileMayReach(scene, view, x, y)) out[front++] = packed;
-            else out[--back] = packed;
+            switch (classifyTile(scene, view, x, y)) {
+            case TileKind::Reached: out[front++] = packed; break;
+            case TileKind::Ground: ground.push_back(packed); break;
+            case TileKind::Sky: out[--back] = packed; break;
+            }
         }
-    return uint32_t(front);
+    std::copy(ground.begin(), ground.end(), out.begin() + front);
+    return {uint32_t(front), uint32_t(ground.size())};
 }
 
 } // namespace tarmac

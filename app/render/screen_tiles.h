@@ -3,8 +3,10 @@
 // pixels even where none of them takes it, so a pixel far from any marking paid nearly
 // the whole pass (issue 21); only not rasterising it is free. So the pass is drawn as
 // tiles of kScreenTile pixels (shaders/tiles.vert): the tiles where some pixel may read a
-// non-empty cell list run the whole pass, the rest a variant without the lookups, whose
-// output there is the same.
+// segment the pass does not reject run the whole pass, the rest a variant without the
+// lookups, whose output there is the same. Blended over the host's image, the ground's
+// tiles among the rest are not drawn at all (they would add transparent black), nor the
+// sky's unless the view paints the sky.
 //
 // A tile is skipped only where that is proven, in double precision with room for the
 // shader's float rounding: the ground under it is the convex quadrilateral of its
@@ -30,11 +32,18 @@ namespace tarmac {
 // The view's tiles in rows, packed x | y << 16 from its corner.
 uint32_t viewTiles(const gpu::FrameUniforms& view);
 
-// Can any pixel of the view's tile (x, y) read a non-empty cell list?
-bool tileMayReach(const PreparedScene& scene, const gpu::FrameUniforms& view, uint32_t x, uint32_t y);
+enum class TileKind {
+    Reached, // some pixel may read a segment the pass does not reject: the whole pass
+    Ground,  // every pixel hits the ground and none reaches a marking: transparent black
+    Sky,     // every ray misses the ground: the sky, or nothing
+};
+TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& view, uint32_t x, uint32_t y);
 
-// Writes every tile of the view into `out` (viewTiles(view) words), those that may reach a
-// marking first, and returns how many those are.
-uint32_t listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out);
+// Writes every tile of the view into `out` (viewTiles(view) words): the reached ones,
+// then the ground's, then the sky's.
+struct TileCounts {
+    uint32_t reached = 0, ground = 0;
+};
+TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out);
 
 } // namespace tarmac
