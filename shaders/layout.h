@@ -90,6 +90,9 @@ TM_CONST kMaxSlices = 8u;
 TM_CONST kScreenTile = 16u;
 // markings.frag's specialisation constant: false in the variant for those tiles.
 TM_CONST kSpecEvaluateMarkings = 0u;
+// tiles.vert's: true where each tile is one point of kScreenTile pixels (gpu/device.h's
+// pointTiles), false where it is two triangles.
+TM_CONST kSpecPointTiles = 1u;
 
 // A cell key no real cell can have (cells are 16-bit per axis).
 TM_CONST kEmptyCellKey = 0xFFFFFFFFu;
@@ -243,7 +246,7 @@ struct FrameUniforms {
     uint tilesListed;
     uint showSkippedTiles; // 1: tiles without lookups are tinted (kOutputColor) or full (kOutputCoverage)
     uint groundTiles;
-    uint pad0;
+    uint reachedWholeTiles; // the first of the reached: whole tiles (the rest are cut by the view's edge)
 };
 
 // The bitmap's geometry (std140). Fine texel (i, j) covers scene-local

@@ -1,17 +1,19 @@
 #version 460
-// The marking pass as screen tiles of kScreenTile pixels, six vertices (two triangles)
-// each: tile k of the view is tileLists[tileListOffset + k] where the CPU listed them
-// (render/screen_tiles.h: the first reachedTiles some marking may reach), else the k-th
-// in rows. Two draws cover them: the whole pass over the reached ones, its variant without
-// lookups over the rest.
+// The marking pass as screen tiles of kScreenTile pixels, each one point (kPointTiles)
+// or six vertices (two triangles): tile k of the view is tileLists[tileListOffset + k]
+// where the CPU listed them (render/screen_tiles.h: the first reachedTiles some marking
+// may reach), else the k-th in rows. The whole pass draws the reached ones, its variant
+// without lookups the rest.
 #extension GL_GOOGLE_include_directive : require
 #include "layout.h"
+
+layout(constant_id = kSpecPointTiles) const bool kPointTiles = false;
 
 layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
 layout(std430, binding = kBindingTileLists) readonly buffer TileBlock { uint tileLists[]; };
 
 void main() {
-    uint k = uint(gl_VertexIndex) / 6u, v = uint(gl_VertexIndex) % 6u;
+    uint k = kPointTiles ? uint(gl_VertexIndex) : uint(gl_VertexIndex) / 6u, v = uint(gl_VertexIndex) % 6u;
     uint columns = max((frame.imageSize.x + kScreenTile - 1u) / kScreenTile, 1u);
     uvec2 tile = uvec2(k % columns, k / columns);
     if (frame.tilesListed != 0u) {
@@ -27,5 +29,11 @@ void main() {
     vec2 corner = vec2(v == 1u || v == 4u || v == 5u ? 1.0 : 0.0, v == 2u || v == 3u || v == 5u ? 1.0 : 0.0);
     vec2 pixel = mix(lo, max(hi, lo), corner);
     if (any(greaterThanEqual(lo, vec2(frame.imageSize)))) pixel = vec2(0.0);
+    if (kPointTiles) {
+        // A whole tile (the CPU sends no other): its square is [lo, lo + kScreenTile]. The
+        // point's centre stays inside the view, so it is not clipped away.
+        pixel = lo + 0.5 * float(kScreenTile);
+        gl_PointSize = float(kScreenTile);
+    }
     gl_Position = vec4(pixel / vec2(frame.imageSize) * 2.0 - 1.0, 0.0, 1.0);
 }

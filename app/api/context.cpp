@@ -84,6 +84,7 @@ std::unique_ptr<Device> workerDevice(const Device& dev, DeferredUploads* uploads
     w->driver = dev.driver;
     w->memory = dev.memory;
     w->anisotropy = dev.anisotropy;
+    w->largePoints = dev.largePoints;
     w->allocator = dev.allocator;
     w->pipelineCache = dev.pipelineCache;
     w->memoryPool = dev.memoryPool;
@@ -265,6 +266,7 @@ std::unique_ptr<Context> Context::create(const HostDevice& host) {
     dev.allocator = host.allocator;
     dev.pipelineCache = host.pipelineCache;
     dev.anisotropy = host.enabledFeatures->features.samplerAnisotropy == VK_TRUE;
+    dev.largePoints = host.enabledFeatures->features.largePoints == VK_TRUE;
     vkGetPhysicalDeviceMemoryProperties(dev.physical, &dev.memory);
     VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

@@ -77,6 +77,10 @@ void createDevice(Device& d, bool withStores) {
     d.features13.dynamicRendering = VK_TRUE;
     d.features13.synchronization2 = VK_TRUE;
     d.features.features.fragmentStoresAndAtomics = withStores ? VK_TRUE : VK_FALSE;
+    // Optional: with it tarmac draws its screen tiles as points, a little faster.
+    VkPhysicalDeviceFeatures available;
+    vkGetPhysicalDeviceFeatures(d.gpu, &available);
+    d.features.features.largePoints = available.largePoints;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &d.features};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;

@@ -1,5 +1,6 @@
 #include "gpu/device.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include "gpu/resources.h"
 #include "gpu/vk_check.h"
 #include "gpu/vk_dispatch.h"
+#include "layout.h"
 
 namespace tarmac {
 
@@ -124,6 +126,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     vkGetPhysicalDeviceFeatures(dev.physical, &features);
     dev.anisotropy = features.samplerAnisotropy == VK_TRUE;
     dev.robustBufferAccess = features.robustBufferAccess == VK_TRUE;
+    dev.largePoints = features.largePoints == VK_TRUE;
 
     vkGetPhysicalDeviceQueueFamilyProperties(dev.physical, &n, nullptr);
     std::vector<VkQueueFamilyProperties> families(n);
@@ -161,6 +164,8 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     // The shaders bound every index they read from a buffer themselves; robust access is
     // the device's guard behind them, for a mistake they do not anticipate.
     f2.features.robustBufferAccess = dev.robustBufferAccess ? VK_TRUE : VK_FALSE;
+    // Screen tiles drawn as points (pointTiles).
+    f2.features.largePoints = dev.largePoints ? VK_TRUE : VK_FALSE;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
@@ -240,6 +245,12 @@ void endOneShot(const Device& dev, VkCommandBuffer cmd) {
     VkResult waited = vkWaitForFences(dev.device, 1, &fence, VK_TRUE, 120'000'000'000ull);
     if (waited == VK_TIMEOUT) throw std::runtime_error("a one-time submission did not finish within 120 s (GPU hang)");
     VK_CHECK(waited);
+}
+
+bool pointTiles(const Device& dev) {
+    const float size = float(gpu::kScreenTile), lo = dev.properties.limits.pointSizeRange[0],
+                hi = dev.properties.limits.pointSizeRange[1], step = dev.properties.limits.pointSizeGranularity;
+    return dev.largePoints && size >= lo && size <= hi && (step <= 0 || std::fmod(size - lo, step) == 0);
 }
 
 } // namespace tarmac

@@ -49,6 +49,7 @@ struct Device {
     VkPhysicalDeviceMemoryProperties memory{};
     bool anisotropy = false;       // samplerAnisotropy is enabled (properties.limits.maxSamplerAnisotropy)
     bool robustBufferAccess = false; // enabled where the device has it: a bad read is bounded, not undefined
+    bool largePoints = false;      // enabled: tarmac draws screen tiles as points (pointTiles)
     bool validationActive = false; // the Khronos validation layer is loaded
     std::unique_ptr<ValidationStats> validation = std::make_unique<ValidationStats>();
     const VkAllocationCallbacks* allocator = nullptr; // the host's, for every object tarmac makes
@@ -84,5 +85,10 @@ template <typename F> void submitNow(const Device& dev, F&& record) {
     record(cmd);
     endOneShot(dev, cmd);
 }
+
+// Screen tiles can be drawn as points of kScreenTile pixels (largePoints enabled, the
+// size within pointSizeRange and a multiple of its granularity): a square without the
+// diagonal that two triangles have, along which lockstep rasterisers shade both halves.
+bool pointTiles(const Device& dev);
 
 } // namespace tarmac

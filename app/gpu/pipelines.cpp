@@ -30,6 +30,7 @@ struct PipelineDesc {
     enum class Blend { None, Straight, Premultiplied } blend = Blend::None;
     bool writeColor = true;
     const VkSpecializationInfo* specialization = nullptr; // both stages
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
 };
 
 VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc& d, VkFormat format,
@@ -47,7 +48,7 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
     stages[0].pSpecializationInfo = stages[1].pSpecializationInfo = d.specialization;
     VkPipelineVertexInputStateCreateInfo noInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    assembly.topology = d.topology;
     VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
@@ -115,13 +116,16 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, con
     PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert, spv_markings_frag, sizeof spv_markings_frag,
                    nullptr, true, false};
     if (target.output == PassOutput::BlendOver) d.blend = PipelineDesc::Blend::Premultiplied;
-    const VkBool32 evaluate = tiles == TileClass::Reached ? VK_TRUE : VK_FALSE;
-    const VkSpecializationMapEntry entry{gpu::kSpecEvaluateMarkings, 0, sizeof evaluate};
-    const VkSpecializationInfo specialization{1, &entry, sizeof evaluate, &evaluate};
+    const VkBool32 constants[2] = {tiles != TileClass::Unreached ? VK_TRUE : VK_FALSE,
+                                   tiles == TileClass::ReachedPoints ? VK_TRUE : VK_FALSE};
+    const VkSpecializationMapEntry entries[2] = {{gpu::kSpecEvaluateMarkings, 0, sizeof(VkBool32)},
+                                                 {gpu::kSpecPointTiles, sizeof(VkBool32), sizeof(VkBool32)}};
+    const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
     switch (shader) {
     case MarkingShader::Tarmac:
         d.vert = spv_tiles_vert, d.vertBytes = sizeof spv_tiles_vert;
         d.specialization = &specialization;
+        if (tiles == TileClass::ReachedPoints) d.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
         break;
     case MarkingShader::Seed: d.frag = spv_seed_frag, d.fragBytes = sizeof spv_seed_frag; break;
     case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;

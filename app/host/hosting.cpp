@@ -30,6 +30,7 @@ std::unique_ptr<Context> createHostedContext(const Device& dev) {
     features.features.fragmentStoresAndAtomics = VK_TRUE;
     features.features.samplerAnisotropy = dev.anisotropy ? VK_TRUE : VK_FALSE;
     features.features.robustBufferAccess = dev.robustBufferAccess ? VK_TRUE : VK_FALSE;
+    features.features.largePoints = dev.largePoints ? VK_TRUE : VK_FALSE;
     HostDevice host;
     host.instance = dev.instance;
     host.physicalDevice = dev.physical;

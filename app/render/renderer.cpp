@@ -160,8 +160,11 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
         p.flat = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Flat, target);
         p.raised = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Raised, target);
         p.marking = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Reached);
-        if (r.shader == MarkingShader::Tarmac)
+        if (r.shader == MarkingShader::Tarmac) {
             p.markingUnreached = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Unreached);
+            if (pointTiles(dev))
+                p.markingPoints = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedPoints);
+        }
     } catch (...) {
         destroyPassPipelines(dev, p);
         throw;
@@ -170,7 +173,7 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
 }
 
 void destroyPassPipelines(const Device& dev, PassPipelines& p) {
-    for (VkPipeline* q : {&p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
+    for (VkPipeline* q : {&p.markingPoints, &p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
         vkDestroyPipeline(dev.device, *q, dev.allocator);
         *q = VK_NULL_HANDLE;
     }
@@ -201,6 +204,7 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
             TileCounts counts = listTiles(*r.scene, u, {list, tiles});
             u.reachedTiles = counts.reached;
             u.groundTiles = counts.ground;
+            u.reachedWholeTiles = counts.reachedWhole;
             s.tileListMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             u.tileListOffset = s.tileWords;
             u.tilesListed = u.collectStats == 0 ? 1u : 0u;
@@ -282,7 +286,17 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
         first = reached + u.groundTiles;
         if (!u.paintSky) end = first;
     }
-    if (reached > 0) vkCmdDraw(cmd, 6 * reached, 1, 0, 0);
+    // Whole reached tiles as points where the device can: two triangles would shade the
+    // blocks along their shared diagonal twice (a quarter more, on lavapipe).
+    const uint32_t points = u.tilesListed && p.markingPoints ? u.reachedWholeTiles : 0;
+    if (points > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingPoints);
+        vkCmdDraw(cmd, points, 1, 0, 0);
+    }
+    if (reached > points) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.marking);
+        vkCmdDraw(cmd, 6 * (reached - points), 1, 6 * points, 0);
+    }
     if (first < end) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingUnreached);
         vkCmdDraw(cmd, 6 * (end - first), 1, 6 * first, 0);

@@ -69,6 +69,7 @@ struct PassPipelines {
     TargetFormat target;
     VkPipeline flat = VK_NULL_HANDLE, raised = VK_NULL_HANDLE, marking = VK_NULL_HANDLE;
     VkPipeline markingUnreached = VK_NULL_HANDLE; // tarmac's pass over tiles no marking reaches
+    VkPipeline markingPoints = VK_NULL_HANDLE;    // and over whole reached tiles as points, where the device can
 };
 
 void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, const RendererOptions& options = {});

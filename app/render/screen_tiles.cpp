@@ -160,19 +160,22 @@ TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view,
     const glm::uvec2 n = tileCounts(view);
     // Reached tiles from the front, the sky's from the back, the ground's between (kept
     // apart from the others until the end).
-    std::vector<uint32_t> ground;
+    std::vector<uint32_t> cut, ground;
     size_t front = 0, back = size_t(n.x) * n.y;
     for (uint32_t y = 0; y < n.y; ++y)
         for (uint32_t x = 0; x < n.x; ++x) {
             uint32_t packed = x | (y << 16);
+            bool whole = (x + 1) * gpu::kScreenTile <= view.imageSize.x && (y + 1) * gpu::kScreenTile <= view.imageSize.y;
             switch (classifyTile(scene, view, x, y)) {
-            case TileKind::Reached: out[front++] = packed; break;
+            case TileKind::Reached: whole ? void(out[front++] = packed) : cut.push_back(packed); break;
             case TileKind::Ground: ground.push_back(packed); break;
             case TileKind::Sky: out[--back] = packed; break;
             }
         }
-    std::copy(ground.begin(), ground.end(), out.begin() + front);
-    return {uint32_t(front), uint32_t(ground.size())};
+    TileCounts counts{uint32_t(front + cut.size()), uint32_t(front), uint32_t(ground.size())};
+    std::copy(cut.begin(), cut.end(), out.begin() + front);
+    std::copy(ground.begin(), ground.end(), out.begin() + front + cut.size());
+    return counts;
 }
 
 } // namespace tarmac

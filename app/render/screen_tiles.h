@@ -39,10 +39,11 @@ enum class TileKind {
 };
 TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& view, uint32_t x, uint32_t y);
 
-// Writes every tile of the view into `out` (viewTiles(view) words): the reached ones,
-// then the ground's, then the sky's.
+// Writes every tile of the view into `out` (viewTiles(view) words): the reached ones
+// (whole tiles first, then those cut by the view's edge), then the ground's, then the
+// sky's.
 struct TileCounts {
-    uint32_t reached = 0, ground = 0;
+    uint32_t reached = 0, reachedWhole = 0, ground = 0;
 };
 TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out);
 
