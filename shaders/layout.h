@@ -238,8 +238,8 @@ struct FrameUniforms {
     // The marking pass is drawn as screen tiles (render/screen_tiles.h). With tilesListed,
     // tile k (packed x | y << 16, from the view's corner) is tileLists[tileListOffset + k]:
     // first the reachedTiles some marking may reach, then groundTiles wholly on the
-    // ground that none reaches, then the sky's; without, tile k is the k-th in rows and
-    // every tile runs the whole pass.
+    // ground that none reaches, then the sky's; without, the whole pass runs over the
+    // view as one triangle.
     vec2 viewOrigin;       // framebuffer position of the view's corner (its viewport's offset)
     uint tileListOffset;
     uint reachedTiles;

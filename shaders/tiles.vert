@@ -2,8 +2,8 @@
 // The marking pass as screen tiles of kScreenTile pixels, each one point (kPointTiles)
 // or six vertices (two triangles): tile k of the view is tileLists[tileListOffset + k]
 // where the CPU listed them (render/screen_tiles.h: the first reachedTiles some marking
-// may reach), else the k-th in rows. The whole pass draws the reached ones, its variant
-// without lookups the rest.
+// may reach). The whole pass draws the reached ones, its variant without lookups the rest.
+// Where they are not listed, the whole pass is one triangle over the view, as before tiles.
 #extension GL_GOOGLE_include_directive : require
 #include "layout.h"
 
@@ -13,15 +13,17 @@ layout(std140, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame
 layout(std430, binding = kBindingTileLists) readonly buffer TileBlock { uint tileLists[]; };
 
 void main() {
+    if (frame.tilesListed == 0u) {
+        vec2 uv = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);
+        gl_Position = vec4(uv * 2.0 - 1.0, 0.0, 1.0);
+        return;
+    }
     uint k = kPointTiles ? uint(gl_VertexIndex) : uint(gl_VertexIndex) / 6u, v = uint(gl_VertexIndex) % 6u;
     uint columns = max((frame.imageSize.x + kScreenTile - 1u) / kScreenTile, 1u);
-    uvec2 tile = uvec2(k % columns, k / columns);
-    if (frame.tilesListed != 0u) {
-        // The list comes from a buffer: an entry past it draws nothing.
-        uint at = frame.tileListOffset + k;
-        uint packed = at < uint(tileLists.length()) && at >= frame.tileListOffset ? tileLists[at] : 0xFFFFFFFFu;
-        tile = uvec2(packed & 0xFFFFu, packed >> 16u);
-    }
+    // The list comes from a buffer: an entry past it draws nothing.
+    uint at = frame.tileListOffset + k;
+    uint packed = at < uint(tileLists.length()) && at >= frame.tileListOffset ? tileLists[at] : 0xFFFFFFFFu;
+    uvec2 tile = uvec2(packed & 0xFFFFu, packed >> 16u);
     vec2 lo = vec2(tile * kScreenTile);
     vec2 hi = min(lo + float(kScreenTile), vec2(frame.imageSize));
     // Two triangles: (0,0) (1,0) (0,1) and (0,1) (1,0) (1,1). A tile past the view has

@@ -138,6 +138,11 @@ struct Frames {
         VkSubmitInfo2 empty{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
         vkQueueSubmit2(d.queue, 1, &empty, fences[s]);
     }
+    // The slot's last frame, RGBA8.
+    std::vector<uint8_t> pixels(uint32_t s) {
+        vkWaitForFences(d.device, 1, &fences[s], VK_TRUE, 60'000'000'000ull);
+        return example::readPixels(d, images[s]);
+    }
     // The summed alpha (coverage) of the slot's last frame, in pixels.
     double ink(uint32_t s) {
         vkWaitForFences(d.device, 1, &fences[s], VK_TRUE, 60'000'000'000ull);
@@ -380,6 +385,39 @@ TEST_F(ApiHost, HostsOwnLoaderIsUsedForEveryCall) {
     EXPECT_GT(frames.ink(s), 100);
     // Back to the linked loader for the contexts after this one on the same device.
     tarmac::Context::create(example::hostDevice(d));
+}
+
+// Without largePoints whole screen tiles are drawn as two triangles (with it, as points,
+// which ScreenTiles.* compare on lavapipe): the image is still the whole pass's.
+TEST(Api, ScreenTilesAsTrianglesChangeNoPixel) {
+    ASSERT_TRUE(kEnvironment);
+    example::Device d;
+    example::createDevice(d, true, false);
+    ASSERT_TRUE(d.validationLoaded);
+    {
+        auto ctx = tarmac::Context::create(example::hostDevice(d));
+        ctx->setScene(tarmac::prepareScene(lineScene()));
+        Frames frames(d, *ctx, 1);
+        for (tarmac::ViewDesc view : {camera(), [] {
+                 tarmac::ViewDesc high = camera();
+                 high.view = tarmac::lookAt({0, 0, 40}, {0, 20, 0});
+                 return high;
+             }()}) {
+            uint32_t slot = frames.render(view);
+            tarmac::PassStats st = ctx->passStats(slot);
+            EXPECT_EQ(st.tiles, 10u * 8u); // 160x120: the last row cut to 8 pixels
+            EXPECT_GT(st.tilesReached, 0u);
+            EXPECT_LT(st.tilesReached, st.tiles); // some were skipped
+            std::vector<uint8_t> skipped = frames.pixels(slot);
+            view.skipEmptyTiles = false;
+            slot = frames.render(view);
+            std::vector<uint8_t> whole = frames.pixels(slot);
+            EXPECT_EQ(skipped, whole);
+            EXPECT_GT(frames.ink(slot), 100);
+        }
+    }
+    EXPECT_EQ(d.validationErrors.load(), 0);
+    example::destroyDevice(d);
 }
 
 TEST(Api, VersionMatchesTheHeader) { EXPECT_STREQ(tarmac::version(), TARMAC_VERSION_STRING); }

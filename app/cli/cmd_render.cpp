@@ -63,9 +63,9 @@ default airport when omitted) headless.
                     where that shortens their lists), to compare
   --no-overlap-shares  far away, add every marking's whole ink, also where a later
                     marking paints over it (crossings, lines meeting at a node), to compare
-  --every-tile      run the whole marking pass on every 16x16 screen tile, also those no
-                    marking can reach (which otherwise skip its lookups), to compare: the
-                    image is the same
+  --every-tile      run the whole marking pass over the whole view, also on the 16x16
+                    screen tiles no marking can reach (which otherwise skip it), to
+                    compare: the image is the same
   --show-tiles      tint the tiles that skip the lookups (full coverage with --coverage)
 
 Limits: files up to 256 MiB, and 4194304 line points and triangle indices.

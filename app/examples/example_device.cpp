@@ -35,7 +35,7 @@ uint32_t memoryType(const Device& d, uint32_t bits, VkMemoryPropertyFlags want) 
 
 } // namespace
 
-void createDevice(Device& d, bool withStores) {
+void createDevice(Device& d, bool withStores, bool withLargePoints) {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "tarmac example host";
     app.apiVersion = VK_API_VERSION_1_3;
@@ -80,7 +80,7 @@ void createDevice(Device& d, bool withStores) {
     // Optional: with it tarmac draws its screen tiles as points, a little faster.
     VkPhysicalDeviceFeatures available;
     vkGetPhysicalDeviceFeatures(d.gpu, &available);
-    d.features.features.largePoints = available.largePoints;
+    d.features.features.largePoints = withLargePoints ? available.largePoints : VK_FALSE;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &d.features};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;

@@ -30,8 +30,9 @@ struct Device {
 };
 
 // A device with what tarmac needs enabled (dynamic rendering, synchronization2, fragment
-// stores); `withStores` false leaves fragment stores out, to see tarmac refuse it.
-void createDevice(Device& d, bool withStores = true);
+// stores), and largePoints where the device has it; `withStores` false leaves fragment
+// stores out, to see tarmac refuse it, `withLargePoints` false leaves large points out.
+void createDevice(Device& d, bool withStores = true, bool withLargePoints = true);
 void destroyDevice(Device& d);
 // The handles tarmac::Context::create takes.
 tarmac::HostDevice hostDevice(const Device& d, uint32_t framesInFlight = 1);

@@ -273,13 +273,15 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     if (r.extraSet)
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 2, 1, &r.extraSet, 0, nullptr);
     if (!p.markingUnreached) return vkCmdDraw(cmd, 3, 1, 0, 0);
-    // The view's tiles, six vertices each: those a marking may reach through the whole
-    // pass, the rest (listed after them) through its variant without lookups.
+    // The view's tiles: those a marking may reach through the whole pass, the rest (listed
+    // after them) through its variant without lookups. Unlisted (statistics, brute force,
+    // --every-tile), the whole pass runs as one full-screen triangle (tiles.vert).
     gpu::FrameUniforms u;
     std::memcpy(&u, static_cast<const char*>(r.slots.at(slot).uniforms.mapped) + viewOffset, sizeof u);
-    const uint32_t tiles = viewTiles(u), reached = u.tilesListed ? u.reachedTiles : tiles;
+    if (!u.tilesListed) return vkCmdDraw(cmd, 3, 1, 0, 0);
+    const uint32_t tiles = viewTiles(u), reached = u.reachedTiles;
     uint32_t first = reached, end = tiles; // the unreached tiles drawn
-    if (u.tilesListed && p.target.output == PassOutput::BlendOver && !u.showSkippedTiles) {
+    if (p.target.output == PassOutput::BlendOver && !u.showSkippedTiles) {
         // Blended over, what they would add is nothing: transparent black on the ground
         // (ONE, ONE_MINUS_SRC_ALPHA leaves the colour as it is), and the sky only where
         // the view paints it.
@@ -288,7 +290,7 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     }
     // Whole reached tiles as points where the device can: two triangles would shade the
     // blocks along their shared diagonal twice (a quarter more, on lavapipe).
-    const uint32_t points = u.tilesListed && p.markingPoints ? u.reachedWholeTiles : 0;
+    const uint32_t points = p.markingPoints ? u.reachedWholeTiles : 0;
     if (points > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingPoints);
         vkCmdDraw(cmd, points, 1, 0, 0);
