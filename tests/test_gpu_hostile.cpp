@@ -54,8 +54,15 @@ Frame render(MarkingMethod method, const std::function<void(PreparedScene&)>& co
         createFrameLoop(session.dev, settings, *loop);
         ReadbackPresenter keep([&](uint64_t, HeadlessFrame&& f, const PassTimes&) { out.coverage = f.samples; });
         Camera cam = defaultCamera(impl->prepared.scene);
+        ViewDesc view = cameraViewDesc(cam, extent, {}, false);
+        // The CPU's screen-tile listing reads the changed buffers too, and must come
+        // through; but it drops ids past the buffers itself, so what is measured is a
+        // frame without it: the shader's own guards on every pixel.
+        renderFrame(*loop, keep, recordViews(*ctx, target, {view}));
+        finishFrames(*loop, keep);
+        view.skipEmptyTiles = false;
         auto start = std::chrono::steady_clock::now();
-        renderFrame(*loop, keep, recordViews(*ctx, target, {cameraViewDesc(cam, extent, {}, false)}));
+        renderFrame(*loop, keep, recordViews(*ctx, target, {view}));
         finishFrames(*loop, keep);
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }

@@ -134,7 +134,16 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
     // Every slice's reach, 0.5 (|sx| + |sy|), is at most the pixel's, bounded here; 1%
     // covers the shader's rounding of it.
     const double reach = 1.01 * 0.5 * eye.z * (glm::length(nx) + glm::length(ny)) / depth2 + 1e-6;
-    const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye)));
+    // The pixels' hit points carry the float rounding of their rays: of d.z above all,
+    // whose relative error grows as the ray grazes the ground (t = eye.z / -d.z), up to
+    // 2^-24 of each term's magnitude, so the point moves by range * rounding / |d.z|.
+    double scaleZ = 0;
+    for (int k = 0; k < 4; ++k) {
+        glm::dvec2 f((k & 1) ? f1.x : f0.x, (k & 2) ? f1.y : f0.y);
+        scaleZ = std::max(scaleZ, std::abs(base.z) + std::abs(f.x * ax.z) + std::abs(f.y * ay.z));
+    }
+    const double grazing = range * 8.0 * std::ldexp(scaleZ, -24) / std::sqrt(depth2);
+    const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye))) + grazing;
     lo -= pad;
     hi += pad;
     if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return TileKind::Reached;
