@@ -73,6 +73,13 @@ constexpr float kPastEndReach = 1.2f;
 #else
 const float kPastEndReach = 1.2;
 #endif
+// Rays meeting the ground farther than this (metres) are treated as the horizon (ray.h);
+// the screen tiles' proof keeps clear of it.
+#ifdef __cplusplus
+constexpr float kMaxRange = 1.0e7f;
+#else
+const float kMaxRange = 1.0e7;
+#endif
 // The upper 16 bits scale the segment's coverage: 0 for scene segments (density 1), else
 // the IEEE half-float bits of a stand-in's density, the painted fraction of its area.
 TM_CONST kSegDensityShift = 16u;

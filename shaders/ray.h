@@ -1,7 +1,6 @@
 // A pixel's ray and where it meets the ground plane z = 0 (GLSL only).
 
-// Rays meeting the ground farther than this are treated as the horizon.
-const float kMaxRange = 1.0e7;
+// kMaxRange (layout.h): rays meeting the ground farther than it are the horizon.
 
 struct GroundHit {
     bool hit;

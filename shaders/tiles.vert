@@ -26,11 +26,14 @@ void main() {
     uvec2 tile = uvec2(packed & 0xFFFFu, packed >> 16u);
     vec2 lo = vec2(tile * kScreenTile);
     vec2 hi = min(lo + float(kScreenTile), vec2(frame.imageSize));
-    // Two triangles: (0,0) (1,0) (0,1) and (0,1) (1,0) (1,1). A tile past the view has
-    // lo >= hi: all six collapse to one point and nothing is drawn.
+    if (any(greaterThanEqual(lo, vec2(frame.imageSize)))) {
+        gl_Position = vec4(-2.0, -2.0, 0.0, 1.0); // past the view: outside the clip volume, and one point
+        gl_PointSize = 1.0;
+        return;
+    }
+    // Two triangles: (0,0) (1,0) (0,1) and (0,1) (1,0) (1,1).
     vec2 corner = vec2(v == 1u || v == 4u || v == 5u ? 1.0 : 0.0, v == 2u || v == 3u || v == 5u ? 1.0 : 0.0);
-    vec2 pixel = mix(lo, max(hi, lo), corner);
-    if (any(greaterThanEqual(lo, vec2(frame.imageSize)))) pixel = vec2(0.0);
+    vec2 pixel = mix(lo, hi, corner);
     if (kPointTiles) {
         // A whole tile (the CPU sends no other): its square is [lo, lo + kScreenTile]. The
         // point's centre stays inside the view, so it is not clipped away.

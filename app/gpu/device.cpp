@@ -247,10 +247,12 @@ void endOneShot(const Device& dev, VkCommandBuffer cmd) {
     VK_CHECK(waited);
 }
 
-bool pointTiles(const Device& dev) {
-    const float size = float(gpu::kScreenTile), lo = dev.properties.limits.pointSizeRange[0],
-                hi = dev.properties.limits.pointSizeRange[1], step = dev.properties.limits.pointSizeGranularity;
-    return dev.largePoints && size >= lo && size <= hi && (step <= 0 || std::fmod(size - lo, step) == 0);
+bool pointTiles(const Device& dev, VkSampleCountFlagBits samples) {
+    const VkPhysicalDeviceLimits& limits = dev.properties.limits;
+    const float size = float(gpu::kScreenTile), lo = limits.pointSizeRange[0], hi = limits.pointSizeRange[1],
+                step = limits.pointSizeGranularity;
+    return dev.largePoints && size >= lo && size <= hi && (step <= 0 || std::fmod(size - lo, step) == 0) &&
+           samples <= VK_SAMPLE_COUNT_8_BIT && limits.standardSampleLocations;
 }
 
 } // namespace tarmac

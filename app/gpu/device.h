@@ -86,9 +86,11 @@ template <typename F> void submitNow(const Device& dev, F&& record) {
     endOneShot(dev, cmd);
 }
 
-// Screen tiles can be drawn as points of kScreenTile pixels (largePoints enabled, the
-// size within pointSizeRange and a multiple of its granularity): a square without the
-// diagonal that two triangles have, along which lockstep rasterisers shade both halves.
-bool pointTiles(const Device& dev);
+// Screen tiles can be drawn as points of kScreenTile pixels into a target of `samples`:
+// largePoints enabled, the size within pointSizeRange and a multiple of its granularity,
+// and at most 8 samples at the standard locations (points have no tie rule for samples on
+// their edges; none of those lies on one). A square without the diagonal that two
+// triangles have, along which lockstep rasterisers shade both halves.
+bool pointTiles(const Device& dev, VkSampleCountFlagBits samples);
 
 } // namespace tarmac

@@ -1,7 +1,6 @@
 #include "marking/tile_occupancy.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "marking/prepared_scene.h"
 
@@ -14,11 +13,6 @@ TileOccupancy buildTileOccupancy(const PreparedScene& p) {
     out.coarsestListed = p.grid.coarsestList < lists.size() && lists[p.grid.coarsestList] > 0;
     for (const gpu::GridLevel& l : p.gpuLevels) {
         LevelOccupancy o;
-        o.origin = glm::dvec2(l.origin);
-        o.cellSize = l.cellSize;
-        o.margin = l.margin;
-        o.columns = l.columns;
-        o.rows = l.rows;
         auto blocks = [&](uint32_t cells) { return (uint64_t(cells) + (uint64_t(1) << o.shift) - 1) >> o.shift; };
         while (blocks(l.columns) * blocks(l.rows) > kMaxOccupancyBlocks) ++o.shift;
         const uint64_t columns = blocks(l.columns), rows = blocks(l.rows);
@@ -40,14 +34,19 @@ TileOccupancy buildTileOccupancy(const PreparedScene& p) {
     return out;
 }
 
-bool occupiedUnder(const LevelOccupancy& l, glm::dvec2 lo, glm::dvec2 hi) {
-    glm::dvec2 g0 = (lo - l.origin) / l.cellSize, g1 = (hi - l.origin) / l.cellSize;
-    if (l.columns == 0 || l.rows == 0 || g1.x < 0 || g1.y < 0 || g0.x >= l.columns || g0.y >= l.rows) return false;
-    auto block = [&](double g, uint32_t cells) { return uint32_t(std::clamp(g, 0.0, double(cells - 1))) >> l.shift; };
-    uint32_t x0 = block(g0.x, l.columns), x1 = block(g1.x, l.columns);
-    uint32_t y0 = block(g0.y, l.rows), y1 = block(g1.y, l.rows);
-    const uint32_t* s = l.sums.data();
-    uint64_t w = l.stride;
+CellSpan cellsUnder(const gpu::GridLevel& l, glm::dvec2 lo, glm::dvec2 hi) {
+    const glm::dvec2 origin(l.origin), g0 = (lo - origin) / double(l.cellSize), g1 = (hi - origin) / double(l.cellSize);
+    if (l.columns == 0 || l.rows == 0 || g1.x < 0 || g1.y < 0 || g0.x >= l.columns || g0.y >= l.rows) return {};
+    auto cell = [](double g, uint32_t cells) { return uint32_t(std::clamp(g, 0.0, double(cells - 1))); };
+    return {true, cell(g0.x, l.columns), cell(g1.x, l.columns), cell(g0.y, l.rows), cell(g1.y, l.rows)};
+}
+
+bool occupiedUnder(const gpu::GridLevel& l, const LevelOccupancy& o, glm::dvec2 lo, glm::dvec2 hi) {
+    const CellSpan c = cellsUnder(l, lo, hi);
+    if (!c.any) return false;
+    const uint32_t x0 = c.c0 >> o.shift, x1 = c.c1 >> o.shift, y0 = c.r0 >> o.shift, y1 = c.r1 >> o.shift;
+    const uint32_t* s = o.sums.data();
+    const uint64_t w = o.stride;
     return s[(y1 + 1) * w + x1 + 1] - s[y0 * w + x1 + 1] - s[(y1 + 1) * w + x0] + s[y0 * w + x0] != 0;
 }
 

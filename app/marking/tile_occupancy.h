@@ -5,23 +5,22 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "layout.h"
+
 namespace tarmac {
 
 struct PreparedScene;
 
+// One level's occupied cells: the level's geometry is its gpu::GridLevel's.
 struct LevelOccupancy {
-    // The level as the GPU reads it (its float image, widened).
-    glm::dvec2 origin{0};
-    double cellSize = 1, margin = 0;
-    uint32_t columns = 0, rows = 0;
     uint32_t shift = 0;  // a block is 2^shift cells per side
     uint32_t stride = 0; // blocks per row + 1
     std::vector<uint32_t> sums; // row 0 and column 0 zero: block (x, y) at (y + 1) stride + x + 1
 };
 
 struct TileOccupancy {
-    std::vector<LevelOccupancy> levels;
-    bool coarsestListed = false; // the coarsest level's whole set lists anything
+    std::vector<LevelOccupancy> levels; // one per PreparedScene::gpuLevels
+    bool coarsestListed = false;        // the coarsest level's whole set lists anything
 };
 
 // Blocks a level's table may hold whole: a larger level is coarsened (a block is occupied
@@ -32,7 +31,15 @@ constexpr uint64_t kMaxOccupancyBlocks = uint64_t(1) << 20;
 // a tile's classification proves is about what the GPU sees.
 TileOccupancy buildTileOccupancy(const PreparedScene& p);
 
-// Does any cell of the level under the box [lo, hi] (scene-local metres) list anything?
-bool occupiedUnder(const LevelOccupancy& level, glm::dvec2 lo, glm::dvec2 hi);
+// The level's cells under the box [lo, hi] (scene-local metres), clamped to the level:
+// columns c0..c1 and rows r0..r1, or none when the box misses it.
+struct CellSpan {
+    bool any = false;
+    uint32_t c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+};
+CellSpan cellsUnder(const gpu::GridLevel& level, glm::dvec2 lo, glm::dvec2 hi);
+
+// Does any of those cells list anything?
+bool occupiedUnder(const gpu::GridLevel& level, const LevelOccupancy& occupancy, glm::dvec2 lo, glm::dvec2 hi);
 
 } // namespace tarmac

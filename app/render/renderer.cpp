@@ -162,9 +162,7 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
         p.marking = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Reached);
         if (r.shader == MarkingShader::Tarmac) {
             p.markingUnreached = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Unreached);
-            // Points have no tie rule for samples on their edges: with the standard
-            // locations of up to 8 samples, none lies on a tile's edge.
-            if (pointTiles(dev) && target.samples <= VK_SAMPLE_COUNT_8_BIT && dev.properties.limits.standardSampleLocations)
+            if (pointTiles(dev, target.samples))
                 p.markingPoints = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedPoints);
         }
     } catch (...) {

@@ -7,7 +7,6 @@ namespace tarmac {
 
 namespace {
 
-constexpr double kMaxRange = 1.0e7; // ray.h's: farther hits are the horizon
 // Up to this many cells of a level under a tile are looked into segment by segment;
 // beyond, the level's occupancy alone decides.
 constexpr uint64_t kMaxCellsLookedInto = 16;
@@ -54,11 +53,9 @@ template <class F> bool forListed(const PreparedScene& p, const gpu::GridLevel& 
 // [lo, hi], a segment its pre-test (markings.frag's addSegment) does not reject?
 bool listedMayReach(const PreparedScene& p, const gpu::GridLevel& l, const glm::dvec2 quad[4], glm::dvec2 lo,
                     glm::dvec2 hi, double reach, double pad) {
-    const double size = l.cellSize;
-    glm::dvec2 g0 = glm::max((lo - glm::dvec2(l.origin)) / size, glm::dvec2(0));
-    glm::dvec2 g1 = glm::min((hi - glm::dvec2(l.origin)) / size, glm::dvec2(l.columns - 1, l.rows - 1));
-    const uint32_t c0 = uint32_t(g0.x), c1 = uint32_t(g1.x), r0 = uint32_t(g0.y), r1 = uint32_t(g1.y);
-    if (uint64_t(c1 - c0 + 1) * (r1 - r0 + 1) > kMaxCellsLookedInto) return true;
+    const CellSpan cells = cellsUnder(l, lo, hi);
+    if (!cells.any) return false;
+    if (uint64_t(cells.c1 - cells.c0 + 1) * (cells.r1 - cells.r0 + 1) > kMaxCellsLookedInto) return true;
     bool reached = false;
     auto test = [&](uint32_t id) {
         if (reached) return;
@@ -78,8 +75,8 @@ bool listedMayReach(const PreparedScene& p, const gpu::GridLevel& l, const glm::
         }
         if (!(xlo > x || xhi < -x || ylo > y || yhi < -y)) reached = true;
     };
-    for (uint32_t row = r0; row <= r1 && !reached; ++row)
-        for (uint32_t column = c0; column <= c1 && !reached; ++column)
+    for (uint32_t row = cells.r0; row <= cells.r1 && !reached; ++row)
+        for (uint32_t column = cells.c0; column <= cells.c1 && !reached; ++column)
             if (!forListed(p, l, column, row, test)) return true;
     return reached;
 }
@@ -104,6 +101,7 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
     const glm::dvec2 f1 = origin + glm::min(glm::dvec2(x + 1, y + 1) * double(gpu::kScreenTile), glm::dvec2(v.imageSize));
     glm::dvec3 d[4];
     bool allUp = true, allDown = true;
+    double scaleZ = 0; // the largest magnitude of d.z's terms, for its float rounding below
     for (int k = 0; k < 4; ++k) {
         glm::dvec2 f((k & 1) ? f1.x : f0.x, (k & 2) ? f1.y : f0.y);
         d[k] = base + f.x * ax + f.y * ay;
@@ -112,6 +110,7 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
         double tolerance = 1e-4 * (glm::length(base) + std::abs(f.x) * glm::length(ax) + std::abs(f.y) * glm::length(ay));
         allUp = allUp && d[k].z >= tolerance;
         allDown = allDown && d[k].z <= -tolerance;
+        scaleZ = std::max(scaleZ, std::abs(base.z) + std::abs(f.x * ax.z) + std::abs(f.y * ay.z));
     }
     if (allUp) return TileKind::Sky;
     if (!allDown) return TileKind::Reached; // the horizon crosses it
@@ -130,18 +129,13 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
         depth2 = std::min(depth2, dk.z * dk.z);
     }
     // Near the pass's cut-off; below it every ray of the tile hits the ground.
-    if (!(range < 0.5 * kMaxRange)) return TileKind::Reached;
+    if (!(range < 0.5 * double(gpu::kMaxRange))) return TileKind::Reached;
     // Every slice's reach, 0.5 (|sx| + |sy|), is at most the pixel's, bounded here; 1%
     // covers the shader's rounding of it.
     const double reach = 1.01 * 0.5 * eye.z * (glm::length(nx) + glm::length(ny)) / depth2 + 1e-6;
     // The pixels' hit points carry the float rounding of their rays: of d.z above all,
     // whose relative error grows as the ray grazes the ground (t = eye.z / -d.z), up to
     // 2^-24 of each term's magnitude, so the point moves by range * rounding / |d.z|.
-    double scaleZ = 0;
-    for (int k = 0; k < 4; ++k) {
-        glm::dvec2 f((k & 1) ? f1.x : f0.x, (k & 2) ? f1.y : f0.y);
-        scaleZ = std::max(scaleZ, std::abs(base.z) + std::abs(f.x * ax.z) + std::abs(f.y * ay.z));
-    }
     const double grazing = range * 8.0 * std::ldexp(scaleZ, -24) / std::sqrt(depth2);
     const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye))) + grazing;
     lo -= pad;
@@ -151,8 +145,8 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
     // levelFor): those up to the one that covers `reach`.
     const size_t count = std::min({size_t(v.levelCount), occupancy.levels.size(), scene.gpuLevels.size()});
     for (size_t level = 0; level < count; ++level) {
-        const LevelOccupancy& l = occupancy.levels[level];
-        if (occupiedUnder(l, lo, hi) && listedMayReach(scene, scene.gpuLevels[level], quad, lo, hi, reach, pad))
+        const gpu::GridLevel& l = scene.gpuLevels[level];
+        if (occupiedUnder(l, occupancy.levels[level], lo, hi) && listedMayReach(scene, l, quad, lo, hi, reach, pad))
             return TileKind::Reached;
         if (l.margin >= reach) return TileKind::Ground;
     }
