@@ -1,7 +1,7 @@
 # GLSL compiles into the build tree as C headers (SPIR-V words) that the binary embeds, so
 # build/tarmac runs from anywhere. --depfile makes edits to included headers rebuild.
 # spirv.h, generated from this one list, includes them all.
-set(TARMAC_SHADERS fullscreen.vert tiles.vert markings.frag seed.frag bitmap.frag empty.frag ground.vert ground.frag overlay.vert
+set(TARMAC_SHADERS fullscreen.vert tiles.vert markings.frag seed.frag bitmap.frag empty.frag sky.frag ground.vert ground.frag overlay.vert
   overlay.frag)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/generated/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})

@@ -73,6 +73,22 @@ constexpr float kPastEndReach = 1.2f;
 #else
 const float kPastEndReach = 1.2;
 #endif
+// The marking pass leaves footprints shorter than this (metres) along their long axis
+// whole (markings.frag): the straight-edge model is exact enough there, and slicing costs
+// a lookup per slice. The screen tiles' proof counts the slices the same way.
+#ifdef __cplusplus
+constexpr float kMinSliceLength = 0.5f;
+#else
+const float kMinSliceLength = 0.5;
+#endif
+// A slice's ray within this sine of level (about 6 degrees) is near the horizon, where a
+// slice whose footprint reaches past half its range reads nothing (markings.frag); the
+// screen tiles' proof relies on it.
+#ifdef __cplusplus
+constexpr float kHorizonSine = 0.1f;
+#else
+const float kHorizonSine = 0.1;
+#endif
 // Rays meeting the ground farther than this (metres) are treated as the horizon (ray.h);
 // the screen tiles' proof keeps clear of it.
 #ifdef __cplusplus
@@ -100,6 +116,12 @@ TM_CONST kSpecEvaluateMarkings = 0u;
 // tiles.vert's: true where each tile is one point of kScreenTile pixels (gpu/device.h's
 // pointTiles), false where it is two triangles.
 TM_CONST kSpecPointTiles = 1u;
+// tiles.vert's: true where each entry is a rectangle of tiles (two words, its first and
+// one-past-last tile, packed x | y << 16), drawn as two triangles: the tiles no marking
+// reaches, merged (a sky of thousands of tiles is a few rectangles).
+TM_CONST kSpecRectTiles = 2u;
+// tiles.vert's: true for the sky's rectangles, whose vertices lie at the view's depthFar.
+TM_CONST kSpecSkyRects = 3u;
 
 // A cell key no real cell can have (cells are 16-bit per axis).
 TM_CONST kEmptyCellKey = 0xFFFFFFFFu;
@@ -243,17 +265,17 @@ struct FrameUniforms {
     float depthFar;    // the view's depth at infinity: 0 with reversed Z, 1 with standard
     uint longestCellList; // the longest list a cell lookup can return: a count read past it is not believed
     // The marking pass is drawn as screen tiles (render/screen_tiles.h). With tilesListed,
-    // tile k (packed x | y << 16, from the view's corner) is tileLists[tileListOffset + k]:
-    // first the reachedTiles some marking may reach, then groundTiles wholly on the
-    // ground that none reaches, then the sky's; without, the whole pass runs over the
-    // view as one triangle.
+    // tile k (packed x | y << 16, from the view's corner) is tileLists[tileListOffset + k]
+    // for the first reachedTiles, those some marking may reach; after them come the
+    // rectangles of the rest, two words each (the ground's, then the sky's: their counts
+    // stay on the CPU, which draws them); without, the whole pass runs over the view as
+    // one triangle.
     vec2 viewOrigin;       // framebuffer position of the view's corner (its viewport's offset)
     uint tileListOffset;
     uint reachedTiles;
     uint tilesListed;
     uint showSkippedTiles; // 1: tiles without lookups are tinted (kOutputColor) or full (kOutputCoverage)
-    uint groundTiles;
-    uint reachedWholeTiles; // the first of the reached: whole tiles (the rest are cut by the view's edge)
+    uint pad0, pad1;
 };
 
 // The bitmap's geometry (std140). Fine texel (i, j) covers scene-local

@@ -26,9 +26,6 @@ layout(location = 0) out vec4 outColor;
 // there every list is empty, so the whole block below would add nothing.
 layout(constant_id = kSpecEvaluateMarkings) const bool kEvaluateMarkings = true;
 
-// Footprints shorter than this (metres) along their long axis are not sliced: the
-// straight-edge model is exact enough there, and slicing costs a lookup per slice.
-const float kMinSliceLength = 0.5;
 // How markings under one footprint combine. Close up they overlap only where they cross,
 // and crossing strokes are independent layers, painted in file order. Far away a
 // footprint holds many disjoint markings (a row of bars, both sides of a runway), whose
@@ -264,6 +261,16 @@ void main() {
             footprintAxes(frame, s, sx, sy);
             if (alongX) sx /= float(n); else sy /= float(n);
             float reach = 0.5 * (length(sx) + length(sy));
+            // A slice within 6 degrees of level whose first-order footprint reaches back
+            // more than half its range towards the eye lies at the horizon (its height on
+            // screen exceeds its angle below it, so its far edge sees ground many times
+            // farther, or the sky): the model means nothing there, and such a footprint
+            // would gather markings from anywhere along its azimuth, even under the eye.
+            // It reads none, which bounds every slice there that reads
+            // (render/screen_tiles.cpp skips the horizon's tiles so). Steeper, a footprint
+            // as large as its range is only a wide pixel, and is right.
+            float rayLength = length(s.dir);
+            if (-s.dir.z < kHorizonSine * rayLength && 2.0 * reach > s.t * rayLength) continue;
             Accum a;
             a.overColor = vec3(0.0);
             a.overAlpha = 0.0;

@@ -103,6 +103,13 @@ TEST(ScreenTiles, MostOfASparseViewSkips) {
     EXPECT_LT(top, 0.15); // measured 0.083: the tiles holding ink are 0.081
     double away = reachedFraction({"--eye", "60000,0,500", "--target", "60000,1,0"});
     EXPECT_EQ(away, 0.0); // straight down, 60 km from the airport
+    // The horizon crosses a row of 80 tiles: each is proven in bands of distance, and a
+    // slice at the horizon reads nothing (markings.frag), so only the airport's remain.
+    double approach = reachedFraction({"--approach", "8000"});
+    EXPECT_GT(approach, 0.0);
+    EXPECT_LT(approach, 0.01); // measured 7 of 3600; before the horizon was proven, 101
+    double beside = reachedFraction({"--eye", "50000,58.25,100", "--target", "50000,2000,0.001"});
+    EXPECT_EQ(beside, 0.0); // the horizon 50 km beside the airport: was every tile of its row
 }
 
 } // namespace

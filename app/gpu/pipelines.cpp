@@ -116,16 +116,20 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, con
     PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert, spv_markings_frag, sizeof spv_markings_frag,
                    nullptr, true, false};
     if (target.output == PassOutput::BlendOver) d.blend = PipelineDesc::Blend::Premultiplied;
-    const VkBool32 constants[2] = {tiles != TileClass::Unreached ? VK_TRUE : VK_FALSE,
-                                   tiles == TileClass::ReachedPoints ? VK_TRUE : VK_FALSE};
-    const VkSpecializationMapEntry entries[2] = {{gpu::kSpecEvaluateMarkings, 0, sizeof(VkBool32)},
-                                                 {gpu::kSpecPointTiles, sizeof(VkBool32), sizeof(VkBool32)}};
-    const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
+    const bool reached = tiles == TileClass::Reached || tiles == TileClass::ReachedPoints;
+    const VkBool32 constants[4] = {reached ? VK_TRUE : VK_FALSE, tiles == TileClass::ReachedPoints ? VK_TRUE : VK_FALSE,
+                                   reached ? VK_FALSE : VK_TRUE, tiles == TileClass::Sky ? VK_TRUE : VK_FALSE};
+    const VkSpecializationMapEntry entries[4] = {{gpu::kSpecEvaluateMarkings, 0, sizeof(VkBool32)},
+                                                 {gpu::kSpecPointTiles, sizeof(VkBool32), sizeof(VkBool32)},
+                                                 {gpu::kSpecRectTiles, 2 * sizeof(VkBool32), sizeof(VkBool32)},
+                                                 {gpu::kSpecSkyRects, 3 * sizeof(VkBool32), sizeof(VkBool32)}};
+    const VkSpecializationInfo specialization{4, entries, sizeof constants, constants};
     switch (shader) {
     case MarkingShader::Tarmac:
         d.vert = spv_tiles_vert, d.vertBytes = sizeof spv_tiles_vert;
         d.specialization = &specialization;
         if (tiles == TileClass::ReachedPoints) d.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+        if (tiles == TileClass::Sky) d.frag = spv_sky_frag, d.fragBytes = sizeof spv_sky_frag;
         break;
     case MarkingShader::Seed: d.frag = spv_seed_frag, d.fragBytes = sizeof spv_seed_frag; break;
     case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;

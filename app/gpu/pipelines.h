@@ -31,7 +31,9 @@ struct TargetFormat {
 
 // tarmac's pass is drawn as screen tiles (shaders/tiles.vert), by two pipelines: the whole
 // pass over the tiles some marking may reach, and a variant without lookups over the rest.
-enum class TileClass { Reached, ReachedPoints, Unreached }; // ReachedPoints: only where pointTiles()
+// ReachedPoints: only where pointTiles(); Unreached: the variant over rectangles of tiles;
+// Sky: sky.frag over rectangles of tiles where every ray misses the ground.
+enum class TileClass { Reached, ReachedPoints, Unreached, Sky };
 
 // The marking pass into one colour attachment, depth-tested (not written) against the
 // target's depth, with the compare op set per view: tarmac's over the tiles of `tiles`,

@@ -1,6 +1,7 @@
 #include "marking/tile_occupancy.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "marking/prepared_scene.h"
 
@@ -11,6 +12,19 @@ TileOccupancy buildTileOccupancy(const PreparedScene& p) {
     const std::vector<uint32_t>& lists = p.grid.lists;
     TileOccupancy out;
     out.coarsestListed = p.grid.coarsestList < lists.size() && lists[p.grid.coarsestList] > 0;
+    for (const gpu::Segment& s : p.gpuSegments) {
+        // The box's half-diagonal, widened past the float rounding of the pass's test.
+        const double past = double(gpu::kPastEndReach) * s.reach;
+        const double bulge = s.halfLength * std::max(std::abs(s.halfTan1), std::abs(s.halfTan2));
+        const double radius = (s.halfLength + bulge + 2 * past) * (1 + 1e-4) + 1e-3;
+        const glm::dvec2 mid(s.mid);
+        if (!(std::isfinite(radius) && std::isfinite(mid.x) && std::isfinite(mid.y))) {
+            out.inkLo = glm::dvec2(-1e300), out.inkHi = glm::dvec2(1e300); // nothing to bound
+            break;
+        }
+        out.inkLo = glm::min(out.inkLo, mid - radius);
+        out.inkHi = glm::max(out.inkHi, mid + radius);
+    }
     for (const gpu::GridLevel& l : p.gpuLevels) {
         LevelOccupancy o;
         auto blocks = [&](uint32_t cells) { return (uint64_t(cells) + (uint64_t(1) << o.shift) - 1) >> o.shift; };

@@ -21,6 +21,9 @@ struct LevelOccupancy {
 struct TileOccupancy {
     std::vector<LevelOccupancy> levels; // one per PreparedScene::gpuLevels
     bool coarsestListed = false;        // the coarsest level's whole set lists anything
+    // Holds every segment's pre-test box at zero reach (markings.frag's addSegment): a
+    // point farther than a slice's reach from it passes no pre-test. Empty when lo > hi.
+    glm::dvec2 inkLo{1e300}, inkHi{-1e300};
 };
 
 // Blocks a level's table may hold whole: a larger level is coarsened (a block is occupied

@@ -162,6 +162,7 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
         p.marking = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Reached);
         if (r.shader == MarkingShader::Tarmac) {
             p.markingUnreached = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Unreached);
+            p.markingSky = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Sky);
             if (pointTiles(dev, target.samples))
                 p.markingPoints = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedPoints);
         }
@@ -173,7 +174,7 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
 }
 
 void destroyPassPipelines(const Device& dev, PassPipelines& p) {
-    for (VkPipeline* q : {&p.markingPoints, &p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
+    for (VkPipeline* q : {&p.markingSky, &p.markingPoints, &p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
         vkDestroyPipeline(dev.device, *q, dev.allocator);
         *q = VK_NULL_HANDLE;
     }
@@ -196,20 +197,20 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
     gpu::FrameUniforms u = uniforms;
     const bool listed = u.tilesListed != 0 && r.shader == MarkingShader::Tarmac && u.variant == gpu::kVariantGrid;
     u.tilesListed = 0;
+    s.viewTiles[s.views - 1] = {};
     if (listed) {
-        const uint32_t tiles = viewTiles(u);
-        if (tiles <= kTileListWords - s.tileWords) {
-            uint32_t* list = static_cast<uint32_t*>(s.tiles.mapped) + s.tileWords;
-            auto start = std::chrono::steady_clock::now();
-            TileCounts counts = listTiles(*r.scene, u, {list, tiles});
+        auto start = std::chrono::steady_clock::now();
+        const TileCounts counts = listTiles(*r.scene, u, s.tileScratch);
+        s.tileListMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const size_t words = s.tileScratch.size();
+        if (words <= kTileListWords - s.tileWords) {
+            std::memcpy(static_cast<uint32_t*>(s.tiles.mapped) + s.tileWords, s.tileScratch.data(), words * sizeof(uint32_t));
+            s.viewTiles[s.views - 1] = counts;
             u.reachedTiles = counts.reached;
-            u.groundTiles = counts.ground;
-            u.reachedWholeTiles = counts.reachedWhole;
-            s.tileListMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             u.tileListOffset = s.tileWords;
             u.tilesListed = u.collectStats == 0 ? 1u : 0u;
-            s.tileWords += tiles;
-            s.tilesInViews += tiles;
+            s.tileWords += uint32_t(words);
+            s.tilesInViews += viewTiles(u);
             s.tilesReached += u.reachedTiles;
         }
     }
@@ -279,18 +280,21 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     gpu::FrameUniforms u;
     std::memcpy(&u, static_cast<const char*>(r.slots.at(slot).uniforms.mapped) + viewOffset, sizeof u);
     if (!u.tilesListed) return vkCmdDraw(cmd, 3, 1, 0, 0);
-    const uint32_t tiles = viewTiles(u), reached = u.reachedTiles;
-    uint32_t first = reached, end = tiles; // the unreached tiles drawn
+    const TileCounts& counts = r.slots.at(slot).viewTiles[viewOffset / r.uniformStride];
+    const uint32_t reached = u.reachedTiles;
+    // The rectangles of unreached tiles the variant draws: the ground's, then those the
+    // horizon crosses. Blended over, what they would add is nothing on the ground
+    // (transparent black: ONE, ONE_MINUS_SRC_ALPHA leaves the colour as it is), and the
+    // sky only where the view paints it. The sky's own rectangles, after them, paint
+    // the sky where the view does and nothing otherwise (the variant would discard).
+    uint32_t first = 0, end = counts.groundRects + counts.horizonRects;
     if (p.target.output == PassOutput::BlendOver && !u.showSkippedTiles) {
-        // Blended over, what they would add is nothing: transparent black on the ground
-        // (ONE, ONE_MINUS_SRC_ALPHA leaves the colour as it is), and the sky only where
-        // the view paints it.
-        first = reached + u.groundTiles;
+        first = counts.groundRects;
         if (!u.paintSky) end = first;
     }
     // Whole reached tiles as points where the device can: two triangles would shade the
     // blocks along their shared diagonal twice (a quarter more, on lavapipe).
-    const uint32_t points = p.markingPoints ? u.reachedWholeTiles : 0;
+    const uint32_t points = p.markingPoints ? counts.reachedWhole : 0;
     if (points > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingPoints);
         vkCmdDraw(cmd, points, 1, 0, 0);
@@ -302,6 +306,10 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     if (first < end) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingUnreached);
         vkCmdDraw(cmd, 6 * (end - first), 1, 6 * first, 0);
+    }
+    if (u.paintSky && counts.skyRects > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingSky);
+        vkCmdDraw(cmd, 6 * counts.skyRects, 1, 6 * (counts.groundRects + counts.horizonRects), 0);
     }
 }
 

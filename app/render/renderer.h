@@ -11,6 +11,7 @@
 #include "layout.h"
 #include "marking/prepared_scene.h"
 #include "render/ground.h"
+#include "render/screen_tiles.h"
 
 namespace tarmac {
 
@@ -21,8 +22,9 @@ constexpr VkFormat kCoverageFormat = VK_FORMAT_R16_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 // Words of screen tile lists a frame slot holds for all its views: 16 views of
-// 1920x1080 (8,160 tiles each) or 8 of 3840x2160. A view that does not fit runs the
-// whole pass on every tile (the same image, slower).
+// 1920x1080 (8,160 tiles each, and a word for each reached tile, two for each rectangle
+// of the rest) or 8 of 3840x2160. A view that does not fit runs the whole pass on every
+// tile (the same image, slower).
 constexpr uint32_t kTileListWords = uint32_t(1) << 18;
 
 struct FrameSlot {
@@ -34,6 +36,8 @@ struct FrameSlot {
     uint32_t tileWords = 0; // of `tiles`, used since then
     uint64_t tilesInViews = 0, tilesReached = 0; // since then: what listTiles found
     double tileListMs = 0;                       // and the CPU time it took
+    TileCounts viewTiles[kMaxViewsPerFrame];     // each view's, for drawing them
+    std::vector<uint32_t> tileScratch;           // where a view's list is made
 };
 
 struct RendererOptions {
@@ -70,6 +74,7 @@ struct PassPipelines {
     VkPipeline flat = VK_NULL_HANDLE, raised = VK_NULL_HANDLE, marking = VK_NULL_HANDLE;
     VkPipeline markingUnreached = VK_NULL_HANDLE; // tarmac's pass over tiles no marking reaches
     VkPipeline markingPoints = VK_NULL_HANDLE;    // and over whole reached tiles as points, where the device can
+    VkPipeline markingSky = VK_NULL_HANDLE;       // and over tiles wholly in the sky
 };
 
 void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, const RendererOptions& options = {});

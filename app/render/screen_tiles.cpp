@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace tarmac {
 
@@ -51,7 +52,7 @@ template <class F> bool forListed(const PreparedScene& p, const gpu::GridLevel& 
 // Can a slice centred in the convex quadrilateral `quad` (scene-local, each point within
 // `pad` of it) with a reach of at most `reach` find, in the level's cells under the box
 // [lo, hi], a segment its pre-test (markings.frag's addSegment) does not reject?
-bool listedMayReach(const PreparedScene& p, const gpu::GridLevel& l, const glm::dvec2 quad[4], glm::dvec2 lo,
+bool listedMayReach(const PreparedScene& p, const gpu::GridLevel& l, std::span<const glm::dvec2> quad, glm::dvec2 lo,
                     glm::dvec2 hi, double reach, double pad) {
     const CellSpan cells = cellsUnder(l, lo, hi);
     if (!cells.any) return false;
@@ -68,8 +69,8 @@ bool listedMayReach(const PreparedScene& p, const gpu::GridLevel& l, const glm::
         const double x = (s.halfLength + widen) * (1 + 1e-4);
         const double y = (s.halfLength * std::max(std::abs(s.halfTan1), std::abs(s.halfTan2)) + widen) * (1 + 1e-4);
         double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
-        for (int k = 0; k < 4; ++k) {
-            glm::dvec2 r = quad[k] - mid;
+        for (const glm::dvec2& q : quad) {
+            glm::dvec2 r = q - mid;
             double px = glm::dot(r, dir), py = glm::dot(r, n);
             xlo = std::min(xlo, px), xhi = std::max(xhi, px), ylo = std::min(ylo, py), yhi = std::max(yhi, py);
         }
@@ -92,92 +93,262 @@ uint32_t viewTiles(const gpu::FrameUniforms& view) {
     return n.x * n.y;
 }
 
-TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, uint32_t x, uint32_t y) {
-    const TileOccupancy& occupancy = scene.tileOccupancy;
-    const glm::dvec3 eye(v.eye), base(v.rayBase), ax(v.rayDx), ay(v.rayDy);
-    if (!(eye.z > 0)) return TileKind::Sky; // every ray misses the ground
-    const glm::dvec2 origin(v.viewOrigin);
-    const glm::dvec2 f0 = origin + glm::dvec2(x, y) * double(gpu::kScreenTile);
-    const glm::dvec2 f1 = origin + glm::min(glm::dvec2(x + 1, y + 1) * double(gpu::kScreenTile), glm::dvec2(v.imageSize));
-    glm::dvec3 d[4];
-    bool allUp = true, allDown = true;
-    double scaleZ = 0; // the largest magnitude of d.z's terms, for its float rounding below
-    for (int k = 0; k < 4; ++k) {
-        glm::dvec2 f((k & 1) ? f1.x : f0.x, (k & 2) ? f1.y : f0.y);
-        d[k] = base + f.x * ax + f.y * ay;
-        // Far beyond the float rounding of the pixels' own rays. The sign of d.z is affine
-        // over the tile, so one sign at every corner holds inside.
-        double tolerance = 1e-4 * (glm::length(base) + std::abs(f.x) * glm::length(ax) + std::abs(f.y) * glm::length(ay));
-        allUp = allUp && d[k].z >= tolerance;
-        allDown = allDown && d[k].z <= -tolerance;
-        scaleZ = std::max(scaleZ, std::abs(base.z) + std::abs(f.x * ax.z) + std::abs(f.y * ay.z));
+namespace {
+
+// A convex piece of a tile, as the rays through its corners (affine in the framebuffer, so
+// a piece cut by a level of -d.z stays convex): a rectangle cut by two lines has at most 6.
+struct RayPiece {
+    glm::dvec3 d[8];
+    int count = 0;
+};
+
+// The part of `piece` where -d.z >= z (keepAbove) or <= z.
+RayPiece clipDepth(const RayPiece& piece, double z, bool keepAbove) {
+    RayPiece out;
+    auto inside = [&](const glm::dvec3& d) { return keepAbove ? -d.z >= z : -d.z <= z; };
+    for (int i = 0; i < piece.count; ++i) {
+        const glm::dvec3 &a = piece.d[i], &b = piece.d[(i + 1) % piece.count];
+        if (inside(a)) out.d[out.count++] = a;
+        if (inside(a) != inside(b)) out.d[out.count++] = a + (b - a) * ((-a.z - z) / (b.z - a.z));
     }
-    if (allUp) return TileKind::Sky;
-    if (!allDown) return TileKind::Reached; // the horizon crosses it
-    glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), quad[4];
+    return out;
+}
+
+// The fewest slices a pixel centred in `centres` (every ray of it meeting the ground) is
+// cut into, and along which axis (markings.frag: n = ceil(major / max(minor,
+// kMinSliceLength)), at most kMaxSlices, along the longer of jx and jy). Each axis is
+// eye.z |N| / d.z^2 with N affine over the piece (ray.h), so their ratio is |Nx| / |Ny|:
+// bounded by the norms' extremes over the piece (the least from its centroid less the
+// largest step to a vertex). Where neither axis is surely the longer, one slice.
+struct Slicing {
+    double least = 1;    // n is at least this
+    bool alongX = false; // the slices cut jx (else jy)
+};
+Slicing leastSlicing(const gpu::FrameUniforms& v, const RayPiece& centres) {
+    const glm::dvec3 eye(v.eye), ax(v.rayDx), ay(v.rayDy);
+    auto numerators = [&](const glm::dvec3& d, glm::dvec2& nx, glm::dvec2& ny) {
+        nx = glm::dvec2(ax) * d.z - glm::dvec2(d) * ax.z;
+        ny = glm::dvec2(ay) * d.z - glm::dvec2(d) * ay.z;
+    };
+    glm::dvec3 centroid(0);
+    double deepest = 0;
+    for (int k = 0; k < centres.count; ++k) {
+        centroid += centres.d[k] / double(centres.count);
+        deepest = std::max(deepest, -centres.d[k].z);
+    }
+    glm::dvec2 cx, cy;
+    numerators(centroid, cx, cy);
+    double stepX = 0, stepY = 0, mostX = 0, mostY = 0;
+    for (int k = 0; k < centres.count; ++k) {
+        glm::dvec2 nx, ny;
+        numerators(centres.d[k], nx, ny);
+        stepX = std::max(stepX, glm::length(nx - cx)), stepY = std::max(stepY, glm::length(ny - cy));
+        mostX = std::max(mostX, glm::length(nx)), mostY = std::max(mostY, glm::length(ny));
+    }
+    const double leastX = glm::length(cx) - stepX, leastY = glm::length(cy) - stepY;
+    Slicing s;
+    double ratio = 0, major = 0;
+    if (leastX > mostY) s.alongX = true, ratio = leastX / mostY, major = leastX;
+    else if (leastY > mostX) s.alongX = false, ratio = leastY / mostX, major = leastY;
+    else return s;
+    // Where the minor axis is shorter than kMinSliceLength, n is the major's share of it.
+    const double shortestMajor = eye.z * major / (deepest * deepest);
+    const double n = std::min(ratio, shortestMajor / double(gpu::kMinSliceLength)) * (1 - 1e-3);
+    s.least = std::clamp(n, 1.0, double(gpu::kMaxSlices));
+    return s;
+}
+
+// Can a slice centred in `piece` (every ray of it meeting the ground) read a segment the
+// pass does not reject? `slicing` holds for the pixels whose slices lie in it; `scaleZ` is
+// the largest magnitude of d.z's terms (its float rounding).
+bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, const RayPiece& piece,
+                   const Slicing& slicing, double scaleZ, bool nearHorizon) {
+    const TileOccupancy& occupancy = scene.tileOccupancy;
+    const glm::dvec3 eye(v.eye), ax(v.rayDx), ay(v.rayDy);
+    glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), points[8];
     double range = 0, depth2 = 1e300;
-    for (int k = 0; k < 4; ++k) {
-        const glm::dvec3& dk = d[k];
+    for (int k = 0; k < piece.count; ++k) {
+        const glm::dvec3& dk = piece.d[k];
         double t = eye.z / -dk.z;
         range = std::max(range, t * glm::length(dk));
         glm::dvec2 p = glm::dvec2(eye) + glm::dvec2(dk) * t;
-        quad[k] = p;
+        points[k] = p;
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
         nx = glm::max(nx, glm::abs(glm::dvec2(ax) * dk.z - glm::dvec2(dk) * ax.z));
         ny = glm::max(ny, glm::abs(glm::dvec2(ay) * dk.z - glm::dvec2(dk) * ay.z));
         depth2 = std::min(depth2, dk.z * dk.z);
     }
-    // Near the pass's cut-off; below it every ray of the tile hits the ground.
-    if (!(range < 0.5 * double(gpu::kMaxRange))) return TileKind::Reached;
-    // Every slice's reach, 0.5 (|sx| + |sy|), is at most the pixel's, bounded here; 1%
-    // covers the shader's rounding of it.
-    const double reach = 1.01 * 0.5 * eye.z * (glm::length(nx) + glm::length(ny)) / depth2 + 1e-6;
     // The pixels' hit points carry the float rounding of their rays: of d.z above all,
     // whose relative error grows as the ray grazes the ground (t = eye.z / -d.z), up to
     // 2^-24 of each term's magnitude, so the point moves by range * rounding / |d.z|.
-    const double grazing = range * 8.0 * std::ldexp(scaleZ, -24) / std::sqrt(depth2);
-    const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye))) + grazing;
+    const double rounding = 8.0 * std::ldexp(scaleZ, -24) / std::sqrt(depth2);
+    // Every slice's reach, 0.5 (|sx| + |sy|), with its cut axis divided by its count,
+    // bounded here from its own axes' largest; 1% covers the shader's rounding of it. Near
+    // the horizon, a slice reaching farther than half its range reads nothing
+    // (markings.frag), so that bounds the reach of those that read.
+    const double cutX = slicing.alongX ? slicing.least : 1.0, cutY = slicing.alongX ? 1.0 : slicing.least;
+    const double axes = glm::length(nx) / cutX + glm::length(ny) / cutY;
+    double reach = 1.01 * 0.5 * eye.z * axes / depth2;
+    if (nearHorizon) reach = std::min(reach, 0.5 * range * (1.01 + rounding));
+    reach += 1e-6;
+    const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye))) + range * rounding;
     lo -= pad;
     hi += pad;
-    if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return TileKind::Reached;
+    if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return true;
     // A slice reads the first level whose margin covers its reach (markings.frag's
     // levelFor): those up to the one that covers `reach`.
     const size_t count = std::min({size_t(v.levelCount), occupancy.levels.size(), scene.gpuLevels.size()});
     for (size_t level = 0; level < count; ++level) {
         const gpu::GridLevel& l = scene.gpuLevels[level];
-        if (occupiedUnder(l, occupancy.levels[level], lo, hi) && listedMayReach(scene, l, quad, lo, hi, reach, pad))
-            return TileKind::Reached;
-        if (l.margin >= reach) return TileKind::Ground;
+        if (occupiedUnder(l, occupancy.levels[level], lo, hi) &&
+            listedMayReach(scene, l, std::span(points, piece.count), lo, hi, reach, pad))
+            return true;
+        if (l.margin >= reach) return false;
     }
-    if (count < v.levelCount) return TileKind::Reached; // a level the CPU does not know
+    if (count < v.levelCount) return true; // a level the CPU does not know
     // Past the coarsest margin a slice reads the coarsest level's whole set, where its
     // footprint meets the scene's box.
     const glm::dvec2 sceneLo(v.sceneLo), sceneHi(v.sceneHi);
-    bool meets = occupancy.coarsestListed && lo.x - reach <= sceneHi.x && lo.y - reach <= sceneHi.y &&
-                 hi.x + reach >= sceneLo.x && hi.y + reach >= sceneLo.y;
-    return meets ? TileKind::Reached : TileKind::Ground;
+    return occupancy.coarsestListed && lo.x - reach <= sceneHi.x && lo.y - reach <= sceneHi.y &&
+           hi.x + reach >= sceneLo.x && hi.y + reach >= sceneLo.y;
 }
 
-TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out) {
+// The farthest point from the eye's foot that a slice's pre-test can accept with no reach
+// (TileOccupancy::inkLo, inkHi), or a negative number when none can.
+double farthestInk(const PreparedScene& scene, const gpu::FrameUniforms& v) {
+    const TileOccupancy& o = scene.tileOccupancy;
+    if (!(o.inkLo.x <= o.inkHi.x && o.inkLo.y <= o.inkHi.y)) return -1;
+    const glm::dvec2 eye(v.eye);
+    return glm::length(glm::max(glm::abs(o.inkLo - eye), glm::abs(o.inkHi - eye)));
+}
+
+} // namespace
+
+TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, uint32_t x, uint32_t y) {
+    const glm::dvec3 eye(v.eye), base(v.rayBase), ax(v.rayDx), ay(v.rayDy);
+    if (!(eye.z > 0)) return TileKind::Sky; // every ray misses the ground
+    const glm::dvec2 origin(v.viewOrigin);
+    const glm::dvec2 f0 = origin + glm::dvec2(x, y) * double(gpu::kScreenTile);
+    const glm::dvec2 f1 = origin + glm::min(glm::dvec2(x + 1, y + 1) * double(gpu::kScreenTile), glm::dvec2(v.imageSize));
+    RayPiece tile;
+    tile.count = 4;
+    bool allUp = true, allDown = true;
+    double scaleZ = 0, range = 0; // the largest magnitude of d.z's terms, for its float rounding
+    for (int k = 0; k < 4; ++k) {
+        // Around the rectangle, so the pieces cut from it are polygons in order.
+        glm::dvec2 f(k == 1 || k == 2 ? f1.x : f0.x, k >= 2 ? f1.y : f0.y);
+        const glm::dvec3 d = base + f.x * ax + f.y * ay;
+        tile.d[k] = d;
+        // Far beyond the float rounding of the pixels' own rays. The sign of d.z is affine
+        // over the tile, so one sign at every corner holds inside.
+        double tolerance = 1e-4 * (glm::length(base) + std::abs(f.x) * glm::length(ax) + std::abs(f.y) * glm::length(ay));
+        allUp = allUp && d.z >= tolerance;
+        allDown = allDown && d.z <= -tolerance;
+        scaleZ = std::max(scaleZ, std::abs(base.z) + std::abs(f.x * ax.z) + std::abs(f.y * ay.z));
+        if (d.z < 0) range = std::max(range, eye.z / -d.z * glm::length(d));
+    }
+    if (allUp) return TileKind::Sky;
+    // Every ray of the tile meets the ground well inside the pass's cut-off (the range is
+    // quasi-convex over the tile: largest at a corner).
+    if (allDown && range < 0.5 * double(gpu::kMaxRange))
+        return pieceMayReach(scene, v, tile, leastSlicing(v, tile), scaleZ, false) ? TileKind::Reached : TileKind::Ground;
+    // The horizon crosses the tile (or the cut-off is near). A slice that reads keeps its
+    // reach r within half its range (markings.frag), and its point lies nearly its range
+    // rho from the eye's foot; its pre-test accepts only points within r sqrt 2 of the ink's
+    // box, so it reads nothing once 0.99 rho - 0.71 rho exceeds the farthest ink, surely
+    // once rho > 4 times it. Nothing is left to prove where -d.z is below `keep`: half of
+    // that level for float rounding (rho = eye.z |d| / -d.z, and |d| is at least its
+    // centre's length less the half-diagonal's).
+    const double ink = farthestInk(scene, v);
+    if (ink < 0) return TileKind::Horizon; // no segment passes a pre-test anywhere
+    const glm::dvec2 half = 0.5 * (f1 - f0);
+    const double shortest = glm::length(base + (f0.x + half.x) * ax + (f0.y + half.y) * ay) -
+                            half.x * glm::length(ax) - half.y * glm::length(ay);
+    const double keep = 0.5 * eye.z * shortest / (4.0 * ink + 1.0) - 8.0 * std::ldexp(scaleZ, -24);
+    // Where -d.z is that small, a ray is well within kHorizonSine of level (the pass's
+    // rule applies, and the 0.99 above holds).
+    const double horizon = 0.5 * double(gpu::kHorizonSine) * shortest;
+    if (!(shortest > 0 && keep > 0 && keep < horizon)) return TileKind::Reached;
+    RayPiece near = clipDepth(tile, keep, true);
+    if (near.count == 0) return TileKind::Horizon;
+    // In bands of -d.z halving towards the horizon, each with its own bound on the reach.
+    double top = 0;
+    for (int k = 0; k < near.count; ++k) top = std::max(top, -near.d[k].z);
+    // A pixel's slices lie within half a pixel of its centre along one axis, where -d.z
+    // changes by at most `step`: the centres of the pixels cut into a band lie in it,
+    // widened by that (and meet the ground: the others have no slices).
+    const double step = 0.5 * (std::abs(ax.z) + std::abs(ay.z));
+    const RayPiece below = clipDepth(tile, 0.0, true);
+    for (double upper = top; upper > keep; upper *= 0.5) {
+        const double lower = std::max(keep, 0.5 * upper);
+        const RayPiece band = clipDepth(clipDepth(near, lower, true), upper, false);
+        if (band.count == 0) continue;
+        const RayPiece centres = clipDepth(clipDepth(below, lower - step, true), upper + step, false);
+        if (pieceMayReach(scene, v, band, leastSlicing(v, centres), scaleZ, upper <= horizon)) return TileKind::Reached;
+    }
+    return TileKind::Horizon;
+}
+
+namespace {
+
+// Appends the rectangles covering the tiles of `kind` in `kinds` (rows of n.x): runs along
+// each row, a run extended down while the next row has the same run.
+uint32_t appendRects(const std::vector<TileKind>& kinds, glm::uvec2 n, TileKind kind, std::vector<uint32_t>& out) {
+    struct Open {
+        uint32_t x0, x1, y0, at; // `at`: its second word in `out`
+    };
+    std::vector<Open> open, next;
+    uint32_t rects = 0;
+    for (uint32_t y = 0; y < n.y; ++y) {
+        next.clear();
+        size_t o = 0; // open runs are in x order, as this row's are found
+        for (uint32_t x = 0; x < n.x;) {
+            if (kinds[size_t(y) * n.x + x] != kind) {
+                ++x;
+                continue;
+            }
+            uint32_t x1 = x;
+            while (x1 < n.x && kinds[size_t(y) * n.x + x1] == kind) ++x1;
+            while (o < open.size() && open[o].x0 < x) ++o;
+            if (o < open.size() && open[o].x0 == x && open[o].x1 == x1) {
+                out[open[o].at] = x1 | ((y + 1) << 16); // one row longer
+                next.push_back(open[o]);
+            } else {
+                out.push_back(x | (y << 16));
+                out.push_back(x1 | ((y + 1) << 16));
+                next.push_back({x, x1, y, uint32_t(out.size() - 1)});
+                ++rects;
+            }
+            x = x1;
+        }
+        std::swap(open, next);
+    }
+    return rects;
+}
+
+} // namespace
+
+TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::vector<uint32_t>& out) {
     const glm::uvec2 n = tileCounts(view);
-    // Reached tiles from the front, the sky's from the back, the ground's between (kept
-    // apart from the others until the end).
-    std::vector<uint32_t> cut, ground;
-    size_t front = 0, back = size_t(n.x) * n.y;
+    std::vector<TileKind> kinds(size_t(n.x) * n.y);
+    std::vector<uint32_t> cut;
+    out.clear();
     for (uint32_t y = 0; y < n.y; ++y)
         for (uint32_t x = 0; x < n.x; ++x) {
+            const TileKind kind = kinds[size_t(y) * n.x + x] = classifyTile(scene, view, x, y);
+            if (kind != TileKind::Reached) continue;
             uint32_t packed = x | (y << 16);
             bool whole = (x + 1) * gpu::kScreenTile <= view.imageSize.x && (y + 1) * gpu::kScreenTile <= view.imageSize.y;
-            switch (classifyTile(scene, view, x, y)) {
-            case TileKind::Reached: whole ? void(out[front++] = packed) : cut.push_back(packed); break;
-            case TileKind::Ground: ground.push_back(packed); break;
-            case TileKind::Sky: out[--back] = packed; break;
-            }
+            whole ? out.push_back(packed) : cut.push_back(packed);
         }
-    TileCounts counts{uint32_t(front + cut.size()), uint32_t(front), uint32_t(ground.size())};
-    std::copy(cut.begin(), cut.end(), out.begin() + front);
-    std::copy(ground.begin(), ground.end(), out.begin() + front + cut.size());
+    TileCounts counts;
+    counts.reachedWhole = uint32_t(out.size());
+    out.insert(out.end(), cut.begin(), cut.end());
+    counts.reached = uint32_t(out.size());
+    counts.groundRects = appendRects(kinds, n, TileKind::Ground, out);
+    counts.horizonRects = appendRects(kinds, n, TileKind::Horizon, out);
+    counts.skyRects = appendRects(kinds, n, TileKind::Sky, out);
     return counts;
 }
 

@@ -17,12 +17,27 @@
 // box, in the levels those reaches choose, no cell lists anything (the level's
 // occupancy) or, where few cells lie under it, every segment they list is rejected by
 // the pass's own pre-test (its box around the stroke, widened by the largest reach) for
-// every point of the quadrilateral, so it adds nothing. Anything unproven (the horizon
-// crossing a tile, a range near the pass's cut-off, a buffer the CPU cannot read as the
-// pass does) runs the whole pass.
+// every point of the quadrilateral, so it adds nothing. A slice's reach is its pixel's
+// with the cut axis divided by the fewest slices its pixel can be cut into (the ratio of
+// the axes is that of their affine numerators, bounded over the tile).
+//
+// Where the horizon crosses a tile (or the pass's cut-off is near), the ground under it
+// is unbounded. There a slice that reads keeps its reach within half its range
+// (markings.frag), so past 4 times the farthest ink's distance nothing can be read, and
+// the rest is proven in bands of the ray's depth halving towards the horizon, each with
+// its own quadrilateral and reach bound. A tile proven so is drawn by the variant (it
+// paints the sky where its rays miss the ground). Anything unproven (a buffer the
+// CPU cannot read as the pass does, an eye too low for the bands' rounding) runs the
+// whole pass.
+//
+// The tiles no marking reaches are drawn as rectangles of tiles, merged along rows and
+// down (a sky of 1,800 tiles is a few rectangles): as tiles, their two triangles each cost
+// the sky of a 1280x720 view 12.5 ms on lavapipe against 8.3 ms as rectangles. Where every
+// ray misses the ground, sky.frag writes the sky's constant at the depth its vertices
+// give, without the variant's rays and gl_FragDepth.
 #pragma once
 #include <cstdint>
-#include <span>
+#include <vector>
 
 #include "layout.h"
 #include "marking/prepared_scene.h"
@@ -35,16 +50,19 @@ uint32_t viewTiles(const gpu::FrameUniforms& view);
 enum class TileKind {
     Reached, // some pixel may read a segment the pass does not reject: the whole pass
     Ground,  // every pixel hits the ground and none reaches a marking: transparent black
+    Horizon, // none reaches a marking, and some of its rays may miss the ground: the sky
+             // there (or nothing), transparent black on its ground
     Sky,     // every ray misses the ground: the sky, or nothing
 };
 TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& view, uint32_t x, uint32_t y);
 
-// Writes every tile of the view into `out` (viewTiles(view) words): the reached ones
-// (whole tiles first, then those cut by the view's edge), then the ground's, then the
-// sky's.
+// Lists every tile of the view into `out` (what FrameUniforms says of tileLists): the
+// reached ones, one word each (whole tiles first, then those cut by the view's edge), then
+// the rest as rectangles of tiles, two words each: the ground's, the horizon's, then the
+// sky's. At most 2 viewTiles(view) words.
 struct TileCounts {
-    uint32_t reached = 0, reachedWhole = 0, ground = 0;
+    uint32_t reached = 0, reachedWhole = 0, groundRects = 0, horizonRects = 0, skyRects = 0;
 };
-TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::span<uint32_t> out);
+TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::vector<uint32_t>& out);
 
 } // namespace tarmac
