@@ -188,6 +188,26 @@ TM_INLINE vec2 tm_supportCircle(float t) {
     return vec2((1.0f - t * t) / q, 2.0f * t / q);
 }
 
+// Metres a footprint's window along a dashed segment keeps from the dashes around the gap
+// it lies in, for the marking pass's pre-test to skip it (segment_eval.h's tm_inDashGap):
+// far beyond float's rounding of an arc position (0.25 mm at 2 km).
+#ifdef __cplusplus
+constexpr float kDashGapMargin = 0.01f;
+#else
+const float kDashGapMargin = 0.01;
+#endif
+
+// How steeply a segment's curve can leave its chord: each support arc of less than a half
+// turn lies inside the triangle its end tangents make with the chord, so the curve (their
+// blend) lies within (halfLength - |x|) times this of the chord at x, as well as within its
+// sagitta, halfLength max |t|. Huge where an arc is nearly a half turn or more.
+TM_INLINE float tm_chordSlope(float t1, float t2) {
+    float t = t1 < 0.0f ? -t1 : t1;
+    float u = t2 < 0.0f ? -t2 : t2;
+    t = t > u ? t : u;
+    return t < 0.99f ? 2.0f * t / (1.0f - t * t) : 1e30f;
+}
+
 // One level of the grid pyramid: square cells that list every segment whose stroke,
 // widened by `margin`, reaches them. A footprint slice whose reach is at most `margin`
 // finds everything that can cover it in the cell holding its centre.

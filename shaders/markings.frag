@@ -92,10 +92,24 @@ void addSegment(inout Accum a, uint id, vec2 p0, vec2 jx, vec2 jy, vec2 outline[
     // A cell lists every segment whose widened stroke reaches any of it, but a pixel's
     // footprint is far smaller than a cell: reject, before the full evaluation, the
     // segments whose stroke lies beyond the footprint. The curve stays within the larger
-    // of its support arcs' sagittas, (L/2) |s| / (1 + c), of the chord.
+    // of its support arcs' sagittas, (L/2) |s| / (1 + c), of the chord, and within their
+    // end tangents' triangles (tm_chordSlope): a point within `pad` of the curve at x lies
+    // within the offset the curve may have at |x| - pad (a long curved segment's band
+    // would otherwise hold every pixel beside it, its ends' too).
     float bulge = s.halfLength * max(abs(s.halfTan1), abs(s.halfTan2));
     float pad = kPastEndReach * s.reach + reach;
-    if (abs(p.x) > s.halfLength + pad || abs(p.y) > bulge + pad) return;
+    float offset = min(bulge, 1.001 * tm_chordSlope(s.halfTan1, s.halfTan2) * max(s.halfLength - abs(p.x) + pad, 0.0));
+    if (abs(p.x) > s.halfLength + pad || abs(p.y) > offset + pad) return;
+    // On a straight segment the arc position is the chord's (segment_eval.h's nearest
+    // point is p.x clamped, exactly), so a footprint within one of its gaps is known to
+    // add nothing: beside a dashed centre line close up, most pixels are in a gap.
+    if (s.halfTan1 == 0.0 && s.halfTan2 == 0.0) {
+        vec2 dash = vec2(markings[s.marking].dashOn, markings[s.marking].dashOff);
+        float arc = s.arcStart + clamp(p.x, -s.halfLength, s.halfLength) + s.halfLength;
+        float along = 0.5 * (abs(dot(jx, s.dir)) + abs(dot(jy, s.dir)));
+        if (tm_inDashGap(arc, along, dash.x, dash.y, s.arcStart, s.arcStart + 2.0 * s.halfLength, kDashGapMargin))
+            return;
+    }
     if (s.marking != a.marking) {
         flushMarking(a);
         if (a.stopWhenOpaque && a.overAlpha >= kOpaque) return;

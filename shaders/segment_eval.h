@@ -199,6 +199,20 @@ TM_FN tm_real tm_halfDiscCoverage(tm_real2 rel, tm_real2 outward, tm_real cut, t
 // Whether arc position s is on a dash.
 TM_FN bool tm_onDash(tm_real s, tm_real on, tm_real period) { return s - floor(s / period) * period < on; }
 
+// Whether the window [s - r, s + r] of arc positions, widened by `margin`, lies inside one
+// gap between dashes and inside the segment's own arc positions [arcStart, arcEnd]: there
+// tm_dashCoverage is exactly 0 (no dash reaches the window, and the pattern's ends, which
+// lie beyond it, add nothing), whatever the segment's ends are. The marking pass's
+// pre-test skips such a segment where its arc position is exact (a straight one).
+TM_FN bool tm_inDashGap(tm_real s, tm_real r, tm_real on, tm_real off, tm_real arcStart, tm_real arcEnd,
+                        tm_real margin) {
+    tm_real period = on + off;
+    tm_real from = s - r - margin, to = s + r + margin;
+    if (!(on > tm_real(0)) || !(off > tm_real(0)) || from < arcStart || to > arcEnd) return false;
+    tm_real phase = from - floor(from / period) * period;
+    return phase >= on && phase + (to - from) <= period;
+}
+
 // Fraction of the footprint along the curve that falls on dashes: the periodic on/off
 // pattern integrated against the footprint's extent (widths a, b) around arc position s.
 // The pattern lives on [lo, hi], the polyline's open ends (or far away past joins);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <span>
 
+#include "marking/segment_math.h"
+
 namespace tarmac {
 
 namespace {
@@ -64,17 +66,37 @@ bool listedMayReach(const PreparedScene& p, const gpu::GridLevel& l, std::span<c
         const gpu::Segment& s = p.gpuSegments[id];
         if (s.marking >= p.gpuMarkings.size()) return;
         const glm::dvec2 mid(s.mid), dir(s.dir), n(-dir.y, dir.x);
-        // The pre-test's box, widened by the largest reach and the quadrilateral's slack.
+        // The pre-test's region, widened by the largest reach and the quadrilateral's slack,
+        // against the quadrilateral's box in the segment's frame: its offset bound falls
+        // with |x|, so the box's point nearest the chord's middle bounds it.
         const double widen = double(gpu::kPastEndReach) * s.reach + reach + 1.5 * pad;
-        const double x = (s.halfLength + widen) * (1 + 1e-4);
-        const double y = (s.halfLength * std::max(std::abs(s.halfTan1), std::abs(s.halfTan2)) + widen) * (1 + 1e-4);
         double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
         for (const glm::dvec2& q : quad) {
             glm::dvec2 r = q - mid;
             double px = glm::dot(r, dir), py = glm::dot(r, n);
             xlo = std::min(xlo, px), xhi = std::max(xhi, px), ylo = std::min(ylo, py), yhi = std::max(yhi, py);
         }
-        if (!(xlo > x || xhi < -x || ylo > y || yhi < -y)) reached = true;
+        const double nearX = xlo <= 0 && xhi >= 0 ? 0 : std::min(std::abs(xlo), std::abs(xhi));
+        const double nearY = ylo <= 0 && yhi >= 0 ? 0 : std::min(std::abs(ylo), std::abs(yhi));
+        const double bulge = s.halfLength * std::max(std::abs(s.halfTan1), std::abs(s.halfTan2));
+        const double slope = 1.01 * double(gpu::tm_chordSlope(s.halfTan1, s.halfTan2));
+        const double offset = std::min(bulge, slope * std::max(s.halfLength - nearX + widen, 0.0));
+        if (!(nearX <= (s.halfLength + widen) * (1 + 1e-4) && nearY <= (offset + widen) * (1 + 1e-4))) return;
+        // A straight dashed segment adds nothing where every point's window along it lies
+        // in one gap (the pass's tm_inDashGap, with room for the float rounding of its arc
+        // positions): its arc position is its chord's, clamped to the segment.
+        if (s.halfTan1 == 0 && s.halfTan2 == 0) {
+            const gpu::Marking& m = p.gpuMarkings[s.marking];
+            const double length = 2.0 * s.halfLength, start = s.arcStart;
+            auto arc = [&](double x) { return start + std::clamp(x, -double(s.halfLength), double(s.halfLength)) + s.halfLength; };
+            const double a0 = arc(xlo - 1.5 * pad), a1 = arc(xhi + 1.5 * pad);
+            const double rounding = 1e-5 * (std::abs(start) + length);
+            const double margin = double(gpu::kDashGapMargin) + 0.01 + rounding;
+            if (eval64::tm_inDashGap(0.5 * (a0 + a1), 0.5 * (a1 - a0) + reach, m.dashOn, m.dashOff, start,
+                                     start + length, margin))
+                return;
+        }
+        reached = true;
     };
     for (uint32_t row = cells.r0; row <= cells.r1 && !reached; ++row)
         for (uint32_t column = cells.c0; column <= cells.c1 && !reached; ++column)
