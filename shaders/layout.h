@@ -18,9 +18,11 @@ using mat4 = glm::mat4;
 using uvec2 = glm::uvec2;
 using uint = uint32_t;
 #define TM_CONST constexpr uint32_t
+#define TM_FLOAT constexpr float
 #define TM_INLINE inline constexpr
 #else
 #define TM_CONST const uint
+#define TM_FLOAT const float
 #define TM_INLINE
 #endif
 
@@ -59,43 +61,23 @@ TM_CONST kSegSharpJoin = 16u;
 // not applied, both ends keep their round discs and the marking pass combines them by
 // max close up. The GPU compares the half-float Segment.joinTurns against it, so the CPU
 // sets kSegSharpJoin from those same half floats (marking/curve.cpp, setJoinCut).
-#ifdef __cplusplus
-constexpr float kSharpHalfTurn = 0.5235988f;
-#else
-const float kSharpHalfTurn = 0.5235988;
-#endif
+TM_FLOAT kSharpHalfTurn = 0.5235988f;
 // Past the end of a segment its stroke runs on to the join's cut, at most 30 degrees from
 // the end's normal (sharper joins are not cut): within 1.155 reach of the chord's frame
 // box on either axis (reach (tan 30 sin + cos) <= reach sqrt(4/3)). The pass rejects
 // segments beyond it, and the overlap shares look no further (marking/overlap.cpp).
-#ifdef __cplusplus
-constexpr float kPastEndReach = 1.2f;
-#else
-const float kPastEndReach = 1.2;
-#endif
+TM_FLOAT kPastEndReach = 1.2f;
 // The marking pass leaves footprints shorter than this (metres) along their long axis
 // whole (markings.frag): the straight-edge model is exact enough there, and slicing costs
 // a lookup per slice. The screen tiles' proof counts the slices the same way.
-#ifdef __cplusplus
-constexpr float kMinSliceLength = 0.5f;
-#else
-const float kMinSliceLength = 0.5;
-#endif
+TM_FLOAT kMinSliceLength = 0.5f;
 // A slice's ray within this sine of level (about 6 degrees) is near the horizon, where a
 // slice whose footprint reaches past half its range reads nothing (markings.frag); the
 // screen tiles' proof relies on it.
-#ifdef __cplusplus
-constexpr float kHorizonSine = 0.1f;
-#else
-const float kHorizonSine = 0.1;
-#endif
+TM_FLOAT kHorizonSine = 0.1f;
 // Rays meeting the ground farther than this (metres) are treated as the horizon (ray.h);
 // the screen tiles' proof keeps clear of it.
-#ifdef __cplusplus
-constexpr float kMaxRange = 1.0e7f;
-#else
-const float kMaxRange = 1.0e7;
-#endif
+TM_FLOAT kMaxRange = 1.0e7f;
 // The upper 16 bits scale the segment's coverage: 0 for scene segments (density 1), else
 // the IEEE half-float bits of a stand-in's density, the painted fraction of its area.
 TM_CONST kSegDensityShift = 16u;
@@ -191,11 +173,7 @@ TM_INLINE vec2 tm_supportCircle(float t) {
 // Metres a footprint's window along a dashed segment keeps from the dashes around the gap
 // it lies in, for the marking pass's pre-test to skip it (segment_eval.h's tm_inDashGap):
 // far beyond float's rounding of an arc position (0.25 mm at 2 km).
-#ifdef __cplusplus
-constexpr float kDashGapMargin = 0.01f;
-#else
-const float kDashGapMargin = 0.01;
-#endif
+TM_FLOAT kDashGapMargin = 0.01f;
 
 // How steeply a segment's curve can leave its chord: each support arc of less than a half
 // turn lies inside the triangle its end tangents make with the chord, so the curve (their

@@ -273,8 +273,13 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
     if (allUp) return TileKind::Sky;
     // Every ray of the tile meets the ground well inside the pass's cut-off (the range is
     // quasi-convex over the tile: largest at a corner).
+    // The bound on the slices' count tightens the reach, at a cost: only where the pixel's
+    // own reach leaves the tile unproven (a smaller reach proves a superset).
     if (allDown && range < 0.5 * double(gpu::kMaxRange))
-        return pieceMayReach(scene, v, tile, leastSlicing(v, tile), scaleZ, false) ? TileKind::Reached : TileKind::Ground;
+        return pieceMayReach(scene, v, tile, Slicing{}, scaleZ, false) &&
+                       pieceMayReach(scene, v, tile, leastSlicing(v, tile), scaleZ, false)
+                   ? TileKind::Reached
+                   : TileKind::Ground;
     // The horizon crosses the tile (or the cut-off is near). A slice that reads keeps its
     // reach r within half its range (markings.frag), and its point lies nearly its range
     // rho from the eye's foot; its pre-test accepts only points within r sqrt 2 of the ink's
@@ -306,8 +311,10 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
         const double lower = std::max(keep, 0.5 * upper);
         const RayPiece band = clipDepth(clipDepth(near, lower, true), upper, false);
         if (band.count == 0) continue;
+        const bool nearHorizon = upper <= horizon;
+        if (!pieceMayReach(scene, v, band, Slicing{}, scaleZ, nearHorizon)) continue;
         const RayPiece centres = clipDepth(clipDepth(below, lower - step, true), upper + step, false);
-        if (pieceMayReach(scene, v, band, leastSlicing(v, centres), scaleZ, upper <= horizon)) return TileKind::Reached;
+        if (pieceMayReach(scene, v, band, leastSlicing(v, centres), scaleZ, nearHorizon)) return TileKind::Reached;
     }
     return TileKind::Horizon;
 }
