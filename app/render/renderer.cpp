@@ -215,6 +215,7 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
         }
     }
     std::memcpy(static_cast<char*>(s.uniforms.mapped) + offset, &u, sizeof u);
+    s.viewUniforms[s.views - 1] = u;
     return offset;
 }
 
@@ -277,10 +278,11 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     // The view's tiles: those a marking may reach through the whole pass, the rest (listed
     // after them) through its variant without lookups. Unlisted (statistics, brute force,
     // --every-tile), the whole pass runs as one full-screen triangle (tiles.vert).
-    gpu::FrameUniforms u;
-    std::memcpy(&u, static_cast<const char*>(r.slots.at(slot).uniforms.mapped) + viewOffset, sizeof u);
+    const FrameSlot& s = r.slots.at(slot);
+    const size_t view = viewOffset / r.uniformStride;
+    const gpu::FrameUniforms& u = s.viewUniforms[view];
     if (!u.tilesListed) return vkCmdDraw(cmd, 3, 1, 0, 0);
-    const TileCounts& counts = r.slots.at(slot).viewTiles[viewOffset / r.uniformStride];
+    const TileCounts& counts = s.viewTiles[view];
     const uint32_t reached = u.reachedTiles;
     // The rectangles of unreached tiles the variant draws: the ground's, then those the
     // horizon crosses. Blended over, what they would add is nothing on the ground

@@ -36,7 +36,9 @@ struct FrameSlot {
     uint32_t tileWords = 0; // of `tiles`, used since then
     uint64_t tilesInViews = 0, tilesReached = 0; // since then: what listTiles found
     double tileListMs = 0;                       // and the CPU time it took
-    TileCounts viewTiles[kMaxViewsPerFrame];     // each view's, for drawing them
+    // Each view as written (uniforms also in `uniforms`), for drawing its tiles.
+    gpu::FrameUniforms viewUniforms[kMaxViewsPerFrame];
+    TileCounts viewTiles[kMaxViewsPerFrame];
     std::vector<uint32_t> tileScratch;           // where a view's list is made
 };
 

@@ -146,35 +146,39 @@ struct Slicing {
     double least = 1;    // n is at least this
     bool alongX = false; // the slices cut jx (else jy)
 };
+
+// The footprint axes' numerators at ray d (ray.h: j = eye.z N / d.z^2 up to sign), affine
+// in d.
+struct Numerators {
+    glm::dvec2 x, y;
+};
+Numerators numerators(const gpu::FrameUniforms& v, const glm::dvec3& d) {
+    const glm::dvec3 ax(v.rayDx), ay(v.rayDy);
+    return {glm::dvec2(ax) * d.z - glm::dvec2(d) * ax.z, glm::dvec2(ay) * d.z - glm::dvec2(d) * ay.z};
+}
+
 Slicing leastSlicing(const gpu::FrameUniforms& v, const RayPiece& centres) {
-    const glm::dvec3 eye(v.eye), ax(v.rayDx), ay(v.rayDy);
-    auto numerators = [&](const glm::dvec3& d, glm::dvec2& nx, glm::dvec2& ny) {
-        nx = glm::dvec2(ax) * d.z - glm::dvec2(d) * ax.z;
-        ny = glm::dvec2(ay) * d.z - glm::dvec2(d) * ay.z;
-    };
     glm::dvec3 centroid(0);
     double deepest = 0;
     for (int k = 0; k < centres.count; ++k) {
         centroid += centres.d[k] / double(centres.count);
         deepest = std::max(deepest, -centres.d[k].z);
     }
-    glm::dvec2 cx, cy;
-    numerators(centroid, cx, cy);
+    const Numerators c = numerators(v, centroid);
     double stepX = 0, stepY = 0, mostX = 0, mostY = 0;
     for (int k = 0; k < centres.count; ++k) {
-        glm::dvec2 nx, ny;
-        numerators(centres.d[k], nx, ny);
-        stepX = std::max(stepX, glm::length(nx - cx)), stepY = std::max(stepY, glm::length(ny - cy));
-        mostX = std::max(mostX, glm::length(nx)), mostY = std::max(mostY, glm::length(ny));
+        const Numerators n = numerators(v, centres.d[k]);
+        stepX = std::max(stepX, glm::length(n.x - c.x)), stepY = std::max(stepY, glm::length(n.y - c.y));
+        mostX = std::max(mostX, glm::length(n.x)), mostY = std::max(mostY, glm::length(n.y));
     }
-    const double leastX = glm::length(cx) - stepX, leastY = glm::length(cy) - stepY;
+    const double leastX = glm::length(c.x) - stepX, leastY = glm::length(c.y) - stepY;
     Slicing s;
     double ratio = 0, major = 0;
     if (leastX > mostY) s.alongX = true, ratio = leastX / mostY, major = leastX;
     else if (leastY > mostX) s.alongX = false, ratio = leastY / mostX, major = leastY;
     else return s;
     // Where the minor axis is shorter than kMinSliceLength, n is the major's share of it.
-    const double shortestMajor = eye.z * major / (deepest * deepest);
+    const double shortestMajor = double(v.eye.z) * major / (deepest * deepest);
     const double n = std::min(ratio, shortestMajor / double(gpu::kMinSliceLength)) * (1 - 1e-3);
     s.least = std::clamp(n, 1.0, double(gpu::kMaxSlices));
     return s;
@@ -186,7 +190,7 @@ Slicing leastSlicing(const gpu::FrameUniforms& v, const RayPiece& centres) {
 bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, const RayPiece& piece,
                    const Slicing& slicing, double scaleZ, bool nearHorizon) {
     const TileOccupancy& occupancy = scene.tileOccupancy;
-    const glm::dvec3 eye(v.eye), ax(v.rayDx), ay(v.rayDy);
+    const glm::dvec3 eye(v.eye);
     glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), points[8];
     double range = 0, depth2 = 1e300;
     for (int k = 0; k < piece.count; ++k) {
@@ -197,8 +201,9 @@ bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, cons
         points[k] = p;
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
-        nx = glm::max(nx, glm::abs(glm::dvec2(ax) * dk.z - glm::dvec2(dk) * ax.z));
-        ny = glm::max(ny, glm::abs(glm::dvec2(ay) * dk.z - glm::dvec2(dk) * ay.z));
+        const Numerators n = numerators(v, dk);
+        nx = glm::max(nx, glm::abs(n.x));
+        ny = glm::max(ny, glm::abs(n.y));
         depth2 = std::min(depth2, dk.z * dk.z);
     }
     // The pixels' hit points carry the float rounding of their rays: of d.z above all,
