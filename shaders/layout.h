@@ -31,10 +31,11 @@ TM_CONST kBindingSegments = 1;  // readonly buffer Segment[]
 TM_CONST kBindingMarkings = 2;  // readonly buffer Marking[]
 TM_CONST kBindingCellTable = 3; // readonly buffer uvec2[] (list1: hash table of cells)
 TM_CONST kBindingCellLists = 4; // readonly buffer uint[] (list2: count, then segment ids)
-TM_CONST kBindingUnused5 = 5;   // (was the ground image: the pass now blends and depth-tests)
+TM_CONST kBindingFillPieces = 5; // readonly buffer FillPiece[] (the filled regions' boundaries)
 TM_CONST kBindingLevels = 6;    // readonly buffer GridLevel[] (the grid pyramid, finest first)
 TM_CONST kBindingStats = 7;     // buffer PassStats: segments evaluated, when asked for
 TM_CONST kBindingTileLists = 8; // readonly buffer uint[]: the frame slot's views' screen tiles
+TM_CONST kBindingFillRegions = 9; // readonly buffer FillRegion[] (colour and fill rule)
 // Set 1, ground pass only: the material's base colour texture.
 TM_CONST kBindingMaterialTexture = 0;
 // Set 2, the bitmap method's marking pass only (shaders/bitmap.frag).
@@ -186,6 +187,46 @@ TM_INLINE float tm_chordSlope(float t1, float t2) {
     return t < 0.99f ? 2.0f * t / (1.0f - t * t) : 1e30f;
 }
 
+// Filled regions (pavement, shoulders, grass: marking/fill_grid.h) have their own grid
+// pyramid, after the markings' levels in the same buffers. A cell's list holds, for each
+// region that reaches it, a header word and then the ids of that region's boundary pieces
+// that reach the cell widened by the level's margin (none where the cell lies inside).
+// The header carries the winding number, at the cell's reference point, of the polygon
+// of the pieces' chords, from which the pass finds the winding at any point of the cell.
+TM_CONST kFillHeader = 0x80000000u;
+TM_CONST kFillRegionMask = 0x1FFFFFu;  // bits 0-20: the region
+TM_CONST kFillWindingShift = 21u;      // bits 21-28: winding + kFillWindingBias
+TM_CONST kFillWindingBias = 128u;
+TM_CONST kFillPointShift = 29u;        // bits 29-30: which reference point (kFillPoints)
+// FillRegion.rule
+TM_CONST kFillEvenOdd = 0u;
+TM_CONST kFillNonZero = 1u;
+
+// A cell's reference points, in cell units from its lower-left corner: the first that keeps
+// clear of every chord listed there (marking/fill_grid.cpp), so that the pass's float
+// test of which side of a chord it lies on agrees with the CPU's exact winding.
+TM_INLINE vec2 tm_fillPoint(uint k) {
+    return k == 0u ? vec2(0.5f, 0.5f) : k == 1u ? vec2(0.8137f, 0.6711f) : k == 2u ? vec2(0.2719f, 0.7923f) : vec2(0.6329f, 0.1787f);
+}
+
+// One boundary piece of a filled region: its curve is a Segment's (the chord p1 p2 and the
+// support circles' half-angle tangents), oriented along its ring. The end points are
+// stored, not the chord frame, so that the piece after it starts at the very same float
+// point: the pass counts a ray through a shared vertex once.
+struct FillPiece {
+    vec2 p1;  // scene-local metres
+    vec2 p2;
+    float halfTan1, halfTan2;
+    uint region; // index into FillRegion[]
+    uint pad0;
+};
+
+struct FillRegion {
+    vec4 color; // linear RGB, alpha = opacity
+    uint rule;  // kFillEvenOdd or kFillNonZero
+    uint pad0, pad1, pad2;
+};
+
 // One level of the grid pyramid: square cells that list every segment whose stroke,
 // widened by `margin`, reaches them. A footprint slice whose reach is at most `margin`
 // finds everything that can cover it in the cell holding its centre.
@@ -273,7 +314,12 @@ struct FrameUniforms {
     uint reachedTiles;
     uint tilesListed;
     uint showSkippedTiles; // 1: tiles without lookups are tinted (kOutputColor) or full (kOutputCoverage)
-    uint pad0, pad1;
+    // The filled regions' pyramid: levels[firstFillLevel + k] for k < fillLevelCount, none
+    // when 0; a fill list's count read past longestFillList is not believed.
+    uint firstFillLevel;
+    uint fillLevelCount;
+    uint longestFillList;
+    uint pad0, pad1, pad2;
 };
 
 // The bitmap's geometry (std140). Fine texel (i, j) covers scene-local
@@ -320,7 +366,8 @@ static_assert(sizeof(Segment) == 56, "Segment must match std430");
 static_assert(sizeof(GridLevel) == 48, "GridLevel must match std430");
 static_assert(sizeof(PassStats) == 48, "PassStats must match std430");
 static_assert(sizeof(Marking) == 48, "Marking must match std430");
-static_assert(sizeof(FrameUniforms) == 256, "FrameUniforms must match std140");
+static_assert(sizeof(FrameUniforms) == 272, "FrameUniforms must match std140");
+static_assert(sizeof(FillPiece) == 32 && sizeof(FillRegion) == 32, "fill structs must match std430");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
 static_assert(sizeof(BitmapInfo) == 48, "BitmapInfo must match std140");
 static_assert(offsetof(BitmapInfo, columns) == 16 && offsetof(BitmapInfo, coarseSize) == 40, "BitmapInfo offsets");
@@ -332,7 +379,7 @@ static_assert(offsetof(GridLevel, cellSize) == 8 && offsetof(GridLevel, columns)
 static_assert(offsetof(Marking, dashOn) == 16 && offsetof(Marking, lines) == 28, "Marking offsets");
 static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, rayBase) == 80 && offsetof(FrameUniforms, sceneLo) == 160 &&
                   offsetof(FrameUniforms, imageSize) == 176 && offsetof(FrameUniforms, variant) == 200 &&
-                  offsetof(FrameUniforms, viewOrigin) == 224,
+                  offsetof(FrameUniforms, viewOrigin) == 224 && offsetof(FrameUniforms, firstFillLevel) == 248,
               "FrameUniforms offsets");
 static_assert(offsetof(GroundPush, raised) == 16, "GroundPush offsets");
 static_assert(offsetof(OverlayPush, viewport) == 16 && offsetof(OverlayPush, offset) == 24, "OverlayPush offsets");

@@ -171,8 +171,9 @@ uvec2 listAt(uint at, uint longest) {
     return uvec2(at + 1u, min(min(cellLists[at], words - at - 1u), longest));
 }
 
-// The list of the level's cell holding p0: (first id's offset, count), or an empty one.
-uvec2 cellRange(uint level, vec2 p0) {
+// The list of the level's cell holding p0: (first id's offset, count), or an empty one;
+// a count above `longest` is not believed.
+uvec2 cellRangeIn(uint level, vec2 p0, uint longest) {
     GridLevel l = levels[level];
     vec2 g = (p0 - l.origin) / l.cellSize;
     if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < float(l.columns) && g.y < float(l.rows))) return uvec2(0u);
@@ -210,8 +211,10 @@ uvec2 cellRange(uint level, vec2 p0) {
         at += offset;
         if (cellLists[at] >= kCellSplit) return uvec2(0u); // children are not split
     }
-    return listAt(at, frame.longestCellList);
+    return listAt(at, longest);
 }
+
+uvec2 cellRange(uint level, vec2 p0) { return cellRangeIn(level, p0, frame.longestCellList); }
 
 // The finest level whose margin covers `reach`, or levelCount when none does.
 uint levelFor(float reach) {
@@ -232,6 +235,8 @@ uvec2 footprintList(vec2 p0, vec2 jx, vec2 jy, float reach) {
     if (any(lessThan(p0 + extent, frame.sceneLo)) || any(greaterThan(p0 - extent, frame.sceneHi))) return uvec2(0u);
     return listAt(frame.coarsestList, frame.longestCellList);
 }
+
+#include "fills.h"
 
 void main() {
     GroundHit h = groundHit(frame, gl_FragCoord.xy);
@@ -263,7 +268,7 @@ void main() {
             GroundHit farEdge = groundHit(frame, gl_FragCoord.xy + (alongX ? vec2(0.5, 0.0) : vec2(0.0, -0.5)));
             GroundHit nearEdge = groundHit(frame, gl_FragCoord.xy - (alongX ? vec2(0.5, 0.0) : vec2(0.0, -0.5)));
             float tFar = max(farEdge.hit ? farEdge.t : 1e30, nearEdge.hit ? nearEdge.t : 1e30);
-            if (tFar <= 2.0 * h.t && footprintList(h.p0, 2.0 * jx, 2.0 * jy, length(jx) + length(jy)).y == 0u) n = 0u;
+            if (frame.fillLevelCount == 0u && tFar <= 2.0 * h.t && footprintList(h.p0, 2.0 * jx, 2.0 * jy, length(jx) + length(jy)).y == 0u) n = 0u;
         }
         sliceCount = n;
         for (uint i = 0u; i < n; ++i) {
@@ -312,8 +317,8 @@ void main() {
             outline[1] = 0.5 * (sx - sy);
             outline[2] = 0.5 * (sx + sy);
             outline[3] = 0.5 * (sy - sx);
-            // Only where there is something to cut.
-            if (range.y > 0u) {
+            // Only where there is something to cut (a filled region may be anywhere).
+            if (range.y > 0u || frame.fillLevelCount > 0u) {
                 float lo = offset - 0.5 / float(n), hi = offset + 0.5 / float(n);
                 vec2 corner[4];
                 bool usable = true;
@@ -333,8 +338,20 @@ void main() {
             flushMarking(a);
             evaluated += a.evaluated;
             float sumScale = a.sumAlpha > 1.0 ? 1.0 / a.sumAlpha : 1.0;
-            color += mix(a.overColor, a.sumColor * sumScale, a.farWeight);
-            alpha += mix(a.overAlpha, min(a.sumAlpha, 1.0), a.farWeight);
+            vec3 sliceColor = mix(a.overColor, a.sumColor * sumScale, a.farWeight);
+            float sliceAlpha = mix(a.overAlpha, min(a.sumAlpha, 1.0), a.farWeight);
+            // The markings lie on the filled regions, over them. Slice by slice: a
+            // region's area within a slice's outline is its covered fraction of the slice
+            // only where the slice is nearly affine, as the slices are made to be (the whole
+            // pixel's outline, taken at once, weighs its far part by its ground area: at
+            // 1 km on the approach its mean error was 0.03 against 0.002 by slices).
+            if (frame.fillLevelCount > 0u) {
+                vec4 fill = fillLayer(s.p0, outline);
+                sliceColor += (1.0 - sliceAlpha) * fill.rgb;
+                sliceAlpha += (1.0 - sliceAlpha) * fill.a;
+            }
+            color += sliceColor;
+            alpha += sliceAlpha;
             coverage += mix(a.overCoverage, min(a.sumCoverage, 1.0), a.farWeight);
         }
         float inv = n > 0u ? 1.0 / float(n) : 0.0;

@@ -72,6 +72,13 @@ target_compile_options(tarmac_bordered_far_tests PRIVATE ${TARMAC_WARNINGS})
 add_dependencies(tarmac_bordered_far_tests tarmac)
 gtest_discover_tests(tarmac_bordered_far_tests PROPERTIES LABELS render)
 
+# Issue 19: filled regions against the reference's layers.
+add_executable(tarmac_fill_tests test_fills.cpp)
+target_link_libraries(tarmac_fill_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
+target_compile_options(tarmac_fill_tests PRIVATE ${TARMAC_WARNINGS})
+add_dependencies(tarmac_fill_tests tarmac)
+gtest_discover_tests(tarmac_fill_tests PROPERTIES LABELS render)
+
 add_executable(tarmac_far_field_targets test_far_field_targets.cpp)
 target_link_libraries(tarmac_far_field_targets PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
 add_dependencies(tarmac_far_field_targets tarmac)

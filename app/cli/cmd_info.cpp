@@ -59,6 +59,13 @@ int runInfo(const std::vector<std::string>& args) {
     std::printf("scene: %s\n", s.scene.source.c_str());
     for (const std::string& line : details) std::printf("%s\n", line.c_str());
     std::printf("markings: %zu\nsegments: %zu\n", s.scene.markings.size(), s.segments.size());
+    if (!s.scene.regions.empty()) {
+        const FillGridStats& f = s.fills.stats;
+        std::printf("filled regions: %zu, %zu boundary pieces; fill pyramid: %zu levels, %zu headers (%zu cells inside a region), "
+                    "%zu piece entries, longest list %u words, %zu cells without a clear reference point\n",
+                    s.scene.regions.size(), f.pieces, s.fills.levels.size(), f.headers, f.insideCells, f.pieceEntries,
+                    s.fills.longestList, f.crowdedPoints);
+    }
     std::printf("extent: (%.1f, %.1f) to (%.1f, %.1f), %.0f x %.0f m\n", lo.x, lo.y, hi.x, hi.y, hi.x - lo.x, hi.y - lo.y);
     std::printf("ground: %zu meshes, %zu triangles (%zu flat, %zu raised draws, %zu below the ground dropped), %zu textures\n",
                 s.scene.ground.size(), s.groundTriangles, s.flatDraws.size(), s.raisedDraws.size(), s.droppedTriangles,

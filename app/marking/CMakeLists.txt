@@ -1,1 +1,1 @@
-tarmac_layer(marking SOURCES cell_split.cpp curve.cpp grid.cpp overlap.cpp gpu_image_check.cpp grid_pyramid.cpp hulls.cpp overfull_cells.cpp prepared_scene.cpp seed_grid.cpp stand_ins.cpp tile_occupancy.cpp LAYERS scene LINK tarmac_shader_interface)
+tarmac_layer(marking SOURCES cell_split.cpp curve.cpp grid.cpp overlap.cpp gpu_image_check.cpp grid_pyramid.cpp hulls.cpp overfull_cells.cpp prepared_scene.cpp fill_grid.cpp seed_grid.cpp stand_ins.cpp tile_occupancy.cpp LAYERS scene LINK tarmac_shader_interface)

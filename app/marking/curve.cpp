@@ -141,25 +141,34 @@ void setJoinCut(CurveSegment& before, CurveSegment& after) {
     after.joinTurn1 = half - turn;  // from -tb (outward at the start) to minus it: the same line
 }
 
+std::vector<CurveSegment> polylineSegments(const std::vector<glm::dvec2>& points,
+                                           const std::vector<glm::dvec2>& fileNormals, bool closedLine, bool smooth) {
+    std::vector<CurveSegment> out;
+    std::vector<glm::dvec2> pts = distinctPoints(points, closedLine);
+    bool closed = closedLine && pts.size() >= 3;
+    if (pts.size() < 2) return out;
+    std::vector<glm::dvec2> normals = pts.size() == points.size() ? fileNormals : std::vector<glm::dvec2>{};
+    std::vector<glm::dvec2> tan = polylineTangents(pts, normals, closed);
+    size_t count = closed ? pts.size() : pts.size() - 1;
+    for (size_t i = 0; i < count; ++i) {
+        size_t j = (i + 1) % pts.size();
+        glm::dvec2 chordDir = glm::normalize(pts[j] - pts[i]);
+        if (smooth)
+            appendSplit(out, pts[i], tan[i], pts[j], tan[j], 0);
+        else
+            out.push_back(makeSegment(pts[i], chordDir, pts[j], chordDir));
+    }
+    return out;
+}
+
 std::vector<CurveSegment> buildSegments(const Scene& scene) {
     std::vector<CurveSegment> out;
     for (size_t mi = 0; mi < scene.markings.size(); ++mi) {
         const Marking& m = scene.markings[mi];
-        std::vector<glm::dvec2> pts = distinctPoints(m.points, m.closed);
-        bool closed = m.closed && pts.size() >= 3;
-        if (pts.size() < 2) continue;
-        std::vector<glm::dvec2> normals = pts.size() == m.points.size() ? m.normals : std::vector<glm::dvec2>{};
-        std::vector<glm::dvec2> tan = polylineTangents(pts, normals, closed);
-        size_t count = closed ? pts.size() : pts.size() - 1;
+        bool closed = m.closed && distinctPoints(m.points, true).size() >= 3;
         size_t first = out.size();
-        for (size_t i = 0; i < count; ++i) {
-            size_t j = (i + 1) % pts.size();
-            glm::dvec2 chordDir = glm::normalize(pts[j] - pts[i]);
-            if (m.smooth)
-                appendSplit(out, pts[i], tan[i], pts[j], tan[j], 0);
-            else
-                out.push_back(makeSegment(pts[i], chordDir, pts[j], chordDir));
-        }
+        std::vector<CurveSegment> line = polylineSegments(m.points, m.normals, m.closed, m.smooth);
+        out.insert(out.end(), line.begin(), line.end());
         double arc = 0;
         for (size_t k = first; k < out.size(); ++k) {
             out[k].halfWidth = 0.5 * m.width;

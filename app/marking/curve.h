@@ -60,6 +60,11 @@ CurveSegment makeSegment(glm::dvec2 p1, glm::dvec2 t1, glm::dvec2 p2, glm::dvec2
 // half turn, marks both segments gpu::kSegSharpJoin.
 void setJoinCut(CurveSegment& before, CurveSegment& after);
 
+// One polyline's segments (unstyled): tangents by the normal rules where `smooth`, else
+// straight chords; a closed line of three or more distinct points joins its last to its first.
+std::vector<CurveSegment> polylineSegments(const std::vector<glm::dvec2>& points,
+                                           const std::vector<glm::dvec2>& normals, bool closed, bool smooth);
+
 // Every marking's segments, in marking order.
 std::vector<CurveSegment> buildSegments(const Scene& scene);
 

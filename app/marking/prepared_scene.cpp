@@ -79,7 +79,14 @@ PreparedScene prepareScene(Scene scene, const GridOptions& gridOptions) {
     if (!p.segments.empty()) {
         const Grid& g = p.grid.levels[0];
         p.localOrigin = glm::floor(g.origin + 0.5 * g.cellSize * glm::dvec2(g.columns, g.rows));
+    } else if (!p.scene.regions.empty()) {
+        glm::dvec2 lo, hi;
+        sceneBounds(p.scene, lo, hi);
+        p.localOrigin = glm::floor(0.5 * (lo + hi));
     }
+    p.fills = buildFillGrid(p.scene, p.localOrigin, gridOptions.filterMargin, uint32_t(p.grid.table.size()),
+                            uint32_t(p.grid.lists.size()));
+    clock.mark("fills");
     // Scene segments then stand-ins, each converted on its own: on all threads.
     const size_t sceneCount = p.segments.size();
     p.gpuSegments.resize(sceneCount + p.grid.standIns.size());
@@ -156,6 +163,11 @@ size_t hostBytes(const PreparedScene& p) {
          bytesOf(p.grid.table) + bytesOf(p.grid.lists) + bytesOf(p.grid.tableOffsets);
     for (const Grid& g : p.grid.levels) n += bytesOf(g.table) + bytesOf(g.lists);
     for (const LevelOccupancy& l : p.tileOccupancy.levels) n += bytesOf(l.sums);
+    for (const Region& r : s.regions)
+        for (const Ring& ring : r.rings) n += bytesOf(ring.points) + bytesOf(ring.normals);
+    n += bytesOf(s.regions) + bytesOf(p.fills.pieces) + bytesOf(p.fills.gpuPieces) + bytesOf(p.fills.gpuRegions) +
+         bytesOf(p.fills.table) + bytesOf(p.fills.lists) + bytesOf(p.fills.gpuLevels) + bytesOf(p.fills.levels);
+    for (const Grid& g : p.fills.levels) n += bytesOf(g.table) + bytesOf(g.lists);
     n += bytesOf(p.gpuSegments) + bytesOf(p.gpuMarkings) + bytesOf(p.gpuLevels) + bytesOf(p.groundVertices) +
          bytesOf(p.groundIndices) + bytesOf(p.flatDraws) + bytesOf(p.raisedDraws);
     return n;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "marking/curve.h"
+#include "marking/fill_grid.h"
 #include "marking/grid_pyramid.h"
 #include "marking/overlap.h"
 #include "marking/tile_occupancy.h"
@@ -26,6 +27,7 @@ struct PreparedScene {
     std::vector<gpu::Segment> gpuSegments;
     std::vector<gpu::Marking> gpuMarkings;
     std::vector<gpu::GridLevel> gpuLevels; // the pyramid's levels, scene-local
+    FillGrid fills; // the filled regions' pieces and pyramid (empty without regions)
     TileOccupancy tileOccupancy;           // where the levels list anything, for skipping screen tiles
     uint32_t longestCellList = 0;          // the longest list a cell lookup returns (the coarsest set included)
     glm::dvec2 strokeLo{0}, strokeHi{0};   // world bounds of every stroke with its reach

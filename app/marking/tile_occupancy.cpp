@@ -25,6 +25,12 @@ TileOccupancy buildTileOccupancy(const PreparedScene& p) {
         out.inkLo = glm::min(out.inkLo, mid - radius);
         out.inkHi = glm::max(out.inkHi, mid + radius);
     }
+    if (!p.fills.pieces.empty()) {
+        out.fillLo = p.fills.lo - p.localOrigin - 1e-3 * (1 + glm::length(p.fills.lo - p.localOrigin));
+        out.fillHi = p.fills.hi - p.localOrigin + 1e-3 * (1 + glm::length(p.fills.hi - p.localOrigin));
+        out.inkLo = glm::min(out.inkLo, out.fillLo);
+        out.inkHi = glm::max(out.inkHi, out.fillHi);
+    }
     for (const gpu::GridLevel& l : p.gpuLevels) {
         LevelOccupancy o;
         auto blocks = [&](uint32_t cells) { return (uint64_t(cells) + (uint64_t(1) << o.shift) - 1) >> o.shift; };

@@ -24,6 +24,9 @@ struct TileOccupancy {
     // Holds every segment's pre-test box at zero reach (markings.frag's addSegment): a
     // point farther than a slice's reach from it passes no pre-test. Empty when lo > hi.
     glm::dvec2 inkLo{1e300}, inkHi{-1e300};
+    // Every filled region's box (scene-local, with its pieces' bulge): a tile whose slices
+    // can reach it runs the whole pass. Inside inkLo, inkHi too. Empty when lo > hi.
+    glm::dvec2 fillLo{1e300}, fillHi{-1e300};
 };
 
 // Blocks a level's table may hold whole: a larger level is coarsened (a block is occupied

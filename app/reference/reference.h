@@ -46,8 +46,12 @@ std::vector<double> referenceCoverage(const std::vector<CurveSegment>& segments,
 // union's, as referenceCoverage gives it for the same options. `summed` is what the
 // pass's far model means: every marking's own coverage added (a core that names its rim
 // adds none), so summed / coverage - 1 is what counting overlaps twice costs there.
+// Filled regions (Scene::regions) lie under the markings: each sample first takes the
+// regions that hold it, in file order, each over the ones before; `regions` is the mean
+// number of regions holding a sample (two sharing an edge: 1 all along it).
 struct ReferenceLayers {
     std::vector<double> coverage;
+    std::vector<double> regions;
     std::vector<glm::dvec4> premultiplied; // linear rgb times alpha, alpha
     std::vector<double> summed;
 };

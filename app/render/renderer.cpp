@@ -17,12 +17,24 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     const VkBufferUsageFlags ssbo = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     // Each buffer is bound whole: refuse, before anything is made, a scene this device
     // cannot bind (the limit is 128 MiB on some devices, 2^27 bytes the least Vulkan allows).
+    // The filled regions' table, lists and levels follow the markings' in the same buffers.
+    const FillGrid& fills = scene.fills;
+    std::vector<glm::uvec2> table = scene.grid.table;
+    table.insert(table.end(), fills.table.begin(), fills.table.end());
+    std::vector<uint32_t> lists = scene.grid.lists;
+    lists.insert(lists.end(), fills.lists.begin(), fills.lists.end());
+    std::vector<gpu::GridLevel> levels = scene.gpuLevels;
+    levels.insert(levels.end(), fills.gpuLevels.begin(), fills.gpuLevels.end());
+    // Each buffer is bound whole: refuse, before anything is made, a scene this device
+    // cannot bind (the limit is 128 MiB on some devices, 2^27 bytes the least Vulkan allows).
     const std::pair<const char*, size_t> bound[] = {
         {"segments", scene.gpuSegments.size() * sizeof(gpu::Segment)},
         {"markings", scene.gpuMarkings.size() * sizeof(gpu::Marking)},
-        {"cell table", scene.grid.table.size() * sizeof(glm::uvec2)},
-        {"cell lists", scene.grid.lists.size() * sizeof(uint32_t)},
-        {"grid levels", scene.gpuLevels.size() * sizeof(gpu::GridLevel)}};
+        {"cell table", table.size() * sizeof(glm::uvec2)},
+        {"cell lists", lists.size() * sizeof(uint32_t)},
+        {"grid levels", levels.size() * sizeof(gpu::GridLevel)},
+        {"fill pieces", fills.gpuPieces.size() * sizeof(gpu::FillPiece)},
+        {"fill regions", fills.gpuRegions.size() * sizeof(gpu::FillRegion)}};
     for (const auto& [what, bytes] : bound)
         if (bytes > dev.properties.limits.maxStorageBufferRange)
             throw InputError(scene.scene.source + ": its " + what + " take " + std::to_string(bytes) +
@@ -30,9 +42,11 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
                              std::to_string(dev.properties.limits.maxStorageBufferRange) + " bytes");
     r.segments = createDeviceBuffer(dev, scene.gpuSegments.data(), scene.gpuSegments.size() * sizeof(gpu::Segment), ssbo);
     r.markings = createDeviceBuffer(dev, scene.gpuMarkings.data(), scene.gpuMarkings.size() * sizeof(gpu::Marking), ssbo);
-    r.cellTable = createDeviceBuffer(dev, scene.grid.table.data(), scene.grid.table.size() * sizeof(glm::uvec2), ssbo);
-    r.cellLists = createDeviceBuffer(dev, scene.grid.lists.data(), scene.grid.lists.size() * sizeof(uint32_t), ssbo);
-    r.levels = createDeviceBuffer(dev, scene.gpuLevels.data(), scene.gpuLevels.size() * sizeof(gpu::GridLevel), ssbo);
+    r.cellTable = createDeviceBuffer(dev, table.data(), table.size() * sizeof(glm::uvec2), ssbo);
+    r.cellLists = createDeviceBuffer(dev, lists.data(), lists.size() * sizeof(uint32_t), ssbo);
+    r.levels = createDeviceBuffer(dev, levels.data(), levels.size() * sizeof(gpu::GridLevel), ssbo);
+    r.fillPieces = createDeviceBuffer(dev, fills.gpuPieces.data(), fills.gpuPieces.size() * sizeof(gpu::FillPiece), ssbo);
+    r.fillRegions = createDeviceBuffer(dev, fills.gpuRegions.data(), fills.gpuRegions.size() * sizeof(gpu::FillRegion), ssbo);
     r.shader = options.shader;
     const uint32_t slots = options.framesInFlight;
     // Each view's uniforms sit at a dynamic offset in the slot's buffer: several views
@@ -42,7 +56,8 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
 
     const uint32_t bindingIds[] = {gpu::kBindingFrame,    gpu::kBindingSegments, gpu::kBindingMarkings,
                                    gpu::kBindingCellTable, gpu::kBindingCellLists, gpu::kBindingLevels,
-                                   gpu::kBindingStats,     gpu::kBindingTileLists};
+                                   gpu::kBindingStats,     gpu::kBindingTileLists, gpu::kBindingFillPieces,
+                                   gpu::kBindingFillRegions};
     constexpr uint32_t kSetBindings = std::size(bindingIds);
     VkDescriptorSetLayoutBinding bindings[kSetBindings]{};
     for (uint32_t i = 0; i < kSetBindings; ++i) {
@@ -77,7 +92,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     r.raisedDraws = scene.raisedDraws;
 
     VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, slots},
-                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7 * slots}};
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * slots}};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     dpi.maxSets = slots;
     dpi.poolSizeCount = 2;
@@ -97,7 +112,8 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
             {gpu::kBindingFrame, &slot.uniforms}, {gpu::kBindingSegments, &r.segments},
             {gpu::kBindingMarkings, &r.markings}, {gpu::kBindingCellTable, &r.cellTable},
             {gpu::kBindingCellLists, &r.cellLists}, {gpu::kBindingLevels, &r.levels},
-            {gpu::kBindingStats, &slot.stats}, {gpu::kBindingTileLists, &slot.tiles}};
+            {gpu::kBindingStats, &slot.stats}, {gpu::kBindingTileLists, &slot.tiles},
+            {gpu::kBindingFillPieces, &r.fillPieces}, {gpu::kBindingFillRegions, &r.fillRegions}};
         constexpr uint32_t n = std::size(buffers);
         VkDescriptorBufferInfo infos[n];
         VkWriteDescriptorSet writes[n];
@@ -126,6 +142,9 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     u.sceneList = scene.grid.sceneList;
     u.segmentCount = uint32_t(scene.gpuSegments.size());
     u.longestCellList = scene.longestCellList;
+    u.firstFillLevel = uint32_t(scene.gpuLevels.size());
+    u.fillLevelCount = uint32_t(fills.gpuLevels.size());
+    u.longestFillList = fills.longestList;
     r.scene = &scene;
 }
 
@@ -140,6 +159,8 @@ void destroyRenderer(const Device& dev, Renderer& r) {
     vkDestroyPipelineLayout(dev.device, r.pipelineLayout, dev.allocator);
     vkDestroyDescriptorSetLayout(dev.device, r.materialLayout, dev.allocator);
     vkDestroyDescriptorSetLayout(dev.device, r.setLayout, dev.allocator);
+    destroyBuffer(dev, r.fillRegions);
+    destroyBuffer(dev, r.fillPieces);
     destroyBuffer(dev, r.levels);
     destroyBuffer(dev, r.cellLists);
     destroyBuffer(dev, r.cellTable);
@@ -149,7 +170,7 @@ void destroyRenderer(const Device& dev, Renderer& r) {
 
 size_t sceneBufferBytes(const Renderer& r) {
     size_t bytes = 0;
-    for (const Buffer* b : {&r.segments, &r.markings, &r.cellTable, &r.cellLists, &r.levels}) bytes += b->size;
+    for (const Buffer* b : {&r.segments, &r.markings, &r.cellTable, &r.cellLists, &r.levels, &r.fillPieces, &r.fillRegions}) bytes += b->size;
     return bytes;
 }
 

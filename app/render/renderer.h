@@ -52,7 +52,7 @@ struct RendererOptions {
 };
 
 struct Renderer {
-    Buffer segments, markings, cellTable, cellLists, levels;
+    Buffer segments, markings, cellTable, cellLists, levels, fillPieces, fillRegions;
     GroundResources ground;
     MarkingShader shader = MarkingShader::Tarmac;
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;      // set 0: frame and scene

@@ -223,6 +223,12 @@ bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, cons
     lo -= pad;
     hi += pad;
     if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return true;
+    // A filled region paints where its box is: the slices' outlines reach past their
+    // parallelograms, so twice the reach.
+    if (occupancy.fillLo.x <= occupancy.fillHi.x && lo.x - 2 * reach <= occupancy.fillHi.x &&
+        lo.y - 2 * reach <= occupancy.fillHi.y && hi.x + 2 * reach >= occupancy.fillLo.x &&
+        hi.y + 2 * reach >= occupancy.fillLo.y)
+        return true;
     // A slice reads the first level whose margin covers its reach (markings.frag's
     // levelFor): those up to the one that covers `reach`.
     const size_t count = std::min({size_t(v.levelCount), occupancy.levels.size(), scene.gpuLevels.size()});

@@ -62,6 +62,14 @@ V markingExtras(const Marking& m) {
     return V(e);
 }
 
+V fillExtras(const Region& r, const Ring& ring) {
+    V::Object e;
+    e["fill"] = V(true);
+    e["smooth"] = V(ring.smooth);
+    e["fillRule"] = V(std::string(r.rule == FillRule::NonZero ? "nonzero" : "evenodd"));
+    return V(e);
+}
+
 V sceneExtras(const Scene& s) {
     auto color = [](glm::vec3 c) { return numbers({double(c.x), double(c.y), double(c.z)}); };
     V::Object e;
@@ -133,6 +141,20 @@ void applyMarkingExtras(Marking& m, const std::vector<const V*>& chain, const st
         }
         if (!ok) fail("extras.rim must be [r, g, b, a], linear, each 0 to 1 (the colour of the border the line lies on)");
     }
+}
+
+bool applyFillExtras(Region& r, const std::vector<const V*>& chain, const std::string& where) {
+    auto fail = [&](const std::string& what) { throw InputError(where + ": " + what); };
+    const V* f = lookup(chain, "fill");
+    if (!f) return false;
+    if (!f->IsBool()) fail("extras.fill must be true or false");
+    if (const V* rule = lookup(chain, "fillRule")) {
+        std::string name = rule->IsString() ? rule->Get<std::string>() : std::string("(not a string)");
+        if (name == "evenodd") r.rule = FillRule::EvenOdd;
+        else if (name == "nonzero") r.rule = FillRule::NonZero;
+        else fail("unknown fillRule '" + name + "' (expected \"evenodd\" or \"nonzero\")");
+    }
+    return f->Get<bool>();
 }
 
 void applySceneExtras(const V& e, Scene& scene, const std::string& path) {

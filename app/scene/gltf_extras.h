@@ -4,6 +4,10 @@
 //
 // Marking style (primitive, else mesh, else node extras): "width" (m), "cap" ("round" |
 // "butt"), "smooth" (bool), "dash" [on, off] (m), "lines" (1..kMaxParallelLines), "spacing" (m).
+// Filled regions: "fill" true on a LINE_LOOP primitive (or its mesh or node) makes the loop
+// a ring of a filled region instead of a line; a mesh instance's fill loops are one region
+// (the outer ring and its holes), in the material's colour, "smooth" as for lines, and
+// "fillRule" "evenodd" (the default) or "nonzero".
 // Scene extras: "sky" / "ground" linear [r, g, b], "extent" [xmin, ymin, xmax, ymax],
 // "runways" [{name, ends [x1, y1, x2, y2], width}], "taxiRoute" [x, y, x, y, ...], all in
 // world metres (Z up).
@@ -19,10 +23,13 @@ namespace tarmac {
 
 tinygltf::Value markingExtras(const Marking& m);
 tinygltf::Value sceneExtras(const Scene& s);
+tinygltf::Value fillExtras(const Region& r, const Ring& ring);
 
 // Sets the style fields of `m` from the first of `chain` (most specific first) that has
 // each key; refuses (InputError "where: ...") a style that cannot be drawn.
 void applyMarkingExtras(Marking& m, const std::vector<const tinygltf::Value*>& chain, const std::string& where);
+// Whether the chain asks for a fill ("fill": true); sets the region's rule from "fillRule".
+bool applyFillExtras(Region& r, const std::vector<const tinygltf::Value*>& chain, const std::string& where);
 // `path` names the file in messages.
 void applySceneExtras(const tinygltf::Value& extras, Scene& scene, const std::string& path);
 

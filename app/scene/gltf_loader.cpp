@@ -67,6 +67,7 @@ struct SceneBuilder {
     Scene& scene;
     std::set<std::string> warned;
     IndexMemo materials, textures;
+    int instanceRegion = -1; // the filled region of the mesh instance being added, if any
 
     [[noreturn]] void fail(const std::string& what) const { throw InputError(path + ": " + what); }
 
@@ -206,6 +207,25 @@ struct SceneBuilder {
         applyMarkingExtras(base, {&prim.extras, &mesh.extras, &node.extras}, where);
 
         const std::vector<uint32_t>& idx = g.indices;
+        Region fill;
+        if (applyFillExtras(fill, {&prim.extras, &mesh.extras, &node.extras}, where)) {
+            if (prim.mode != TINYGLTF_MODE_LINE_LOOP)
+                fail(name + ": extras.fill needs a LINE_LOOP primitive (mode 2), not mode " + std::to_string(prim.mode));
+            Ring ring;
+            ring.smooth = base.smooth;
+            for (uint32_t k : idx) {
+                ring.points.push_back(toWorld(g.positions[k]));
+                if (!nrm.empty()) ring.normals.push_back(toWorldNormal(nrm[k]));
+            }
+            if (instanceRegion < 0) {
+                fill.name = name;
+                fill.color = base.color;
+                instanceRegion = int(scene.regions.size());
+                scene.regions.push_back(std::move(fill));
+            }
+            scene.regions[size_t(instanceRegion)].rings.push_back(std::move(ring));
+            return;
+        }
         auto emit = [&](size_t first, size_t count, bool closed, const std::string& markingName) {
             Marking m = base;
             m.name = markingName;
@@ -261,6 +281,7 @@ struct SceneBuilder {
     void addMesh(const MeshInstance& inst) {
         const tinygltf::Node& node = model.nodes[size_t(inst.node)];
         const tinygltf::Mesh& mesh = model.meshes[size_t(node.mesh)];
+        instanceRegion = -1;
         for (size_t i = 0; i < mesh.primitives.size(); ++i) {
             const tinygltf::Primitive& prim = mesh.primitives[i];
             std::string name = primitiveName(node.mesh, mesh, i);

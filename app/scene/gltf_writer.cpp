@@ -102,6 +102,27 @@ struct ModelBuilder {
         return materials[key] = int(model.materials.size() - 1);
     }
 
+    // One mesh per region, a LINE_LOOP per ring: the loader makes one region of them.
+    void addRegion(const Region& r) {
+        tinygltf::Mesh mesh;
+        for (const Ring& ring : r.rings) {
+            std::vector<glm::dvec3> pts;
+            for (glm::dvec2 p : ring.points) pts.emplace_back(p, 0);
+            tinygltf::Primitive prim;
+            prim.mode = TINYGLTF_MODE_LINE_LOOP;
+            prim.attributes["POSITION"] = addVec3(pts, true);
+            if (!ring.normals.empty()) {
+                std::vector<glm::dvec3> n;
+                for (glm::dvec2 v : ring.normals) n.emplace_back(v, 0);
+                prim.attributes["NORMAL"] = addVec3(n, false);
+            }
+            prim.material = material(r.color);
+            prim.extras = fillExtras(r, ring);
+            mesh.primitives.push_back(prim);
+        }
+        addNode(mesh, r.name);
+    }
+
     void addMarking(const Marking& m) {
         std::vector<glm::dvec3> pts;
         for (glm::dvec2 p : m.points) pts.emplace_back(p, 0);
@@ -126,6 +147,7 @@ struct ModelBuilder {
 void writeGltf(const std::string& path, const Scene& scene) {
     ModelBuilder b;
     for (const GroundMesh& g : scene.ground) b.addGround(g, scene);
+    for (const Region& r : scene.regions) b.addRegion(r);
     for (const Marking& m : scene.markings) b.addMarking(m);
     b.model.scenes[0].extras = sceneExtras(scene);
     tinygltf::TinyGLTF gltf;

@@ -36,6 +36,28 @@ struct Marking {
     glm::vec4 rim{0, 0, 0, 0};
 };
 
+// How a filled region's rings decide what is inside (SVG's fill-rule): even-odd counts
+// crossings (apt.dat's outer ring and holes, whatever their directions), non-zero sums
+// them with direction (a ring drawn twice, or nested rings of one direction, stay filled).
+enum class FillRule { EvenOdd, NonZero };
+
+// One closed boundary of a region, smoothed like a marking's polyline (METHOD.md's normal
+// rules; normals from the file win) unless `smooth` is false (a polygon).
+struct Ring {
+    std::vector<glm::dvec2> points;  // world xy, metres; the last joins the first
+    std::vector<glm::dvec2> normals; // one per point, or empty
+    bool smooth = true;
+};
+
+// A filled area on the ground (pavement, a shoulder, grass): painted per pixel by the
+// marking pass with analytic coverage, under every marking, regions in file order.
+struct Region {
+    std::string name; // for messages
+    std::vector<Ring> rings;
+    glm::vec4 color{0.3f, 0.3f, 0.3f, 1}; // linear RGB + opacity
+    FillRule rule = FillRule::EvenOdd;
+};
+
 // glTF sampler codes (the OpenGL enums glTF reuses).
 namespace gl {
 constexpr int kNearest = 9728, kLinear = 9729;
@@ -79,6 +101,7 @@ struct Runway {
 struct Scene {
     std::string source; // file name, or "<built-in>"
     std::vector<Marking> markings;
+    std::vector<Region> regions; // painted under the markings, in this order
     std::vector<GroundMesh> ground;
     std::vector<GroundMaterial> materials;
     std::vector<Texture> textures;

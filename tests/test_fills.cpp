@@ -1,0 +1,208 @@
+// Issue 19: filled regions (pavement, shoulders, grass) painted by the marking pass with
+// analytic coverage. Each scene is written as glTF (LINE_LOOP primitives with "fill": true)
+// and rendered by `tarmac render --premultiplied`; the CPU reference's layers (regions
+// under markings, per sample, in double precision) are the truth.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "accuracy/metrics.h"
+#include "accuracy/reference_runs.h"
+#include "accuracy/render.h"
+#include "marking/curve.h"
+#include "marking/fill_grid.h"
+#include "marking/prepared_scene.h"
+#include "scene/gltf_writer.h"
+#include "test_support.h"
+
+using namespace tarmac;
+using namespace tarmac::accuracy;
+
+namespace {
+
+const int kWidth = 160, kHeight = 90;
+
+Ring polygon(std::vector<glm::dvec2> pts) { return Ring{.points = std::move(pts), .normals = {}, .smooth = false}; }
+
+// Points of an arc (radians), with the circle's outward normals: a ring through them is
+// that circle wherever it runs, in either direction.
+void arc(Ring& ring, glm::dvec2 centre, double radius, double from, double to, int steps) {
+    for (int k = 0; k <= steps; ++k) {
+        double a = from + (to - from) * k / steps;
+        glm::dvec2 n(std::cos(a), std::sin(a));
+        ring.points.push_back(centre + radius * n);
+        ring.normals.push_back(n);
+    }
+}
+
+void corner(Ring& ring, glm::dvec2 p, glm::dvec2 normal) {
+    ring.points.push_back(p);
+    ring.normals.push_back(glm::normalize(normal));
+}
+
+// A taxiway 23 m wide and 400 m long, a curved connector sharing an edge with it, an apron
+// with a hole and an island in the hole, a round pad from 8 points, a 3 m shoulder strip,
+// and a centre line on the taxiway.
+Scene airportPatch() {
+    Scene s;
+    s.source = "<fills>";
+    const glm::vec4 asphalt{0.10f, 0.10f, 0.11f, 1}, concrete{0.40f, 0.38f, 0.34f, 1}, grass{0.08f, 0.20f, 0.05f, 1};
+    s.regions.push_back({"taxiway", {polygon({{-200, -11.5}, {200, -11.5}, {200, 11.5}, {-200, 11.5}})}, asphalt});
+    s.regions.push_back({"shoulder", {polygon({{-200, 11.5}, {-30, 11.5}, {-30, 14.5}, {-200, 14.5}})}, concrete});
+    Ring fillet;
+    fillet.smooth = true;
+    corner(fillet, {20, 11.5}, {0, -1});
+    corner(fillet, {60, 11.5}, {0, -1});
+    arc(fillet, {60, 41.5}, 30, -M_PI / 2, -M_PI, 6);
+    corner(fillet, {30, 80}, {-1, 0});
+    corner(fillet, {50, 80}, {1, 0});
+    s.regions.push_back({"connector", {fillet}, concrete});
+    Region apron{"apron",
+                 {polygon({{-150, 40}, {-30, 40}, {-30, 120}, {-150, 120}}),
+                  polygon({{-110, 60}, {-70, 60}, {-70, 90}, {-110, 90}}), polygon({{-95, 70}, {-85, 70}, {-85, 80}, {-95, 80}})},
+                 concrete};
+    s.regions.push_back(apron);
+    Ring pad;
+    for (int k = 0; k < 8; ++k) pad.points.push_back(glm::dvec2(120, 60) + 12.0 * glm::dvec2(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4)));
+    s.regions.push_back({"pad", {pad}, grass});
+    Marking centre{.name = "centre line", .points = {{-190, 0}, {190, 0}}, .smooth = false, .width = 0.15, .cap = Cap::Butt,
+                   .color = {0.8f, 0.55f, 0.05f, 1}};
+    s.markings.push_back(centre);
+    return s;
+}
+
+std::vector<Shot> views() {
+    return {{"top 60 m", Camera{{-40, 30, 60}, {-40, 30.01, 0}, 60}},
+            {"low 2 m", Camera{{25, -8, 2}, {40, 20, 0}, 60}},
+            {"oblique 300 m", Camera{{-40, -280, 60}, {-20, 40, 0}, 30}},
+            {"approach 1 km", Camera{{0, -1000, 52}, {0, 40, 0}, 10}},
+            {"approach 3 km", Camera{{0, -3000, 157}, {0, 40, 0}, 4}}};
+}
+
+struct Figures {
+    ColourFigures all, edges; // every pixel either covers; those the reference covers partly
+    double area = 0;          // sum of alpha over the reference's
+    size_t edgePixels = 0;
+};
+
+Figures figures(const std::vector<glm::dvec4>& gpu, const std::vector<glm::dvec4>& ref) {
+    Figures f;
+    f.all = colourError(gpu, ref);
+    std::vector<glm::dvec4> g, r;
+    double a = 0, b = 0;
+    for (size_t i = 0; i < ref.size(); ++i) {
+        a += gpu[i].w, b += ref[i].w;
+        if (ref[i].w > 0.002 && ref[i].w < 0.998) g.push_back(gpu[i]), r.push_back(ref[i]);
+    }
+    f.edges = colourError(g, r);
+    f.edgePixels = g.size();
+    f.area = b > 0 ? a / b : 0;
+    return f;
+}
+
+struct FillRun {
+    std::vector<Figures> figures;
+    std::vector<std::vector<glm::dvec4>> gpu;
+    std::vector<ReferenceLayers> ref;
+};
+
+FillRun measure(const Scene& scene, const std::vector<Shot>& shots, const std::string& name) {
+    FillRun run;
+    std::string dir = test::outputDir(name);
+    writeGltf(dir + "/scene.glb", scene);
+    LayerRenderResult layers = renderPremultiplied(shots, kWidth, kHeight, dir + "/colour", dir + "/scene.glb");
+    EXPECT_TRUE(layers.ok) << layers.error;
+    if (!layers.ok) return run;
+    run.gpu = layers.images;
+    run.ref = referenceLayerImages(shots, scene, buildSegments(scene), kWidth, kHeight, {});
+    for (size_t i = 0; i < shots.size(); ++i) {
+        run.figures.push_back(figures(run.gpu[i], run.ref[i].premultiplied));
+        const Figures& f = run.figures.back();
+        std::printf("%-16s colour mean %.4f p99 %.4f max %.3f (%zu px) | edges mean %.4f p99 %.4f (%zu px) | area %.4f\n",
+                    shots[i].name.c_str(), f.all.meanError, f.all.p99Error, f.all.maxError, f.all.pixels,
+                    f.edges.meanError, f.edges.p99Error, f.edgePixels, f.area);
+    }
+    return run;
+}
+
+} // namespace
+
+TEST(Fills, CoverageMatchesTheReferenceAtEveryDistance) {
+    FillRun run = measure(airportPatch(), views(), "fills-patch");
+    ASSERT_EQ(run.figures.size(), views().size());
+    for (size_t i = 0; i < run.figures.size(); ++i) {
+        const Figures& f = run.figures[i];
+        SCOPED_TRACE(views()[i].name);
+        EXPECT_GT(f.all.pixels, 200u) << "the regions must cover pixels";
+        EXPECT_GT(f.edgePixels, 20u) << "and have edges to measure";
+        EXPECT_LE(f.all.meanError, 0.02);
+        EXPECT_LE(f.all.p99Error, 0.2);
+        EXPECT_LE(f.edges.meanError, 0.05);
+        EXPECT_NEAR(f.area, 1.0, 0.03);
+    }
+}
+
+// Two regions sharing an edge (straight, and a curve given by its normals, so both rings
+// run on the very same circles): their coverages sum to 1 along it, leaving no seam.
+TEST(Fills, RegionsSharingAnEdgeLeaveNoSeam) {
+    Scene s;
+    s.source = "<shared edge>";
+    // The shared edge: up from (0, -60) to (0, -20), a quarter circle of radius 40 to
+    // (40, 20), and east to (90, 20). Every point has its normal, so both rings run on the
+    // same curves whichever way they go.
+    Ring shared;
+    corner(shared, {0, -60}, {1, 0});
+    corner(shared, {0, -40}, {1, 0});
+    arc(shared, {40, -20}, 40, M_PI, M_PI / 2, 8);
+    corner(shared, {65, 20}, {0, 1});
+    corner(shared, {90, 20}, {0, 1});
+    Ring west = shared, east;
+    corner(west, {90, 60}, {1, 1});
+    corner(west, {-50, 60}, {-1, 1});
+    corner(west, {-50, -60}, {-1, -1});
+    east.points.assign(shared.points.rbegin(), shared.points.rend());
+    east.normals.assign(shared.normals.rbegin(), shared.normals.rend());
+    corner(east, {90, -60}, {1, -1});
+    s.regions.push_back({"west", {west}, {0.1f, 0.1f, 0.1f, 1}});
+    s.regions.push_back({"east", {east}, {0.4f, 0.4f, 0.35f, 1}});
+    std::vector<Shot> shots = {{"top 80 m", Camera{{20, 0, 80}, {20, 0.01, 0}, 60}},
+                               {"low 3 m", Camera{{-10, -50, 3}, {20, 10, 0}, 60}},
+                               {"far 800 m", Camera{{20, -800, 60}, {20, 0, 0}, 8}}};
+    FillRun run = measure(s, shots, "fills-shared-edge");
+    ASSERT_EQ(run.figures.size(), shots.size());
+    for (size_t i = 0; i < shots.size(); ++i) {
+        SCOPED_TRACE(shots[i].name);
+        double worstGap = 0;
+        size_t checked = 0;
+        for (size_t p = 0; p < run.ref[i].regions.size(); ++p) {
+            // Pixels the two regions' union holds whole, in the reference.
+            if (std::abs(run.ref[i].regions[p] - 1.0) > 1e-9 || run.ref[i].premultiplied[p].w < 1 - 1e-9) continue;
+            worstGap = std::max(worstGap, 1.0 - run.gpu[i][p].w);
+            ++checked;
+        }
+        std::printf("%-10s worst gap %.5f over %zu pixels inside the union\n", shots[i].name.c_str(), worstGap, checked);
+        EXPECT_GT(checked, 500u);
+        EXPECT_LE(worstGap, 0.01);
+        EXPECT_LE(run.figures[i].all.p99Error, 0.2);
+    }
+}
+
+// The winding the pass starts from: the chord polygon's, by the +x ray.
+TEST(Fills, ChordWindingCountsRingsAndHoles) {
+    Scene s;
+    s.regions.push_back({"apron",
+                         {polygon({{0, 0}, {10, 0}, {10, 10}, {0, 10}}), polygon({{2, 2}, {8, 2}, {8, 8}, {2, 8}})},
+                         {1, 1, 1, 1}});
+    FillGrid g = buildFillGrid(s, {0, 0}, 2, 0, 0);
+    std::vector<uint32_t> all(g.gpuPieces.size());
+    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    // Even-odd rings are turned so that the winding is 0 or 1: the hole runs clockwise.
+    EXPECT_EQ(chordWinding(g.gpuPieces, all, {1, 5}), 1);
+    EXPECT_EQ(chordWinding(g.gpuPieces, all, {5, 5}), 0);
+    EXPECT_EQ(chordWinding(g.gpuPieces, all, {-1, 5}), 0);
+    EXPECT_EQ(chordWinding(g.gpuPieces, all, {9.5, 9.5}), 1);
+    EXPECT_GT(g.stats.headers, 0u);
+    EXPECT_EQ(g.stats.crowdedPoints, 0u);
+}
