@@ -19,8 +19,6 @@ find_package(Vulkan REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(glfw3 REQUIRED)
-# GLU's tessellator (pavement polygons of apt.dat airports): OpenGL::GLU.
-find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # The local tangent plane of an apt.dat airport (WGS84): GeographicLib's LocalCartesian.

@@ -13,7 +13,7 @@
 #   reference the CPU coverage reference (double, supersampled) and error -> marking camera
 #   camera    camera, camera paths, the viewer's flight model        -> scene
 #   marking   curves, the grid, GPU-ready scene data (no Vulkan)      -> scene
-#   airport   default airport, runway markings, apt.dat import (GLU)   -> scene
+#   airport   default airport, runway markings, apt.dat import          -> scene
 #   compare   the screenshot gate: image comparison, diff images, renderer stamps -> scene
 #   scene     scene model, glTF loader and writer, image and file I/O
 set(TARMAC_LAYERS scene compare airport marking camera reference gpu render api host window bench cli)

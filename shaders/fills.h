@@ -132,3 +132,103 @@ vec4 fillLayer(vec2 p0, vec2 q[4]) {
     return vec4(color, min(alpha, 1.0));
 }
 
+
+// The same for a footprint too long for the clearance words (it is their coarse bound that
+// fails, not the boundary that is near): the walk of p0's list at the level for `reach`.
+bool fillsWholeAtLevel(vec2 p0, float reach, out vec4 colour) {
+    colour = vec4(0.0);
+    uint total = uint(levels.length());
+    uint first = min(frame.firstFillLevel, total);
+    uint count = min(frame.fillLevelCount, total - first);
+    uint level = 0u;
+    while (level + 1u < count && levels[first + level].margin < reach) ++level;
+    GridLevel l = levels[first + level];
+    if (l.margin < reach) return false;
+    vec2 g = (p0 - l.origin) / l.cellSize;
+    if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < float(l.columns) && g.y < float(l.rows))) return true;
+    uvec2 range = cellRangeIn(first + level, p0, frame.longestFillList);
+    vec2 cell = floor(g);
+    uint end = range.x + range.y;
+    for (uint i = range.x; i < end;) {
+        uint head = cellLists[i++];
+        if ((head & kFillHeader) == 0u) continue;
+        int winding = int((head >> kFillWindingShift) & 0xFFu) - int(kFillWindingBias);
+        vec2 c = l.origin + (cell + tm_fillPoint((head >> kFillPointShift) & 3u)) * l.cellSize;
+        vec2 path = p0 - c;
+        for (; i < end && (cellLists[i] & kFillHeader) == 0u; ++i) {
+            uint id = cellLists[i];
+            if (id >= uint(fillPieces.length())) continue;
+            FillPiece fp = fillPieces[id];
+            vec2 chord = fp.p2 - fp.p1;
+            float len = length(chord);
+            if (!(len > 0.0)) continue;
+            vec2 dir = chord / len, n = vec2(-dir.y, dir.x), mid = 0.5 * (fp.p1 + fp.p2);
+            float halfLength = 0.5 * len;
+            vec2 rel = p0 - mid;
+            float x0 = dot(rel, dir), y0 = dot(rel, n);
+            float bulge = halfLength * max(abs(fp.halfTan1), abs(fp.halfTan2));
+            if (abs(x0) <= halfLength + reach && abs(y0) <= bulge + reach) return false;
+            bool left = y0 > 0.0;
+            if (left != (dot(c - mid, n) > 0.0)) {
+                bool side1 = path.x * (fp.p1.y - c.y) - path.y * (fp.p1.x - c.x) > 0.0;
+                bool side2 = path.x * (fp.p2.y - c.y) - path.y * (fp.p2.x - c.x) > 0.0;
+                if (side1 != side2) winding += left ? 1 : -1;
+            }
+        }
+        uint region = head & kFillRegionMask;
+        if (region >= uint(fillRegions.length())) continue;
+        FillRegion fr = fillRegions[region];
+        if (!(fr.rule == kFillNonZero ? winding != 0 : (winding & 1) != 0)) continue;
+        colour = vec4(fr.color.rgb * fr.color.a, fr.color.a) + (1.0 - fr.color.a) * colour;
+    }
+    return true;
+}
+
+// Whether no region's boundary comes within `reach` of p0: then every region is wholly in
+// or out of the footprint, and `colour` gets those it lies in, composited (premultiplied).
+// The finest level's clearance word says so, and its short list gives the windings.
+bool fillsWhole(vec2 p0, float reach, out vec4 colour) {
+    colour = vec4(0.0);
+    uint total = uint(levels.length());
+    uint first = min(frame.firstFillLevel, total);
+    if (min(frame.fillLevelCount, total - first) == 0u) return true;
+    GridLevel l = levels[first];
+    vec2 g = (p0 - l.origin) / l.cellSize;
+    float farthest = float(kFillClearanceMax) * kFillClearanceStep;
+    if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < float(l.columns) && g.y < float(l.rows))) return reach < farthest;
+    uvec2 range = cellRangeIn(first, p0, frame.longestFillList);
+    if (range.y == 0u) return false;
+    uint clearanceWord = cellLists[range.x];
+    if ((clearanceWord & (kFillHeader | kFillRegionMask)) != (kFillHeader | kFillClearanceRegion)) return false;
+    if (!(reach < float((clearanceWord >> kFillClearanceShift) & kFillClearanceMax) * kFillClearanceStep))
+        return fillsWholeAtLevel(p0, reach, colour);
+    vec2 cell = floor(g);
+    uint end = range.x + range.y;
+    for (uint i = range.x + 1u; i < end;) {
+        uint head = cellLists[i++];
+        if ((head & kFillHeader) == 0u) continue;
+        int winding = int((head >> kFillWindingShift) & 0xFFu) - int(kFillWindingBias);
+        vec2 c = l.origin + (cell + tm_fillPoint((head >> kFillPointShift) & 3u)) * l.cellSize;
+        vec2 path = p0 - c;
+        for (; i < end && (cellLists[i] & kFillHeader) == 0u; ++i) {
+            uint id = cellLists[i];
+            if (id >= uint(fillPieces.length())) continue;
+            FillPiece fp = fillPieces[id];
+            vec2 chord = fp.p2 - fp.p1;
+            vec2 n = vec2(-chord.y, chord.x), mid = 0.5 * (fp.p1 + fp.p2);
+            // Every piece is farther than the clearance: only the chords the path crosses.
+            bool left = dot(p0 - mid, n) > 0.0;
+            if (left != (dot(c - mid, n) > 0.0)) {
+                bool side1 = path.x * (fp.p1.y - c.y) - path.y * (fp.p1.x - c.x) > 0.0;
+                bool side2 = path.x * (fp.p2.y - c.y) - path.y * (fp.p2.x - c.x) > 0.0;
+                if (side1 != side2) winding += left ? 1 : -1;
+            }
+        }
+        uint region = head & kFillRegionMask;
+        if (region >= uint(fillRegions.length())) continue;
+        FillRegion fr = fillRegions[region];
+        if (!(fr.rule == kFillNonZero ? winding != 0 : (winding & 1) != 0)) continue;
+        colour = vec4(fr.color.rgb * fr.color.a, fr.color.a) + (1.0 - fr.color.a) * colour;
+    }
+    return true;
+}

@@ -198,6 +198,16 @@ TM_CONST kFillRegionMask = 0x1FFFFFu;  // bits 0-20: the region
 TM_CONST kFillWindingShift = 21u;      // bits 21-28: winding + kFillWindingBias
 TM_CONST kFillWindingBias = 128u;
 TM_CONST kFillPointShift = 29u;        // bits 29-30: which reference point (kFillPoints)
+// The first word of every list of the finest fill level: a header of this region (none
+// has it) whose bits 21-30 hold how far, in kFillClearanceStep metres and rounded down, the
+// cell keeps from every boundary piece (at most kFillClearanceMax steps: that far or more).
+// The level covers the pieces' box widened by the most, so a point outside it is at
+// least that far from every region. A pixel whose whole footprint lies within it knows
+// every region is wholly in or out of it without walking a coarse level's long list.
+TM_CONST kFillClearanceRegion = 0x1FFFFFu;
+TM_CONST kFillClearanceShift = 21u;
+TM_CONST kFillClearanceMax = 1023u;
+TM_FLOAT kFillClearanceStep = 0.5f;
 // FillRegion.rule
 TM_CONST kFillEvenOdd = 0u;
 TM_CONST kFillNonZero = 1u;

@@ -264,11 +264,20 @@ void main() {
         // footprint is a trapezoid, longer on its far side than the parallelogram at its
         // centre; doubling the reach covers it while the far edge's ray meets the ground
         // at most twice as far as the centre's (checked; near the horizon, no early-out).
-        if (n > 1u) {
+        // Filled regions are taken slice by slice, unless no boundary comes near the pixel:
+        // then they are the same all over it, found once.
+        bool fillSlices = frame.fillLevelCount > 0u;
+        vec4 wholeFill = vec4(0.0);
+        bool marksNear = true; // as without regions: the markings' image does not depend on them
+        if (n > 1u || fillSlices) {
             GroundHit farEdge = groundHit(frame, gl_FragCoord.xy + (alongX ? vec2(0.5, 0.0) : vec2(0.0, -0.5)));
             GroundHit nearEdge = groundHit(frame, gl_FragCoord.xy - (alongX ? vec2(0.5, 0.0) : vec2(0.0, -0.5)));
             float tFar = max(farEdge.hit ? farEdge.t : 1e30, nearEdge.hit ? nearEdge.t : 1e30);
-            if (frame.fillLevelCount == 0u && tFar <= 2.0 * h.t && footprintList(h.p0, 2.0 * jx, 2.0 * jy, length(jx) + length(jy)).y == 0u) n = 0u;
+            bool bounded = tFar <= 2.0 * h.t;
+            if (fillSlices && bounded && fillsWhole(h.p0, length(jx) + length(jy), wholeFill)) fillSlices = false;
+            if (n > 1u && bounded && footprintList(h.p0, 2.0 * jx, 2.0 * jy, length(jx) + length(jy)).y == 0u)
+                marksNear = false;
+            if (!marksNear && !fillSlices) n = 0u;
         }
         sliceCount = n;
         for (uint i = 0u; i < n; ++i) {
@@ -304,7 +313,7 @@ void main() {
             a.style.dashOn = 0.0;
             a.style.dashOff = 0.0;
             a.evaluated = 0u;
-            uvec2 range = footprintList(s.p0, sx, sy, reach);
+            uvec2 range = marksNear ? footprintList(s.p0, sx, sy, reach) : uvec2(0u);
             listed += range.y;
             a.stopWhenOpaque = reach <= kNearReach;
             a.farWeight = smoothstep(kNearReach, kFarReach, reach);
@@ -317,8 +326,8 @@ void main() {
             outline[1] = 0.5 * (sx - sy);
             outline[2] = 0.5 * (sx + sy);
             outline[3] = 0.5 * (sy - sx);
-            // Only where there is something to cut (a filled region may be anywhere).
-            if (range.y > 0u || frame.fillLevelCount > 0u) {
+            // Only where there is something to cut (a region's boundary may be anywhere).
+            if (range.y > 0u || fillSlices) {
                 float lo = offset - 0.5 / float(n), hi = offset + 0.5 / float(n);
                 vec2 corner[4];
                 bool usable = true;
@@ -345,7 +354,7 @@ void main() {
             // only where the slice is nearly affine, as the slices are made to be (the whole
             // pixel's outline, taken at once, weighs its far part by its ground area: at
             // 1 km on the approach its mean error was 0.03 against 0.002 by slices).
-            if (frame.fillLevelCount > 0u) {
+            if (fillSlices) {
                 vec4 fill = fillLayer(s.p0, outline);
                 sliceColor += (1.0 - sliceAlpha) * fill.rgb;
                 sliceAlpha += (1.0 - sliceAlpha) * fill.a;
@@ -358,6 +367,10 @@ void main() {
         color = max(color, vec3(0.0)) * inv; // a core's rim correction is negative where its rim is not listed
         alpha *= inv;
         coverage *= inv;
+        if (frame.fillLevelCount > 0u && !fillSlices) {
+            color += (1.0 - alpha) * wholeFill.rgb;
+            alpha += (1.0 - alpha) * wholeFill.a;
+        }
     }
     if (!kEvaluateMarkings && frame.showSkippedTiles != 0u) {
         color = vec3(0.0, 0.05, 0.25);

@@ -106,7 +106,7 @@ get_property(compare_sources GLOBAL PROPERTY TARMAC_LAYER_compare_SOURCES)
 set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 # The apt.dat reader and import (airport layer) join them; not the generated default airport.
 set(apt_sanitized_sources)
-foreach(f apt_dat apt_lines apt_scene bezier_fit local_frame tessellate runway_markings stroke_font)
+foreach(f apt_dat apt_lines apt_scene bezier_fit local_frame runway_markings stroke_font)
   list(APPEND apt_sanitized_sources ${PROJECT_SOURCE_DIR}/app/airport/${f}.cpp)
 endforeach()
 add_library(tarmac_loader_sanitized STATIC ${scene_sources} ${marking_sources} ${compare_sources} ${apt_sanitized_sources})
@@ -115,7 +115,7 @@ target_compile_definitions(tarmac_loader_sanitized PUBLIC GLM_FORCE_DEPTH_ZERO_T
 target_compile_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_options(tarmac_loader_sanitized PUBLIC ${SANITIZE_FLAGS})
 target_link_libraries(tarmac_loader_sanitized PUBLIC TinyGLTF::TinyGLTF PNG::PNG PkgConfig::STB tarmac_shader_interface
-  OpenGL::GLU PkgConfig::GEOGRAPHICLIB)
+  PkgConfig::GEOGRAPHICLIB)
 add_executable(tarmac_loader_sanitized_tests test_loader.cpp test_hostile.cpp test_apt_dat.cpp test_apt_geometry.cpp
   test_apt_scene.cpp test_apt_real.cpp apt_test_support.cpp test_support.cpp)
 target_include_directories(tarmac_loader_sanitized_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -172,7 +172,7 @@ if(TARMAC_FUZZ)
     OUTPUT ${FUZZ_APT_EXE}
     COMMAND ${CLANGXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
             -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_XYZW_ONLY -I${PROJECT_SOURCE_DIR}/app -I${PROJECT_SOURCE_DIR}/app/include
-            ${FUZZ_APT_SOURCES} "$<TARGET_LINKER_FILE:OpenGL::GLU>" -lGeographicLib -o ${FUZZ_APT_EXE}
+            ${FUZZ_APT_SOURCES} -lGeographicLib -o ${FUZZ_APT_EXE}
     DEPENDS ${FUZZ_APT_SOURCES}
     COMMAND_EXPAND_LISTS
     COMMENT "clang++ -fsanitize=fuzzer fuzz_apt_dat")

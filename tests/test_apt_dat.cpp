@@ -11,7 +11,6 @@
 #include "airport/apt_scene.h"
 #include "airport/bezier_fit.h"
 #include "airport/local_frame.h"
-#include "airport/tessellate.h"
 #include "apt_test_support.h"
 #include "marking/curve.h"
 #include "marking/gpu_image_check.h"

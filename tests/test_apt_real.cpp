@@ -11,7 +11,6 @@
 #include "airport/apt_scene.h"
 #include "airport/bezier_fit.h"
 #include "airport/local_frame.h"
-#include "airport/tessellate.h"
 #include "apt_test_support.h"
 #include "marking/curve.h"
 #include "marking/gpu_image_check.h"
@@ -84,7 +83,7 @@ TEST(AptReal, StarbaseHeliportAndTransparentPads) {
     AptImport heli = realAirport("starbase_apt.dat", "Srpt", 0, 1);
     EXPECT_EQ(heli.datumSource, "first helipad");
     EXPECT_EQ(heli.stats.unpavedHelipads, 1);
-    EXPECT_EQ(heli.scene.ground.size(), 1u);
+    EXPECT_EQ(heli.scene.regions.size(), 1u);
     AptImport site = realAirport("starbase_apt.dat", "SX21", 1, 2);
     size_t hs = 0;
     for (const Marking& m : site.scene.markings) hs += m.name.find(" H leg") != std::string::npos;

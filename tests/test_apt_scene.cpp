@@ -11,7 +11,7 @@
 #include "airport/apt_scene.h"
 #include "airport/bezier_fit.h"
 #include "airport/local_frame.h"
-#include "airport/tessellate.h"
+#include "marking/fill_grid.h"
 #include "apt_test_support.h"
 #include "marking/curve.h"
 #include "marking/gpu_image_check.h"
@@ -131,7 +131,8 @@ TEST(AptHelipad, OneHelipadHeliportIsDrawnAroundItsPad) {
     EXPECT_EQ(imp.frame.datum(), glm::dvec2(50.73, -1.09));
     EXPECT_EQ(imp.stats.helipads, 1);
     const Scene& s = imp.scene;
-    ASSERT_EQ(s.ground.size(), 1u); // the pad's concrete
+    ASSERT_EQ(s.regions.size(), 1u); // the pad's concrete
+    EXPECT_TRUE(s.ground.empty());
     int legs = 0, bars = 0, perimeter = 0;
     glm::dvec2 heading{std::sin(30 * M_PI / 180), std::cos(30 * M_PI / 180)};
     for (const Marking& m : s.markings) {
@@ -186,23 +187,39 @@ TEST(AptRunway, RunwaysGetMarkingsByTheirCode) {
     EXPECT_TRUE(none.scene.markings.empty());
 }
 
+// Whether p lies inside a region of straight rings, as the fill grid's chords say.
+static bool insideRegion(const Region& r, glm::dvec2 p) {
+    Scene s;
+    s.regions = {r};
+    FillGrid g = buildFillGrid(s, {0, 0}, 2, 0, 0);
+    std::vector<uint32_t> all(g.gpuPieces.size());
+    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    return windingInside(chordWinding(g.gpuPieces, all, p), r.rule);
+}
+
 TEST(AptPavement, HolesByRingOrderWhateverTheirWinding) {
-    // 100 x 100 with a 50 x 50 hole, both rings wound the same way.
-    std::vector<glm::dvec2> outer{{0, 0}, {100, 0}, {100, 100}, {0, 100}}, hole{{25, 25}, {75, 25}, {75, 75}, {25, 75}};
-    auto area = [](const Triangulation& t) {
-        double sum = 0;
-        for (size_t i = 0; i < t.indices.size(); i += 3) {
-            glm::dvec2 a = t.positions[t.indices[i]], b = t.positions[t.indices[i + 1]], c = t.positions[t.indices[i + 2]];
-            sum += 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-        }
-        return sum;
-    };
-    EXPECT_NEAR(area(tessellateRings({outer, hole})), 10000 - 2500, 1e-6);
-    // Two holes that overlap: the union is cut out (an odd-winding fill would refill the
-    // overlap), and the boundary wound clockwise is still the boundary.
-    std::vector<glm::dvec2> cw(outer.rbegin(), outer.rend());
-    std::vector<glm::dvec2> h1{{10, 10}, {50, 10}, {50, 50}, {10, 50}}, h2{{30, 30}, {70, 30}, {70, 70}, {30, 70}};
-    EXPECT_NEAR(area(tessellateRings({cw, h1, h2})), 10000 - (1600 + 1600 - 400), 1e-6);
+    // 100 x 100 m with a 50 x 50 m hole, both rings wound the same way (counter-clockwise).
+    AptImport imp = buildAptScene(read(airport("110 1 0.25 0 Apron\n111 41.0 2.0\n111 41.0 2.0012\n111 41.0009 2.0012\n"
+                                               "113 41.0009 2.0\n111 41.0002 2.0003\n111 41.0002 2.0009\n"
+                                               "111 41.0007 2.0009\n113 41.0007 2.0003\n")),
+                                  "t");
+    ASSERT_EQ(imp.scene.regions.size(), 1u);
+    const Region& r = imp.scene.regions[0];
+    ASSERT_EQ(r.rings.size(), 2u);
+    EXPECT_EQ(r.rule, FillRule::EvenOdd);
+    glm::dvec2 corner = imp.frame.toLocal({41.00005, 2.0001}), centre = imp.frame.toLocal({41.00045, 2.0006});
+    EXPECT_TRUE(insideRegion(r, corner));
+    EXPECT_FALSE(insideRegion(r, centre)) << "the second ring is a hole";
+    // Two holes that overlap give their overlap back (even-odd), and a boundary wound
+    // clockwise is still the boundary.
+    Region two{.name = "two holes",
+               .rings = {Ring{.points = {{0, 0}, {0, 100}, {100, 100}, {100, 0}}, .normals = {}, .smooth = false},
+                         Ring{.points = {{10, 10}, {50, 10}, {50, 50}, {10, 50}}, .normals = {}, .smooth = false},
+                         Ring{.points = {{30, 30}, {70, 30}, {70, 70}, {30, 70}}, .normals = {}, .smooth = false}}};
+    EXPECT_TRUE(insideRegion(two, {5, 5}));
+    EXPECT_FALSE(insideRegion(two, {20, 20}));
+    EXPECT_TRUE(insideRegion(two, {40, 40}));
+    EXPECT_FALSE(insideRegion(two, {60, 60}));
 }
 
 TEST(AptPavement, BezierEdgesAndEdgeLines) {
@@ -210,12 +227,20 @@ TEST(AptPavement, BezierEdgesAndEdgeLines) {
     AptImport imp = buildAptScene(read(airport("110 1 0.25 0 Apron\n111 41.0 2.0 3\n112 41.0 2.001 40.9995 2.0015 3\n"
                                                "111 41.001 2.001 3\n113 41.001 2.0 3\n")),
                                   "t");
-    ASSERT_EQ(imp.scene.ground.size(), 1u);
-    EXPECT_GT(imp.stats.pavementTriangles, 4);
+    ASSERT_EQ(imp.scene.regions.size(), 1u);
+    ASSERT_EQ(imp.scene.regions[0].rings.size(), 1u);
+    const Ring& ring = imp.scene.regions[0].rings[0];
+    EXPECT_GT(ring.points.size(), 4u) << "the bulge is fitted, not one chord";
+    EXPECT_EQ(ring.leaving.size(), ring.points.size());
     EXPECT_FALSE(imp.scene.markings.empty());
     double east = -1e9;
-    for (glm::dvec3 p : imp.scene.ground[0].positions) east = std::max(east, p.x);
-    EXPECT_GT(east, imp.frame.toLocal({41.0005, 2.001}).x + 5); // the bulge is in the polygon
+    for (glm::dvec2 p : ring.points) east = std::max(east, p.x);
+    EXPECT_GT(east, imp.frame.toLocal({41.0005, 2.001}).x + 5); // the bulge is in the ring
+    // Its corners keep both sides' tangents: at the south-west node the ring turns 90 degrees.
+    size_t corners = 0;
+    for (size_t i = 0; i < ring.points.size(); ++i)
+        corners += glm::dot(ring.leaving[i], ring.arriving[i]) < 0.5 ? 1 : 0;
+    EXPECT_GE(corners, 3u);
 }
 
 // Unpaved runways carry no paint: a grass (3), dirt (4), gravel (5) or snow (14) runway
@@ -227,7 +252,7 @@ TEST(AptRunway, UnpavedRunwaysAreNotPaintedAndShouldersAreCounted) {
                           " 0 0.25 0 0 0 09 41.0 2.0 0 0 3 0 0 0 27 41.0 2.02 0 0 3 0 0 0\n";
         AptImport imp = buildAptScene(read(airport(row)), "t");
         EXPECT_TRUE(imp.scene.markings.empty()) << "surface " << surface;
-        EXPECT_EQ(imp.scene.ground.size(), 1u) << "surface " << surface << ": its surface is drawn";
+        EXPECT_EQ(imp.scene.regions.size(), 1u) << "surface " << surface << ": its surface is drawn";
         EXPECT_NE(importSummary(imp).find("1 unpaved runways' markings (they carry no paint)"), std::string::npos)
             << importSummary(imp);
     }

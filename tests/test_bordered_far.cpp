@@ -138,6 +138,8 @@ class BorderedAirport : public ::testing::TestWithParam<RealAirport> {};
 TEST_P(BorderedAirport, ApproachInkAndColour) {
     const RealAirport& a = GetParam();
     Scene scene = importAptDat(test::sourcePath(std::string("tests/data/apt/") + a.file), a.icao).scene;
+    // The lines alone: the pavement's own figures are Fills.AptDatAirportsMatchTheReference's.
+    scene.regions.clear();
     std::vector<Shot> shots;
     for (double d : kApproach) shots.push_back({"approach " + std::to_string(int(d)) + " m", approachCameraAt(scene, d, 30)});
     std::string name = std::string("bordered-far-") + a.icao;

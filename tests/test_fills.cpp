@@ -11,6 +11,7 @@
 #include "accuracy/metrics.h"
 #include "accuracy/reference_runs.h"
 #include "accuracy/render.h"
+#include "airport/apt_scene.h"
 #include "marking/curve.h"
 #include "marking/fill_grid.h"
 #include "marking/prepared_scene.h"
@@ -205,4 +206,33 @@ TEST(Fills, ChordWindingCountsRingsAndHoles) {
     EXPECT_EQ(chordWinding(g.gpuPieces, all, {9.5, 9.5}), 1);
     EXPECT_GT(g.stats.headers, 0u);
     EXPECT_EQ(g.stats.crowdedPoints, 0u);
+}
+
+// apt.dat pavement (110) with holes and Bezier edges, runways and helipads, all filled
+// regions, from above, at 300 m and from 2 km: the colour of regions and lines together
+// against the reference's layers.
+TEST(Fills, AptDatAirportsMatchTheReference) {
+    for (const char* code : {"LELL", "KBJC"}) {
+        SCOPED_TRACE(code);
+        AptImport imp = importAptDat(test::sourcePath("tests/data/apt/xplane_airports_test_apt.dat"), code);
+        const Scene& s = imp.scene;
+        ASSERT_GT(s.regions.size(), 3u);
+        glm::dvec2 lo, hi;
+        sceneBounds(s, lo, hi);
+        glm::dvec2 c = 0.5 * (lo + hi);
+        double span = glm::length(hi - lo);
+        std::vector<Shot> shots = {{"above", Camera{{c.x, c.y, 0.9 * span}, {c.x, c.y + 0.01, 0}, 60}},
+                                   {"300 m", Camera{{c.x, c.y - 300, 60}, {c.x, c.y, 0}, 40}},
+                                   {"2 km", Camera{{c.x, c.y - 2000, 150}, {c.x, c.y, 0}, 20}}};
+        FillRun run = measure(s, shots, std::string("fills-apt-") + code);
+        ASSERT_EQ(run.figures.size(), shots.size());
+        for (size_t i = 0; i < shots.size(); ++i) {
+            SCOPED_TRACE(shots[i].name);
+            const Figures& f = run.figures[i];
+            EXPECT_GT(f.edgePixels, 50u);
+            EXPECT_LE(f.all.meanError, 0.02);
+            EXPECT_LE(f.all.p99Error, 0.2);
+            EXPECT_NEAR(f.area, 1.0, 0.03);
+        }
+    }
 }

@@ -18,8 +18,7 @@ add_custom_target(update-default-airport
   DEPENDS ${AIRPORT_GLTF}
   COMMENT "Copying the generated default airport to assets/")
 
-# apt.dat import; pavement polygons are triangulated by GLU's tessellator (libglu1-mesa-dev),
-# the local frame is GeographicLib's tangent plane (libgeographiclib-dev).
-set(apt_sources apt_dat.cpp apt_lines.cpp apt_scene.cpp bezier_fit.cpp local_frame.cpp tessellate.cpp)
+# apt.dat import; the local frame is GeographicLib's tangent plane (libgeographiclib-dev).
+set(apt_sources apt_dat.cpp apt_lines.cpp apt_scene.cpp bezier_fit.cpp local_frame.cpp)
 tarmac_layer(airport SOURCES ${generator_sources} ${apt_sources} builtin_scene.cpp synthetic_scene.cpp ${AIRPORT_CPP} LAYERS scene
-  LINK OpenGL::GLU PkgConfig::GEOGRAPHICLIB)
+  LINK PkgConfig::GEOGRAPHICLIB)

@@ -6,7 +6,6 @@
 #include "airport/apt_lines.h"
 #include "airport/bezier_fit.h"
 #include "airport/runway_markings.h"
-#include "airport/tessellate.h"
 
 namespace tarmac {
 
@@ -71,15 +70,6 @@ constexpr int kTaxiCentreLine = 1, kTaxiCentreLineBordered = 51;
 class Builder {
 public:
     Builder(AptImport& imp) : imp_(imp), frame_(imp.frame) {}
-
-    int material(int surface) {
-        auto it = materials_.find(surface);
-        if (it != materials_.end()) return it->second;
-        glm::vec4 c;
-        surfaceColor(surface, c);
-        imp_.scene.materials.push_back({.color = c});
-        return materials_[surface] = int(imp_.scene.materials.size() - 1);
-    }
 
     // The chain's segments, each with `lineCode` if its start node carries it (else 0);
     // `lineCode` -1: each with its start node's first line type.
@@ -240,27 +230,68 @@ public:
         }
     }
 
-    void pavement(const AptFeature& f) {
-        std::vector<std::vector<glm::dvec2>> rings;
-        for (const AptChain& ch : f.chains) {
-            std::vector<glm::dvec2> ring;
-            for (const LocalSegment& s : segments(ch, false)) {
-                if (ring.empty()) ring.push_back(s.cubic.p0);
-                flattenCubic(s.cubic, kPavementTolerance, ring);
-            }
-            ring.pop_back(); // the closing segment's end is the first point
-            rings.push_back(std::move(ring));
+    // A closed chain as a filled region's ring: its nodes and cut points with the
+    // Beziers' own tangents, cut until each piece fits within kBezierTolerance of its
+    // Bezier as lines are (not flattened). A node where the tangents differ by less than
+    // kCornerDeg takes their mean on both sides; a corner keeps each side's own.
+    Ring pavementRing(const AptChain& ch) {
+        std::vector<LocalSegment> all = segments(ch, false), segs;
+        for (const LocalSegment& x : all)
+            if (!(x.cubic.p0 == x.cubic.p3 && x.cubic.p1 == x.cubic.p0 && x.cubic.p2 == x.cubic.p3)) segs.push_back(x);
+        Ring ring;
+        const size_t n = segs.size();
+        if (n == 0) return ring;
+        std::vector<glm::dvec2> leave(n), arrive(n); // at node k: the curve arriving from k - 1, leaving along k
+        for (size_t k = 0; k < n; ++k) {
+            leave[k] = cubicTangent(segs[k].cubic, 0);
+            arrive[k] = cubicTangent(segs[(k + n - 1) % n].cubic, 1);
+            if (std::abs(angleBetween(arrive[k], leave[k])) < kCornerDeg * M_PI / 180)
+                leave[k] = arrive[k] = glm::normalize(leave[k] + arrive[k]);
         }
-        glm::vec4 c;
-        if (surfaceColor(f.surface, c)) {
-            Triangulation t = tessellateRings(rings);
-            if (t.indices.empty()) ++imp_.stats.untessellated;
-            GroundMesh mesh{.name = "pavement " + f.name, .indices = t.indices, .material = material(f.surface)};
-            for (glm::dvec2 p : t.positions) mesh.positions.push_back({p, 0});
-            imp_.stats.pavementTriangles += int(t.indices.size() / 3);
-            if (!mesh.indices.empty()) imp_.scene.ground.push_back(std::move(mesh));
+        struct Cut {
+            size_t seg;
+            double s;
+            glm::dvec2 t;
+        };
+        auto add = [&](glm::dvec2 p, glm::dvec2 leaving, glm::dvec2 arriving) {
+            ring.points.push_back(p), ring.leaving.push_back(leaving), ring.arriving.push_back(arriving);
+        };
+        for (size_t k = 0; k < n; ++k) {
+            const Cubic& c = segs[k].cubic;
+            std::vector<double> ss = subdivideCubic(c, kBezierTolerance);
+            add(c.p0, leave[k], arrive[k]);
+            for (size_t j = 1; j < ss.size(); ++j) {
+                Cut a{k, ss[j - 1], j == 1 ? leave[k] : cubicTangent(c, ss[j - 1])};
+                Cut b{k, ss[j], j + 1 == ss.size() ? arrive[(k + 1) % n] : cubicTangent(c, ss[j])};
+                std::vector<Cut> inner;
+                refine(c, a, b, inner, 0);
+                for (const Cut& m : inner) add(cubicPoint(c, m.s), m.t, m.t);
+                if (j + 1 < ss.size()) add(cubicPoint(c, ss[j]), b.t, b.t);
+            }
+        }
+        return ring;
+    }
+
+    // A 110 pavement: a filled region (its first chain the outer ring, the others holes),
+    // and the lines its chains carry.
+    void pavement(const AptFeature& f) {
+        Region region{.name = "pavement " + f.name, .rings = {}, .color = {}, .rule = FillRule::EvenOdd};
+        if (surfaceColor(f.surface, region.color)) {
+            for (const AptChain& ch : f.chains) {
+                Ring ring = pavementRing(ch);
+                if (ring.points.size() >= 3) region.rings.push_back(std::move(ring));
+                else ++imp_.stats.degenerateRings;
+                imp_.stats.ringPoints += int(ring.points.size());
+            }
+            if (!region.rings.empty()) imp_.scene.regions.push_back(std::move(region));
         }
         for (const AptChain& ch : f.chains) chainMarkings(ch, "pavement " + f.name);
+    }
+
+    // A rectangle's surface, drawn after every pavement (X-Plane draws runways on top).
+    void surfaceRectangle(const std::string& name, int surface, std::vector<glm::dvec2> corners) {
+        Region r{.name = name, .rings = {Ring{.points = std::move(corners), .normals = {}, .smooth = false}}};
+        if (surfaceColor(surface, r.color)) surfaces_.push_back(std::move(r));
     }
 
     void runway(const AptRunway& r) {
@@ -275,13 +306,10 @@ public:
             spec.marking[e] = runwayClassFromAptCode(r.ends[e].markings);
         }
         glm::dvec2 along = glm::normalize(spec.ends[1] - spec.ends[0]), across{-along.y, along.x};
-        glm::vec4 c;
-        if (surfaceColor(r.surface, c)) {
+        {
             glm::dvec2 a = spec.ends[0], b = spec.ends[1], h = across * (0.5 * r.width);
-            GroundMesh m{.name = "runway " + r.ends[0].designator + "/" + r.ends[1].designator,
-                         .positions = {{a - h, 0}, {b - h, 0}, {b + h, 0}, {a + h, 0}}, .indices = {0, 1, 2, 0, 2, 3},
-                         .material = material(r.surface)};
-            runwayGround_.push_back(std::move(m));
+            surfaceRectangle("runway " + r.ends[0].designator + "/" + r.ends[1].designator, r.surface,
+                             {a - h, b - h, b + h, a + h});
         }
         if (paved(r.surface)) appendRunwayMarkings(spec, imp_.scene.markings);
         else ++imp_.stats.unpavedRunways; // no paint on grass, dirt, gravel, snow or water
@@ -303,11 +331,7 @@ public:
         double a = p.heading * M_PI / 180; // true heading: clockwise from north
         glm::dvec2 along{std::sin(a), std::cos(a)}, across{along.y, -along.x};
         glm::dvec2 l = along * (0.5 * p.length), w = across * (0.5 * p.width);
-        glm::vec4 colour;
-        if (surfaceColor(p.surface, colour))
-            runwayGround_.push_back({.name = "helipad " + p.designator,
-                                     .positions = {{c - l - w, 0}, {c + l - w, 0}, {c + l + w, 0}, {c - l + w, 0}},
-                                     .indices = {0, 1, 2, 0, 2, 3}, .material = material(p.surface)});
+        surfaceRectangle("helipad " + p.designator, p.surface, {c - l - w, c + l - w, c + l + w, c - l + w});
         if (!paved(p.surface)) return void(++imp_.stats.unpavedHelipads);
         const glm::vec4 white{0.80f, 0.80f, 0.78f, 1};
         const std::string name = "helipad " + p.designator;
@@ -330,12 +354,11 @@ public:
         bar(c - across * (legOffset - 0.5 * stroke), c + across * (legOffset - 0.5 * stroke), "bar");
     }
 
-    std::vector<GroundMesh> runwayGround_;
+    std::vector<Region> surfaces_; // runways' and helipads'
 
 private:
     AptImport& imp_;
     const LocalFrame& frame_;
-    std::map<int, int> materials_;
 };
 
 } // namespace
@@ -403,7 +426,7 @@ AptImport buildAptScene(AptAirport airport, const std::string& source) {
         imp.stats.nodeRecords += f.nodeRecords;
     }
     // Runways on top of taxiway pavement, as X-Plane draws them.
-    for (GroundMesh& m : b.runwayGround_) s.ground.push_back(std::move(m));
+    for (Region& r : b.surfaces_) s.regions.push_back(std::move(r));
     s.taxiRoute = b.longestTaxiLine_;
     validateScene(s);
     return imp;
@@ -421,6 +444,7 @@ std::string importSummary(const AptImport& imp) {
                     std::to_string(st.pavements) +
                     " pavements, " + std::to_string(st.linearFeatures) + " linear features, " +
                     std::to_string(st.nodes) + " nodes, " + std::to_string(st.segments) + " segments -> " +
+                    std::to_string(imp.scene.regions.size()) + " filled regions, " +
                     std::to_string(imp.scene.markings.size()) + " markings";
     // What the scene does not show, each under its own name (rows that were not read are not
     // "skipped lights").
@@ -434,7 +458,7 @@ std::string importSummary(const AptImport& imp) {
     if (st.shouldersNotDrawn) add(std::to_string(st.shouldersNotDrawn) + " runway shoulders (not drawn)");
     if (a.emptyFeatures) add(std::to_string(a.emptyFeatures) + " empty features");
     if (a.droppedChains) add(std::to_string(a.droppedChains) + " chains of one point");
-    if (st.untessellated) add(std::to_string(st.untessellated) + " pavements that did not triangulate");
+    if (st.degenerateRings) add(std::to_string(st.degenerateRings) + " pavement rings of fewer than three points");
     return left.empty() ? s : s + "; left out: " + left;
 }
 

@@ -33,8 +33,8 @@ struct AptImportStats {
     int helipads = 0;         // row 102: surface, and the H and perimeter when paved
     int unpavedHelipads = 0;
     int shouldersNotDrawn = 0; // runways whose shoulder (row 100 field 3) is not drawn
-    int pavementTriangles = 0;
-    int untessellated = 0; // pavements GLU could not triangulate (dropped)
+    int ringPoints = 0;      // points of the pavements' rings (nodes and the curve fit's cuts)
+    int degenerateRings = 0; // chains of fewer than three distinct points (dropped)
 };
 
 struct AptImport {

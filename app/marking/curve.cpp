@@ -161,6 +161,18 @@ std::vector<CurveSegment> polylineSegments(const std::vector<glm::dvec2>& points
     return out;
 }
 
+std::vector<CurveSegment> ringSegments(const Ring& ring) {
+    if (ring.leaving.empty()) return polylineSegments(ring.points, ring.normals, true, ring.smooth);
+    std::vector<CurveSegment> out;
+    const size_t n = ring.points.size();
+    for (size_t i = 0; i < n; ++i) {
+        size_t j = (i + 1) % n;
+        if (ring.points[i] == ring.points[j]) continue;
+        appendSplit(out, ring.points[i], glm::normalize(ring.leaving[i]), ring.points[j], glm::normalize(ring.arriving[j]), 0);
+    }
+    return out;
+}
+
 std::vector<CurveSegment> buildSegments(const Scene& scene) {
     std::vector<CurveSegment> out;
     for (size_t mi = 0; mi < scene.markings.size(); ++mi) {

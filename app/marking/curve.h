@@ -65,6 +65,10 @@ void setJoinCut(CurveSegment& before, CurveSegment& after);
 std::vector<CurveSegment> polylineSegments(const std::vector<glm::dvec2>& points,
                                            const std::vector<glm::dvec2>& normals, bool closed, bool smooth);
 
+// A filled region's ring as curve pieces along it: from its own tangents where it gives
+// them (a corner keeps both sides' own), else as a closed polyline.
+std::vector<CurveSegment> ringSegments(const Ring& ring);
+
 // Every marking's segments, in marking order.
 std::vector<CurveSegment> buildSegments(const Scene& scene);
 

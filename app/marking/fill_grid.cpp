@@ -80,7 +80,7 @@ Frame frameFor(glm::dvec2 lo, glm::dvec2 hi, double margin, double cell) {
 
 // One list entry before sorting: by cell, region, header before pieces.
 struct Entry {
-    uint64_t order; // key << 32 | region << 1 | (0 header, 1 piece)
+    uint64_t order; // key << 32 | (region + 1) << 1 | (0 header, 1 piece); key << 32: the clearance word
     uint32_t word;
     bool operator<(const Entry& o) const { return order != o.order ? order < o.order : word < o.word; }
 };
@@ -93,10 +93,85 @@ uint32_t headerWord(uint32_t region, int winding, uint32_t point) {
 // The level's lists: every piece in the cells its box (with bulge) widened by the margin
 // meets, a header per (cell, region) with pieces, and a header alone in every cell inside
 // a region that none of its pieces reaches.
+// Squared distances along one row or column to the nearest zero of f (Felzenszwalb and
+// Huttenlocher's lower envelope of parabolas), in place.
+void distanceTransform1D(std::vector<double>& f) {
+    const size_t n = f.size();
+    std::vector<double> d(n), z(n + 1);
+    std::vector<size_t> v(n);
+    size_t k = 0;
+    v[0] = 0, z[0] = -1e300, z[1] = 1e300;
+    for (size_t q = 1; q < n; ++q) {
+        double s;
+        for (;;) {
+            size_t p = v[k];
+            s = ((f[q] + double(q) * double(q)) - (f[p] + double(p) * double(p))) / (2.0 * double(q) - 2.0 * double(p));
+            if (s > z[k] || k == 0) break;
+            --k;
+        }
+        if (s <= z[k]) { // k == 0 and the new parabola is lower everywhere
+            v[0] = q, z[0] = -1e300, z[1] = 1e300;
+            continue;
+        }
+        ++k;
+        v[k] = q, z[k] = s, z[k + 1] = 1e300;
+    }
+    k = 0;
+    for (size_t q = 0; q < n; ++q) {
+        while (z[k + 1] < double(q)) ++k;
+        double dq = double(q) - double(v[k]);
+        d[q] = dq * dq + f[v[k]];
+    }
+    f = std::move(d);
+}
+
+// Per cell of the frame, a lower bound (metres) on the distance from any of its points to
+// any piece: over the cell's 4 x 4 sub-cells, the exact distance between a sub-cell's
+// centre and the nearest sub-cell that a piece's lens may touch, less both sub-cells'
+// half-diagonals (5.7 m of a 16 m cell: the whole cell's would cost 23 m).
+std::vector<double> cellClearance(const FillGrid& fg, const Frame& f) {
+    constexpr size_t kSub = 4;
+    const double sub = f.cell / double(kSub);
+    const size_t w = f.columns * kSub, h = f.rows * kSub;
+    std::vector<double> d(w * h, 1e30);
+    for (const gpu::FillPiece& p : fg.gpuPieces) {
+        double pad = bulgeOf(p) + 0.7072 * sub;
+        glm::dvec2 a = glm::min(endPoint(p, 0), endPoint(p, 1)) - pad, b = glm::max(endPoint(p, 0), endPoint(p, 1)) + pad;
+        glm::dvec2 g0 = glm::clamp(glm::floor((a - f.origin) / sub), glm::dvec2(0), glm::dvec2(w - 1, h - 1));
+        glm::dvec2 g1 = glm::clamp(glm::floor((b - f.origin) / sub), glm::dvec2(0), glm::dvec2(w - 1, h - 1));
+        for (size_t y = size_t(g0.y); y <= size_t(g1.y); ++y)
+            for (size_t x = size_t(g0.x); x <= size_t(g1.x); ++x) {
+                glm::dvec2 centre = f.origin + sub * (glm::dvec2(x, y) + 0.5);
+                if (segmentDistance(centre, endPoint(p, 0), endPoint(p, 1)) <= pad) d[y * w + x] = 0;
+            }
+    }
+    std::vector<double> line;
+    for (size_t y = 0; y < h; ++y) {
+        line.assign(d.begin() + long(y * w), d.begin() + long((y + 1) * w));
+        distanceTransform1D(line);
+        std::copy(line.begin(), line.end(), d.begin() + long(y * w));
+    }
+    line.resize(h);
+    for (size_t x = 0; x < w; ++x) {
+        for (size_t y = 0; y < h; ++y) line[y] = d[y * w + x];
+        distanceTransform1D(line);
+        for (size_t y = 0; y < h; ++y) d[y * w + x] = line[y];
+    }
+    std::vector<double> out(size_t(f.columns) * f.rows, 1e300);
+    for (size_t y = 0; y < h; ++y)
+        for (size_t x = 0; x < w; ++x) {
+            double& c = out[(y / kSub) * f.columns + x / kSub];
+            c = std::min(c, std::max(0.0, std::sqrt(d[y * w + x]) * sub - 1.4143 * sub));
+        }
+    return out;
+}
+
 Grid buildLevel(const FillGrid& fg, const std::vector<std::vector<uint32_t>>& regionPieces,
                 const std::vector<Bands>& bands, const std::vector<FillRule>& rules, glm::dvec2 lo, glm::dvec2 hi,
-                double margin, double cell, FillGridStats& stats) {
-    const Frame f = frameFor(lo, hi, margin, cell);
+                double margin, double cell, bool withClearance, FillGridStats& stats) {
+    // The finest level reaches as far as its clearance words can say.
+    const double reach = withClearance ? double(gpu::kFillClearanceMax) * double(gpu::kFillClearanceStep) : margin;
+    const Frame f = frameFor(lo - (reach - margin), hi + (reach - margin), margin, cell);
     Grid g;
     g.cellSize = f.cell;
     g.filterMargin = margin;
@@ -116,9 +191,15 @@ Grid buildLevel(const FillGrid& fg, const std::vector<std::vector<uint32_t>>& re
         glm::dvec2 a = glm::min(endPoint(p, 0), endPoint(p, 1)) - pad, b = glm::max(endPoint(p, 0), endPoint(p, 1)) + pad;
         glm::uvec2 c0, c1;
         cellRange(a, b, c0, c1);
+        // The cells within reach of the piece's lens (within its bulge of the chord), not
+        // every cell of its box: a long diagonal edge's box holds a whole apron.
+        const double within = pad + 0.7072 * f.cell;
         for (uint32_t y = c0.y; y <= c1.y; ++y)
-            for (uint32_t x = c0.x; x <= c1.x; ++x)
-                entries.push_back({uint64_t(gpu::tm_cellKey(x, y)) << 32 | uint64_t(p.region) << 1 | 1u, i});
+            for (uint32_t x = c0.x; x <= c1.x; ++x) {
+                glm::dvec2 centre = f.origin + f.cell * (glm::dvec2(x, y) + 0.5);
+                if (segmentDistance(centre, endPoint(p, 0), endPoint(p, 1)) > within) continue;
+                entries.push_back({uint64_t(gpu::tm_cellKey(x, y)) << 32 | uint64_t(p.region + 1) << 1 | 1u, i});
+            }
     }
     std::sort(entries.begin(), entries.end());
     stats.pieceEntries += entries.size();
@@ -128,7 +209,7 @@ Grid buildLevel(const FillGrid& fg, const std::vector<std::vector<uint32_t>>& re
     for (size_t i = 0; i < pieceEntries;) {
         size_t j = i;
         while (j < pieceEntries && entries[j].order == entries[i].order) ++j;
-        uint32_t key = uint32_t(entries[i].order >> 32), region = uint32_t(entries[i].order >> 1) & gpu::kFillRegionMask;
+        uint32_t key = uint32_t(entries[i].order >> 32), region = (uint32_t(entries[i].order >> 1) & 0x7FFFFFFFu) - 1;
         glm::dvec2 corner = f.origin + f.cell * glm::dvec2(key & 0xFFFFu, key >> 16);
         uint32_t best = 0;
         double bestClearance = -1;
@@ -177,11 +258,22 @@ Grid buildLevel(const FillGrid& fg, const std::vector<std::vector<uint32_t>>& re
                     runKnown = true;
                 }
                 if (!runInside) continue;
-                entries.push_back({uint64_t(key) << 32 | uint64_t(r) << 1, headerWord(r, runWinding, 0)});
+                entries.push_back({uint64_t(key) << 32 | uint64_t(r + 1) << 1, headerWord(r, runWinding, 0)});
                 ++stats.headers;
                 ++stats.insideCells;
             }
         }
+    }
+    if (withClearance) {
+        std::vector<double> c = cellClearance(fg, f);
+        for (uint32_t y = 0; y < f.rows; ++y)
+            for (uint32_t x = 0; x < f.columns; ++x) {
+                double steps = std::floor(c[size_t(y) * f.columns + x] / double(gpu::kFillClearanceStep));
+                uint32_t q = uint32_t(std::clamp(steps, 0.0, double(gpu::kFillClearanceMax)));
+                // Before every region's entries: order 0, the regions' count from 1.
+                entries.push_back({uint64_t(gpu::tm_cellKey(x, y)) << 32,
+                                   gpu::kFillHeader | gpu::kFillClearanceRegion | q << gpu::kFillClearanceShift});
+            }
     }
     std::sort(entries.begin(), entries.end());
     std::vector<uint64_t> words;
@@ -225,6 +317,13 @@ std::vector<Ring> orientedRings(const Region& region) {
         if ((signedArea(rings[i].points) > 0) != wantCounterClockwise) {
             std::reverse(rings[i].points.begin(), rings[i].points.end());
             std::reverse(rings[i].normals.begin(), rings[i].normals.end());
+            // Run backwards, a point is left along what it was arrived at by, reversed.
+            std::vector<glm::dvec2> leaving(rings[i].arriving.rbegin(), rings[i].arriving.rend());
+            std::vector<glm::dvec2> arriving(rings[i].leaving.rbegin(), rings[i].leaving.rend());
+            for (glm::dvec2& t : leaving) t = -t;
+            for (glm::dvec2& t : arriving) t = -t;
+            rings[i].leaving = std::move(leaving);
+            rings[i].arriving = std::move(arriving);
         }
     }
     return rings;
@@ -255,7 +354,7 @@ FillGrid buildFillGrid(const Scene& scene, glm::dvec2 localOrigin, double margin
         rules.push_back(region.rule);
         fg.gpuRegions.push_back({region.color, region.rule == FillRule::NonZero ? gpu::kFillNonZero : gpu::kFillEvenOdd, 0, 0, 0});
         for (const Ring& ring : orientedRings(region))
-            for (CurveSegment s : polylineSegments(ring.points, ring.normals, true, ring.smooth)) {
+            for (CurveSegment s : ringSegments(ring)) {
                 s.marking = r;
                 regionPieces[r].push_back(uint32_t(fg.pieces.size()));
                 fg.pieces.push_back(s);
@@ -281,7 +380,8 @@ FillGrid buildFillGrid(const Scene& scene, glm::dvec2 localOrigin, double margin
     const double span = glm::length(hi - lo);
     double m = std::max(margin, 0.25);
     for (int k = 0; k < kMaxFillLevels; ++k, m *= 2) {
-        fg.levels.push_back(buildLevel(fg, regionPieces, bands, rules, lo, hi, m, std::max(kBaseCell, 2 * m), fg.stats));
+        fg.levels.push_back(
+            buildLevel(fg, regionPieces, bands, rules, lo, hi, m, std::max(kBaseCell, 2 * m), k == 0, fg.stats));
         if (m >= span) break;
     }
     for (const Grid& g : fg.levels) {

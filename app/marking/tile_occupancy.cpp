@@ -31,16 +31,34 @@ TileOccupancy buildTileOccupancy(const PreparedScene& p) {
         out.inkLo = glm::min(out.inkLo, out.fillLo);
         out.inkHi = glm::max(out.inkHi, out.fillHi);
     }
-    for (const gpu::GridLevel& l : p.gpuLevels) {
+    // The fill levels' table and lists follow the markings' on the GPU: their offsets count them.
+    const uint32_t tableBase = uint32_t(table.size()), listBase = uint32_t(lists.size());
+    for (const gpu::GridLevel& l : p.gpuLevels) out.levels.push_back(levelOccupancy(l, table, 0, lists, 0));
+    for (const gpu::GridLevel& l : p.fills.gpuLevels)
+        out.fillLevels.push_back(levelOccupancy(l, p.fills.table, tableBase, p.fills.lists, listBase));
+    return out;
+}
+
+LevelOccupancy levelOccupancy(const gpu::GridLevel& l, const std::vector<glm::uvec2>& table, uint32_t tableBase,
+                              const std::vector<uint32_t>& lists, uint32_t listBase) {
+    {
         LevelOccupancy o;
         auto blocks = [&](uint32_t cells) { return (uint64_t(cells) + (uint64_t(1) << o.shift) - 1) >> o.shift; };
         while (blocks(l.columns) * blocks(l.rows) > kMaxOccupancyBlocks) ++o.shift;
         const uint64_t columns = blocks(l.columns), rows = blocks(l.rows);
         o.stride = uint32_t(columns + 1);
         std::vector<uint8_t> occupied(columns * rows, 0);
-        for (uint64_t slot = 0; slot <= l.hashMask && l.tableOffset + slot < table.size(); ++slot) {
-            glm::uvec2 e = table[l.tableOffset + slot];
-            if (e.x == gpu::kEmptyCellKey || e.y >= lists.size() || lists[e.y] == 0) continue;
+        for (uint64_t slot = 0; slot <= l.hashMask && l.tableOffset + slot >= tableBase &&
+                                l.tableOffset + slot - tableBase < table.size();
+             ++slot) {
+            glm::uvec2 e = table[l.tableOffset + slot - tableBase];
+            if (e.x == gpu::kEmptyCellKey || e.y < listBase || e.y - listBase >= lists.size() || lists[e.y - listBase] == 0)
+                continue;
+            // A fill list holding only its clearance word paints nothing.
+            const size_t at = e.y - listBase;
+            if (lists[at] == 1 && at + 1 < lists.size() &&
+                (lists[at + 1] & (gpu::kFillHeader | gpu::kFillRegionMask)) == (gpu::kFillHeader | gpu::kFillClearanceRegion))
+                continue;
             uint32_t column = e.x & 0xFFFFu, row = e.x >> 16;
             if (column < l.columns && row < l.rows) occupied[(row >> o.shift) * columns + (column >> o.shift)] = 1;
         }
@@ -49,9 +67,8 @@ TileOccupancy buildTileOccupancy(const PreparedScene& p) {
             for (uint64_t x = 0; x < columns; ++x)
                 o.sums[(y + 1) * o.stride + x + 1] = occupied[y * columns + x] + o.sums[y * o.stride + x + 1] +
                                                      o.sums[(y + 1) * o.stride + x] - o.sums[y * o.stride + x];
-        out.levels.push_back(std::move(o));
+        return o;
     }
-    return out;
 }
 
 CellSpan cellsUnder(const gpu::GridLevel& l, glm::dvec2 lo, glm::dvec2 hi) {

@@ -27,6 +27,7 @@ struct TileOccupancy {
     // Every filled region's box (scene-local, with its pieces' bulge): a tile whose slices
     // can reach it runs the whole pass. Inside inkLo, inkHi too. Empty when lo > hi.
     glm::dvec2 fillLo{1e300}, fillHi{-1e300};
+    std::vector<LevelOccupancy> fillLevels; // one per FillGrid::gpuLevels: cells a region's list is in
 };
 
 // Blocks a level's table may hold whole: a larger level is coarsened (a block is occupied
@@ -36,6 +37,10 @@ constexpr uint64_t kMaxOccupancyBlocks = uint64_t(1) << 20;
 // From the buffers the pass reads (the levels' images, the cell table and lists), so what
 // a tile's classification proves is about what the GPU sees.
 TileOccupancy buildTileOccupancy(const PreparedScene& p);
+// One level's, from its table and lists (their first entries at tableBase and listBase of
+// the GPU's: the fill levels follow the markings').
+LevelOccupancy levelOccupancy(const gpu::GridLevel& level, const std::vector<glm::uvec2>& table, uint32_t tableBase,
+                              const std::vector<uint32_t>& lists, uint32_t listBase);
 
 // The level's cells under the box [lo, hi] (scene-local metres), clamped to the level:
 // columns c0..c1 and rows r0..r1, or none when the box misses it.

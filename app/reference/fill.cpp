@@ -8,32 +8,23 @@ namespace tarmac {
 namespace {
 
 // Signed crossings, to the right of p, of the horizontal line through p with one piece:
-// +1 for each crossing upwards, -1 downwards. The end points are the piece's own, so
-// neighbours agree on a vertex at p's height (counted on the side above).
+// +1 for each crossing upwards, -1 downwards. That is the chord's crossing (the end points
+// are the piece's own, so neighbours agree on a vertex at p's height) plus the winding
+// about p of the loop the curve makes with its chord, which is nonzero only between them:
+// -1 where the curve bulges to the chord's left, +1 to its right.
 int crossings(const CurveSegment& s, const GroundBox& box, glm::dvec2 p) {
     if (p.y < box.lo.y || p.y > box.hi.y || box.hi.x <= p.x) return 0;
-    auto above = [&](glm::dvec2 q) { return q.y > p.y; };
-    if (box.lo.x > p.x) return int(above(s.p2)) - int(above(s.p1)); // wholly to the right
-    constexpr int kSteps = 64;
     int total = 0;
-    double x0 = -s.halfLength;
-    glm::dvec2 q0 = s.p1;
-    for (int i = 1; i <= kSteps; ++i) {
-        double x1 = i == kSteps ? s.halfLength : -s.halfLength + 2 * s.halfLength * i / kSteps;
-        glm::dvec2 q1 = i == kSteps ? s.p2 : curvePoint(s, x1);
-        if (above(q0) != above(q1)) {
-            double a = x0, b = x1;
-            bool aboveA = above(q0);
-            for (int k = 0; k < 60; ++k) {
-                double m = 0.5 * (a + b);
-                if (above(curvePoint(s, m)) == aboveA) a = m;
-                else b = m;
-            }
-            if (curvePoint(s, 0.5 * (a + b)).x > p.x) total += aboveA ? -1 : 1;
-        }
-        x0 = x1;
-        q0 = q1;
+    if ((s.p1.y > p.y) != (s.p2.y > p.y)) {
+        double x = s.p1.x + (p.y - s.p1.y) * (s.p2.x - s.p1.x) / (s.p2.y - s.p1.y);
+        if (x > p.x) total += s.p2.y > s.p1.y ? 1 : -1;
     }
+    if (s.s1 == 0 && s.s2 == 0) return total; // straight
+    glm::dvec2 q = toChordFrame(s, p);
+    if (std::abs(q.x) >= s.halfLength) return total;
+    double y = curveOffset(s, q.x);
+    if (y > 0 && q.y > 0 && q.y < y) total -= 1;
+    else if (y < 0 && q.y <= 0 && q.y > y) total += 1;
     return total;
 }
 
@@ -42,7 +33,7 @@ int crossings(const CurveSegment& s, const GroundBox& box, glm::dvec2 p) {
 FillTester::FillTester(const Region& r, uint32_t i) : region(&r), index(i) {
     box = {glm::dvec2(1e300), glm::dvec2(-1e300)};
     for (const Ring& ring : r.rings)
-        for (const CurveSegment& s : polylineSegments(ring.points, ring.normals, true, ring.smooth)) {
+        for (const CurveSegment& s : ringSegments(ring)) {
             pieces.push_back(s);
             // The curve stays within its larger support arc's sagitta of the chord.
             double bulge = s.halfLength * std::max(std::abs(s.s1 / (1 + s.c1)), std::abs(s.s2 / (1 + s.c2))) + 1e-9;
@@ -71,8 +62,11 @@ bool FillTester::contains(glm::dvec2 p) const {
 
 bool FillTester::boundaryMeets(const GroundBox& b) const {
     if (!box.meets(b)) return false;
-    for (const GroundBox& pb : pieceBoxes)
-        if (pb.meets(b)) return true;
+    long b0 = std::clamp(long((b.lo.y - bandY0) / bandHeight), 0L, long(bands.size()) - 1);
+    long b1 = std::clamp(long((b.hi.y - bandY0) / bandHeight), 0L, long(bands.size()) - 1);
+    for (long k = b0; k <= b1; ++k)
+        for (uint32_t i : bands[size_t(k)])
+            if (pieceBoxes[i].meets(b)) return true;
     return false;
 }
 

@@ -1,7 +1,8 @@
 // The reference's filled regions: whether a ground point lies inside, by the winding number
-// of the region's rings about it, counted along the +x ray with each crossing of a curved
-// piece found numerically (bracketed and bisected on the curve itself). It shares the
-// pieces' curve definition with the pass and nothing of its evaluation.
+// of the region's rings about it along the +x ray, in double precision: each piece's chord
+// crossing plus, where the point lies between a curved piece's chord and its curve, that
+// lens's winding (the curve's offset evaluated at the point). It shares the pieces' curve
+// definition with the pass and none of its code.
 #pragma once
 #include <vector>
 

@@ -223,12 +223,20 @@ bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, cons
     lo -= pad;
     hi += pad;
     if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return true;
-    // A filled region paints where its box is: the slices' outlines reach past their
-    // parallelograms, so twice the reach.
+    // A filled region paints where a fill level the tile's pixels read lists it, in the
+    // cell of a slice's point or of the pixel's: the slices' outlines and the pixel's own
+    // reach (twice its parallelogram's) pick levels up to the first whose margin covers
+    // twice the reach.
     if (occupancy.fillLo.x <= occupancy.fillHi.x && lo.x - 2 * reach <= occupancy.fillHi.x &&
         lo.y - 2 * reach <= occupancy.fillHi.y && hi.x + 2 * reach >= occupancy.fillLo.x &&
-        hi.y + 2 * reach >= occupancy.fillLo.y)
-        return true;
+        hi.y + 2 * reach >= occupancy.fillLo.y) {
+        const size_t fills = std::min({size_t(v.fillLevelCount), occupancy.fillLevels.size(), scene.fills.gpuLevels.size()});
+        if (fills < v.fillLevelCount) return true;
+        for (size_t level = 0; level < fills; ++level) {
+            if (occupiedUnder(scene.fills.gpuLevels[level], occupancy.fillLevels[level], lo, hi)) return true;
+            if (scene.fills.gpuLevels[level].margin >= 2 * reach * double(gpu::kMaxSlices)) break;
+        }
+    }
     // A slice reads the first level whose margin covers its reach (markings.frag's
     // levelFor): those up to the one that covers `reach`.
     const size_t count = std::min({size_t(v.levelCount), occupancy.levels.size(), scene.gpuLevels.size()});

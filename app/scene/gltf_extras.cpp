@@ -65,6 +65,12 @@ V markingExtras(const Marking& m) {
 V fillExtras(const Region& r, const Ring& ring) {
     V::Object e;
     e["fill"] = V(true);
+    if (!ring.leaving.empty()) {
+        V::Array t;
+        for (size_t i = 0; i < ring.leaving.size(); ++i)
+            for (double x : {ring.leaving[i].x, ring.leaving[i].y, ring.arriving[i].x, ring.arriving[i].y}) t.push_back(V(x));
+        e["tangents"] = V(t);
+    }
     e["smooth"] = V(ring.smooth);
     e["fillRule"] = V(std::string(r.rule == FillRule::NonZero ? "nonzero" : "evenodd"));
     return V(e);
@@ -141,6 +147,15 @@ void applyMarkingExtras(Marking& m, const std::vector<const V*>& chain, const st
         }
         if (!ok) fail("extras.rim must be [r, g, b, a], linear, each 0 to 1 (the colour of the border the line lies on)");
     }
+}
+
+std::vector<double> fillTangents(const V& primitiveExtras, size_t points, const std::string& where) {
+    if (!primitiveExtras.IsObject() || !primitiveExtras.Has("tangents")) return {};
+    std::vector<double> t = readNumbers(primitiveExtras.Get("tangents"), "tangents", where);
+    if (t.size() != 4 * points)
+        throw InputError(where + ": extras.tangents needs 4 numbers per point (leaving x, y, arriving x, y), " +
+                         std::to_string(4 * points) + " here, not " + std::to_string(t.size()));
+    return t;
 }
 
 bool applyFillExtras(Region& r, const std::vector<const V*>& chain, const std::string& where) {

@@ -7,7 +7,9 @@
 // Filled regions: "fill" true on a LINE_LOOP primitive (or its mesh or node) makes the loop
 // a ring of a filled region instead of a line; a mesh instance's fill loops are one region
 // (the outer ring and its holes), in the material's colour, "smooth" as for lines, and
-// "fillRule" "evenodd" (the default) or "nonzero".
+// "fillRule" "evenodd" (the default) or "nonzero"; the primitive's "tangents" [lx, ly, ax,
+// ay, ...] (world xy, 4 per point) give each point's leaving and arriving tangent (a corner
+// where they differ), as apt.dat's Beziers do.
 // Scene extras: "sky" / "ground" linear [r, g, b], "extent" [xmin, ymin, xmax, ymax],
 // "runways" [{name, ends [x1, y1, x2, y2], width}], "taxiRoute" [x, y, x, y, ...], all in
 // world metres (Z up).
@@ -29,6 +31,8 @@ tinygltf::Value fillExtras(const Region& r, const Ring& ring);
 // each key; refuses (InputError "where: ...") a style that cannot be drawn.
 void applyMarkingExtras(Marking& m, const std::vector<const tinygltf::Value*>& chain, const std::string& where);
 // Whether the chain asks for a fill ("fill": true); sets the region's rule from "fillRule".
+// A fill primitive's "tangents", 4 per point, or none.
+std::vector<double> fillTangents(const tinygltf::Value& primitiveExtras, size_t points, const std::string& where);
 bool applyFillExtras(Region& r, const std::vector<const tinygltf::Value*>& chain, const std::string& where);
 // `path` names the file in messages.
 void applySceneExtras(const tinygltf::Value& extras, Scene& scene, const std::string& path);

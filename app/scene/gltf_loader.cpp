@@ -217,6 +217,17 @@ struct SceneBuilder {
                 ring.points.push_back(toWorld(g.positions[k]));
                 if (!nrm.empty()) ring.normals.push_back(toWorldNormal(nrm[k]));
             }
+            std::vector<double> t = fillTangents(prim.extras, idx.size(), where);
+            auto toWorldDirection = [&](double x, double y) {
+                glm::dvec3 w = glm::dmat3(xf) * glm::dvec3(x, 0, -y);
+                glm::dvec2 d(w.x, -w.z);
+                if (!(glm::length(d) > 0)) fail(name + ": extras.tangents has a zero tangent");
+                return glm::normalize(d);
+            };
+            for (size_t k = 0; k + 3 < t.size(); k += 4) {
+                ring.leaving.push_back(toWorldDirection(t[k], t[k + 1]));
+                ring.arriving.push_back(toWorldDirection(t[k + 2], t[k + 3]));
+            }
             if (instanceRegion < 0) {
                 fill.name = name;
                 fill.color = base.color;

@@ -76,6 +76,12 @@ void validateScene(const Scene& scene) {
                 fail(which + "has a different number of normals than points");
             for (glm::dvec2 n : ring.normals)
                 if (!finite(n)) fail(which + "has a normal that is not a finite number");
+            if (ring.leaving.size() != ring.arriving.size() || (!ring.leaving.empty() && ring.leaving.size() != ring.points.size()))
+                fail(which + "needs one leaving and one arriving tangent per point, or none");
+            for (size_t i = 0; i < ring.leaving.size(); ++i)
+                if (!finite(ring.leaving[i]) || !finite(ring.arriving[i]) || glm::length(ring.leaving[i]) < 0.5 ||
+                    glm::length(ring.arriving[i]) < 0.5)
+                    fail(which + "tangent " + std::to_string(i) + " is not a finite unit vector");
         }
         for (int k = 0; k < 4; ++k)
             if (!std::isfinite(r.color[k])) fail("colour is not a finite number");

@@ -47,6 +47,10 @@ struct Ring {
     std::vector<glm::dvec2> points;  // world xy, metres; the last joins the first
     std::vector<glm::dvec2> normals; // one per point, or empty
     bool smooth = true;
+    // The source's own unit tangents (apt.dat's Beziers), one per point, along the ring:
+    // the curve leaves point i along leaving[i] and arrives at it along arriving[i], which
+    // differ at a corner. When given they win over normals and smooth.
+    std::vector<glm::dvec2> leaving, arriving;
 };
 
 // A filled area on the ground (pavement, a shoulder, grass): painted per pixel by the
