@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "compare/image_compare.h"
+#include "tarmac/version.h"
 #include "scene/image_io.h"
 #include "test_support.h"
 
@@ -177,6 +178,6 @@ TEST(Compare, RenderStampsItsImages) {
     test::RunResult r = test::runTarmac({"render", "--size", "64x36", "--out", dir + "/x.png"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::string who = rendererOf(readPng(dir + "/x.png"));
-    EXPECT_NE(who.find("tarmac 0.2.0 on llvmpipe"), std::string::npos) << who;
+    EXPECT_NE(who.find(std::string("tarmac ") + TARMAC_VERSION_STRING + " on llvmpipe"), std::string::npos) << who;
     EXPECT_NE(who.find("Mesa"), std::string::npos) << who;
 }

@@ -236,3 +236,47 @@ TEST(Fills, AptDatAirportsMatchTheReference) {
         }
     }
 }
+
+// The hard rings of issue 19: a hole touching its outer ring along an edge, a ring that
+// crosses itself (a figure eight, under both rules), and a 10 km square with curved sides,
+// seen close, at 300 m and from 3 km up. Even-odd counts crossings: the eight's two lobes
+// are both inside; non-zero sums them with direction: its lobes wind +1 and -1, both
+// inside too; where a lobe overlaps nothing the two rules agree.
+TEST(Fills, HardRingsMatchTheReference) {
+    Scene s;
+    s.source = "<hard rings>";
+    s.regions.push_back({"hole on the edge",
+                         {polygon({{0, 0}, {60, 0}, {60, 40}, {0, 40}}), polygon({{20, 0}, {40, 0}, {40, 20}, {20, 20}})},
+                         {0.3f, 0.3f, 0.3f, 1}});
+    Region eight{"figure eight", {polygon({{80, 0}, {120, 40}, {120, 0}, {80, 40}})}, {0.1f, 0.3f, 0.1f, 1}};
+    s.regions.push_back(eight);
+    eight.name = "figure eight, non-zero";
+    eight.rule = FillRule::NonZero;
+    for (glm::dvec2& p : eight.rings[0].points) p.y += 60;
+    s.regions.push_back(eight);
+    Ring big;
+    for (int k = 0; k < 400; ++k) { // a 10 km square whose sides bow out by 50 m
+        int side = k / 100;
+        double u = (k % 100) / 100.0;
+        glm::dvec2 a[4] = {{-5000, -5000}, {5000, -5000}, {5000, 5000}, {-5000, 5000}};
+        glm::dvec2 p = glm::mix(a[side], a[(side + 1) % 4], u);
+        glm::dvec2 edge = a[(side + 1) % 4] - a[side];
+        glm::dvec2 out = glm::normalize(glm::dvec2(edge.y, -edge.x));
+        big.points.push_back(p + out * (50 * 4 * u * (1 - u)) + glm::dvec2(0, 6000));
+    }
+    s.regions.push_back({"10 km", {big}, {0.2f, 0.2f, 0.25f, 1}});
+    std::vector<Shot> shots = {{"rings 60 m", Camera{{60, 40, 60}, {60, 40.01, 0}, 90}},
+                               {"rings 300 m", Camera{{60, -300, 80}, {60, 40, 0}, 25}},
+                               {"10 km from 3 km", Camera{{0, -2000, 3000}, {0, 6000, 0}, 90}},
+                               {"10 km edge 1 km", Camera{{0, -1500, 60}, {0, 1000, 0}, 20}}};
+    FillRun run = measure(s, shots, "fills-hard");
+    ASSERT_EQ(run.figures.size(), shots.size());
+    for (size_t i = 0; i < shots.size(); ++i) {
+        SCOPED_TRACE(shots[i].name);
+        const Figures& f = run.figures[i];
+        EXPECT_GT(f.edgePixels, 20u);
+        EXPECT_LE(f.all.meanError, 0.02);
+        EXPECT_LE(f.all.p99Error, 0.2);
+        EXPECT_NEAR(f.area, 1.0, 0.03);
+    }
+}

@@ -5,7 +5,7 @@ cmake_minimum_required(VERSION 3.25)
 if(NOT TARGET tarmac::tarmac)
   project(tarmac_examples LANGUAGES CXX)
   set(CMAKE_CXX_STANDARD 20)
-  find_package(tarmac 0.2 CONFIG REQUIRED)
+  find_package(tarmac 0.3 CONFIG REQUIRED)
 endif()
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
