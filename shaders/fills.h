@@ -95,7 +95,10 @@ vec4 fillLayer(vec2 p0, vec2 q[4]) {
     uint end = range.x + range.y;
     for (uint i = range.x; i < end;) {
         uint head = cellLists[i++];
-        if ((head & kFillHeader) == 0u) continue; // a piece without its header: not believed
+        // A piece without its header is not believed; the clearance word (and a region past
+        // the buffer) names no region: its pieces, if any, are skipped one by one.
+        uint region = head & kFillRegionMask;
+        if ((head & kFillHeader) == 0u || region >= uint(fillRegions.length())) continue;
         // The winding at p0: the reference point's, plus the chords the path from there
         // crosses, plus p0's place between each piece's chord and its secant across the
         // footprint (the polygon whose area is taken: the curve within the footprint is
@@ -144,8 +147,6 @@ vec4 fillLayer(vec2 p0, vec2 q[4]) {
             float twice = tm_shadowTwice(q[0], q[1], q[2], q[3], A, B, away, ul);
             shadow += above ? -twice : twice;
         }
-        uint region = head & kFillRegionMask;
-        if (region >= uint(fillRegions.length())) continue;
         FillRegion fr = fillRegions[region];
         bool inside = tm_fillInside(fr.rule, winding);
         float coverage = clamp((inside ? 1.0 : 0.0) + shadow / twiceArea, 0.0, 1.0);
@@ -173,7 +174,8 @@ bool tm_wholeFromList(uint level, vec2 p0, float reach, uint from, uint end, boo
     vec2 cell = floor((p0 - l.origin) / l.cellSize);
     for (uint i = from; i < end;) {
         uint head = cellLists[i++];
-        if ((head & kFillHeader) == 0u) continue;
+        uint region = head & kFillRegionMask;
+        if ((head & kFillHeader) == 0u || region >= uint(fillRegions.length())) continue;
         int winding = tm_headerWinding(head);
         vec2 c = tm_headerPoint(l, cell, head);
         vec2 path = p0 - c;
@@ -186,8 +188,6 @@ bool tm_wholeFromList(uint level, vec2 p0, float reach, uint from, uint end, boo
             if (test && abs(f.x0) <= f.halfLength + reach && abs(f.y0) <= f.bulge + reach) return false;
             winding += tm_chordCrossing(fp, c, path, f.mid, f.n, f.y0 > 0.0);
         }
-        uint region = head & kFillRegionMask;
-        if (region >= uint(fillRegions.length())) continue;
         FillRegion fr = fillRegions[region];
         if (tm_fillInside(fr.rule, winding)) colour = vec4(fr.color.rgb * fr.color.a, fr.color.a) + (1.0 - fr.color.a) * colour;
     }

@@ -128,20 +128,29 @@ FillRun measure(const Scene& scene, const std::vector<Shot>& shots, const std::s
     return run;
 }
 
+// Issue 19's targets on every shot: mean colour error <= 0.02, p99 <= 0.2, area within 3%,
+// with edges enough to measure.
+void expectTargets(const FillRun& run, const std::vector<Shot>& shots, size_t minEdgePixels) {
+    ASSERT_EQ(run.figures.size(), shots.size());
+    for (size_t i = 0; i < shots.size(); ++i) {
+        SCOPED_TRACE(shots[i].name);
+        const Figures& f = run.figures[i];
+        EXPECT_GT(f.edgePixels, minEdgePixels) << "the regions must have edges to measure";
+        EXPECT_LE(f.all.meanError, 0.02);
+        EXPECT_LE(f.all.p99Error, 0.2);
+        EXPECT_NEAR(f.area, 1.0, 0.03);
+    }
+}
+
 } // namespace
 
 TEST(Fills, CoverageMatchesTheReferenceAtEveryDistance) {
     FillRun run = measure(airportPatch(), views(), "fills-patch");
-    ASSERT_EQ(run.figures.size(), views().size());
+    expectTargets(run, views(), 20);
     for (size_t i = 0; i < run.figures.size(); ++i) {
-        const Figures& f = run.figures[i];
         SCOPED_TRACE(views()[i].name);
-        EXPECT_GT(f.all.pixels, 200u) << "the regions must cover pixels";
-        EXPECT_GT(f.edgePixels, 20u) << "and have edges to measure";
-        EXPECT_LE(f.all.meanError, 0.02);
-        EXPECT_LE(f.all.p99Error, 0.2);
-        EXPECT_LE(f.edges.meanError, 0.05);
-        EXPECT_NEAR(f.area, 1.0, 0.03);
+        EXPECT_GT(run.figures[i].all.pixels, 200u) << "the regions must cover pixels";
+        EXPECT_LE(run.figures[i].edges.meanError, 0.05);
     }
 }
 
@@ -225,15 +234,7 @@ TEST(Fills, AptDatAirportsMatchTheReference) {
                                    {"300 m", Camera{{c.x, c.y - 300, 60}, {c.x, c.y, 0}, 40}},
                                    {"2 km", Camera{{c.x, c.y - 2000, 150}, {c.x, c.y, 0}, 20}}};
         FillRun run = measure(s, shots, std::string("fills-apt-") + code);
-        ASSERT_EQ(run.figures.size(), shots.size());
-        for (size_t i = 0; i < shots.size(); ++i) {
-            SCOPED_TRACE(shots[i].name);
-            const Figures& f = run.figures[i];
-            EXPECT_GT(f.edgePixels, 50u);
-            EXPECT_LE(f.all.meanError, 0.02);
-            EXPECT_LE(f.all.p99Error, 0.2);
-            EXPECT_NEAR(f.area, 1.0, 0.03);
-        }
+        expectTargets(run, shots, 50);
     }
 }
 
@@ -270,13 +271,5 @@ TEST(Fills, HardRingsMatchTheReference) {
                                {"10 km from 3 km", Camera{{0, -2000, 3000}, {0, 6000, 0}, 90}},
                                {"10 km edge 1 km", Camera{{0, -1500, 60}, {0, 1000, 0}, 20}}};
     FillRun run = measure(s, shots, "fills-hard");
-    ASSERT_EQ(run.figures.size(), shots.size());
-    for (size_t i = 0; i < shots.size(); ++i) {
-        SCOPED_TRACE(shots[i].name);
-        const Figures& f = run.figures[i];
-        EXPECT_GT(f.edgePixels, 20u);
-        EXPECT_LE(f.all.meanError, 0.02);
-        EXPECT_LE(f.all.p99Error, 0.2);
-        EXPECT_NEAR(f.area, 1.0, 0.03);
-    }
+    expectTargets(run, shots, 20);
 }
