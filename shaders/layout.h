@@ -105,6 +105,9 @@ TM_CONST kSpecPointTiles = 1u;
 TM_CONST kSpecRectTiles = 2u;
 // tiles.vert's: true for the sky's rectangles, whose vertices lie at the view's depthFar.
 TM_CONST kSpecSkyRects = 3u;
+// markings.frag's: true in the fills-only variant, drawn over the tiles no marking reaches
+// where every pixel finds the filled regions whole (render/screen_tiles.h).
+TM_CONST kSpecFillsOnly = 4u;
 
 // A cell key no real cell can have (cells are 16-bit per axis).
 TM_CONST kEmptyCellKey = 0xFFFFFFFFu;

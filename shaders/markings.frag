@@ -25,6 +25,10 @@ layout(location = 0) out vec4 outColor;
 // False in the variant drawn over the screen tiles that no marking reaches (tiles.vert):
 // there every list is empty, so the whole block below would add nothing.
 layout(constant_id = kSpecEvaluateMarkings) const bool kEvaluateMarkings = true;
+// True in the fills-only variant, drawn over the tiles where no marking reaches and every
+// pixel finds the regions whole (render/screen_tiles.h's filled tiles): there the whole
+// pass paints fillsWhole's colour alone, which this computes by the same code.
+layout(constant_id = kSpecFillsOnly) const bool kFillsOnly = false;
 
 // How markings under one footprint combine. Close up they overlap only where they cross,
 // and crossing strokes are independent layers, painted in file order. Far away a
@@ -249,6 +253,14 @@ void main() {
     // Whatever the host drew in front of the ground (raised geometry, an aircraft) hides
     // the markings: the depth test against its depth buffer.
     gl_FragDepth = groundDepth(frame, h);
+    if (kFillsOnly) {
+        vec2 jx, jy;
+        footprintAxes(frame, h, jx, jy);
+        vec4 whole;
+        fillsWhole(h.p0, length(jx) + length(jy), whole);
+        outColor = passOutput(frame, whole.rgb, whole.a, 0.0);
+        return;
+    }
     vec3 color = vec3(0.0); // premultiplied, mean over the slices
     float alpha = 0.0, coverage = 0.0;
     uint evaluated = 0u, sliceCount = 0u, listed = 0u;

@@ -24,12 +24,13 @@ int srgb8(float linear) {
     return int(std::lround(255 * s));
 }
 
-// Every pixel is sky, ground, or a marking composited over the ground by a coverage in
+// Every pixel is sky, ground, or a region or marking composited over the ground by a coverage in
 // [0, 1]: each channel lies between the smallest and largest of those colours.
 void expectColoursInRange(const PngImage& img, const Scene& scene, const std::string& name) {
     std::vector<glm::vec3> colours = {scene.skyColor, scene.groundColor};
     for (const Marking& m : scene.markings) colours.push_back(glm::vec3(m.color));
     for (const GroundMaterial& g : scene.materials) colours.push_back(glm::vec3(g.color));
+    for (const Region& r : scene.regions) colours.push_back(glm::vec3(r.color));
     int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
     for (glm::vec3 c : colours)
         for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], srgb8(c[k])), hi[k] = std::max(hi[k], srgb8(c[k]));

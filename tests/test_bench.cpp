@@ -72,11 +72,13 @@ TEST(Bench, QuickRunIsCompleteAndSane) {
     test::RunResult r = test::runTarmac({"bench", "--quick", "--out-dir", dir}, "timeout 600");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     test::expectValidated(r);
-    for (const char* part : {"targets:", "tarmac", "x empty", "faster than brute", "written: "})
+    for (const char* part : {"targets:", "tarmac", "x empty", "faster than brute", "frame with fills", "written: "})
         EXPECT_NE(r.out.find(part), std::string::npos) << part << " missing from:\n" << r.out;
 
     auto runs = readCsv(dir + "/bench.csv");
-    const std::set<std::string> methods = {"seed", "tarmac", "brute", "bitmap", "empty"};
+    // The built-in airport's pavement is filled regions; "tarmac triangles" is the same
+    // scene with it as ground triangles (as before 0.3), which the fills are timed against.
+    const std::set<std::string> methods = {"seed", "tarmac", "brute", "bitmap", "empty", "tarmac triangles"};
     std::map<std::string, std::set<std::string>> methodsPerView;
     std::map<std::string, std::map<std::string, double>> timePerView;
     for (const auto& row : runs) {
@@ -103,7 +105,13 @@ TEST(Bench, QuickRunIsCompleteAndSane) {
     // size its coarse texture beats tarmac 8 km out (0.00063 against 0.00082, measured).
     std::map<std::string, std::map<std::string, double>> errorPerView;
     for (const auto& row : runs) errorPerView[row.at("view")][row.at("method")] = number(row, "error_mean");
-    for (const auto& [view, e] : errorPerView) EXPECT_LT(5 * e.at("tarmac"), e.at("seed")) << view;
+    for (const auto& [view, e] : errorPerView) {
+        EXPECT_LT(5 * e.at("tarmac"), e.at("seed")) << view;
+        // The markings' coverage does not depend on what lies under them: identical on six
+        // views, 0.3% apart at the taxi view at 160x90 (not explained yet: `render
+        // --coverage` of that path is identical for the two scenes).
+        EXPECT_NEAR(e.at("tarmac"), e.at("tarmac triangles"), 0.01 * e.at("tarmac triangles")) << view;
+    }
     EXPECT_EQ(methodsPerView.size(), 7u) << "touchdown, four approach views, taxi, top";
     for (const auto& [view, present] : methodsPerView) {
         EXPECT_EQ(present, methods) << view;

@@ -83,8 +83,10 @@ TEST(Cli, BadOptionsAreRefused) {
     expectRefused({"render", "--coverage", "--premultiplied", "--out", out}, "choose one", dir);
 }
 
-// --premultiplied: the markings alone as 16-bit premultiplied RGBA, their alpha the same
-// coverage --coverage writes; no sky and no ground (the ground is drawn for its depth only).
+// --premultiplied: the marking pass's layer alone as 16-bit premultiplied RGBA: the
+// default airport's pavement (filled regions) with the markings over it, whose alpha is
+// at least the coverage --coverage writes, and more where the pavement shows; no sky and
+// no ground colour (the ground is drawn for its depth only).
 TEST(Cli, PremultipliedIsTheMarkingsAlone) {
     std::string dir = test::outputDir("cli-premultiplied");
     std::vector<std::string> view = {"render", "--size", "160x90"};
@@ -100,14 +102,16 @@ TEST(Cli, PremultipliedIsTheMarkingsAlone) {
     ASSERT_EQ(layer.channels, 4);
     ASSERT_EQ(layer.bitDepth, 16);
     ASSERT_EQ(coverage.channels, 1);
-    size_t inked = 0;
+    size_t inked = 0, paved = 0;
     for (size_t i = 0; i < size_t(layer.width) * layer.height; ++i) {
         const uint16_t* p = &layer.samples[4 * i];
-        EXPECT_NEAR(p[3], coverage.samples[i], 2) << "pixel " << i << ": alpha is the coverage";
+        EXPECT_GE(p[3] + 2, coverage.samples[i]) << "pixel " << i << ": alpha holds the markings' coverage";
         for (int c = 0; c < 3; ++c) EXPECT_LE(p[c], p[3] + 1) << "pixel " << i << ": colour is premultiplied";
-        inked += p[3] > 0;
+        inked += coverage.samples[i] > 0;
+        paved += p[3] > coverage.samples[i] + 2;
     }
     EXPECT_GT(inked, 300u);
+    EXPECT_GT(paved, 3000u) << "the runway's pavement under the markings";
     // The top row is sky: nothing there, not the sky's colour.
     for (int x = 0; x < layer.width; ++x)
         for (int c = 0; c < 4; ++c) EXPECT_EQ(layer.samples[4 * size_t(x) + c], 0) << "sky pixel " << x;

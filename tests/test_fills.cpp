@@ -11,7 +11,9 @@
 #include "accuracy/metrics.h"
 #include "accuracy/reference_runs.h"
 #include "accuracy/render.h"
+#include "accuracy/frames.h"
 #include "airport/apt_scene.h"
+#include "airport/builtin_scene.h"
 #include "marking/curve.h"
 #include "marking/fill_grid.h"
 #include "marking/prepared_scene.h"
@@ -272,4 +274,73 @@ TEST(Fills, HardRingsMatchTheReference) {
                                {"10 km edge 1 km", Camera{{0, -1500, 60}, {0, 1000, 0}, 20}}};
     FillRun run = measure(s, shots, "fills-hard");
     expectTargets(run, shots, 20);
+}
+
+// The built-in airport, whose pavement is filled regions (runway, taxiways, connectors,
+// apron): along the approach from 8 km to 30 m, on the taxi path and from above, every
+// shot within the targets; and slow moves (3 m steps at 300 m, 1 km and 5 km, through
+// lenses as FarField.Targets' flicker runs) flicker at most 1.2x the reference, on the
+// alpha channel: every marking lies on a region, so alpha is the regions' coverage.
+TEST(Fills, DefaultAirportMatchesTheReference) {
+    const Scene s = builtinScene();
+    ASSERT_GE(s.regions.size(), 7u);
+    ASSERT_TRUE(s.ground.empty()) << "the pavement is regions now, the grass the ground colour";
+    std::vector<Shot> shots;
+    for (double d : {8000.0, 3000.0, 1000.0, 300.0, 30.0})
+        shots.push_back({"approach " + std::to_string(int(d)) + " m", approachCameraAt(s, d, 30)});
+    for (Shot& t : taxiShots(s, 2, 0)) shots.push_back(t);
+    shots.push_back({"top", topCamera(s)});
+    // The regions alone (the markings made transparent): every target. Measured: colour
+    // mean <= 0.0008, p99 <= 0.011, area within 0.12%.
+    Scene bare = s;
+    for (Marking& m : bare.markings) m.color.w = 0;
+    FillRun regions = measure(bare, shots, "fills-default-airport-regions");
+    expectTargets(regions, shots, 10);
+    // With the markings over them: every target but the area 8 km out, where the
+    // markings' own far-field ink at 160x90 spills onto the grass beside the runway
+    // (measured +3.2% there, +0.12% without them; the markings' figures are
+    // FarField.Targets').
+    FillRun run = measure(s, shots, "fills-default-airport");
+    ASSERT_EQ(run.figures.size(), shots.size());
+    for (size_t i = 0; i < shots.size(); ++i) {
+        SCOPED_TRACE(shots[i].name);
+        EXPECT_LE(run.figures[i].all.meanError, 0.02);
+        EXPECT_LE(run.figures[i].all.p99Error, 0.2);
+        EXPECT_NEAR(run.figures[i].area, 1.0, i == 0 ? 0.05 : 0.03);
+    }
+
+    const double at[] = {300, 1000, 5000}, fov[] = {30, 9, 1.8};
+    const int frames = 4;
+    for (int r = 0; r < 3; ++r) {
+        SCOPED_TRACE("flicker at " + std::to_string(int(at[r])) + " m");
+        std::vector<Shot> move = flickerShots(s, at[r], frames, 3.0, fov[r]);
+        std::string dir = test::outputDir("fills-default-airport-flicker-" + std::to_string(r));
+        LayerRenderResult gpu = renderPremultiplied(move, kWidth, kHeight, dir, "");
+        ASSERT_TRUE(gpu.ok) << gpu.error;
+        ReferenceOptions a, b;
+        a.scale = b.scale = kFlickerScale;
+        b.seed = 2;
+        std::vector<CurveSegment> segs = buildSegments(s);
+        std::vector<ReferenceLayers> ra = referenceLayerImages(move, s, segs, kWidth, kHeight, a);
+        std::vector<ReferenceLayers> rb = referenceLayerImages(move, s, segs, kWidth, kHeight, b);
+        Frames t, fa, fb;
+        for (int k = 0; k < frames; ++k) {
+            auto alpha = [](const std::vector<glm::dvec4>& img) {
+                std::vector<double> out;
+                for (const glm::dvec4& p : img) out.push_back(p.w);
+                return out;
+            };
+            t.push_back(alpha(gpu.images[size_t(k)]));
+            fa.push_back(alpha(ra[size_t(k)].premultiplied));
+            fb.push_back(alpha(rb[size_t(k)].premultiplied));
+        }
+        Flicker f = flicker(t, fa, fb);
+        std::printf("flicker %5.0f m (%.1f deg): mean |change| ratio %.3f (tarmac %.4g, reference %.4g); RMS ratio %.3f "
+                    "(tarmac %.4g, reference %.4g, its noise %.4g)\n",
+                    at[r], fov[r], f.ratio(), f.tarmacChange, f.referenceChange, f.rmsRatio(), f.tarmacRms, f.referenceRms,
+                    f.referenceNoise);
+        EXPECT_GT(f.referenceRms, 2 * f.referenceNoise) << "the reference does not resolve the change: nothing is measured";
+        EXPECT_LE(f.ratio(), 1.2);
+        EXPECT_LE(f.rmsRatio(), 1.2);
+    }
 }

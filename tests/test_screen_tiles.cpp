@@ -97,6 +97,21 @@ double reachedFraction(const std::vector<std::string>& view) {
     return std::stod(m[1]) / std::stod(m[2]);
 }
 
+// The tiles the pavement fills whole, with no marking near, run the fills-only variant:
+// the touchdown view has many (the views above compare them with the whole pass).
+TEST(ScreenTiles, PavementAwayFromMarkingsRunsTheFillsOnlyVariant) {
+    for (const char* size : {"320x180", "1280x720"}) {
+        std::vector<std::string> args = {"render", "--time", "--repeat", "1", "--size", size, "--out",
+                                         outputDir("screen-tiles-filled") + "/out.png"};
+        RunResult r = runTarmac(args);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(of (\d+) .*filled flat: (\d+))"))) << r.out;
+        // Measured at 960x540: 797 of 2040 filled, 255 reached.
+        EXPECT_GT(std::stod(m[2]), 0.2 * std::stod(m[1])) << size;
+    }
+}
+
 TEST(ScreenTiles, MostOfASparseViewSkips) {
     double top = reachedFraction({"--eye", "0,58.25,2520", "--target", "0,58.25,0.001"});
     EXPECT_GT(top, 0.0);  // the runway is there

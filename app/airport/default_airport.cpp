@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "airport/runway_markings.h"
 
@@ -18,14 +19,25 @@ glm::dvec2 heading(double deg) { return {std::cos(deg * M_PI / 180), std::sin(de
 // A centre line traced by a turtle: straights and arcs, with points every few metres on
 // arcs so that the renderer's circle rules reproduce them exactly.
 struct Path {
+    // From point i to i + 1: a straight, or an arc about `centre` sweeping the radius from
+    // angle `from` by `sweep` degrees. Exact, so the pavement's edges are exact offsets.
+    struct Step {
+        bool arc = false;
+        glm::dvec2 centre{0};
+        double radius = 0, from = 0, sweep = 0;
+    };
     std::vector<glm::dvec2> points;
+    std::vector<double> headings; // at each point
+    std::vector<Step> steps;
     glm::dvec2 at;
     double deg; // heading, degrees anticlockwise from +x
 
-    Path(glm::dvec2 start, double headingDeg) : points{start}, at(start), deg(headingDeg) {}
+    Path(glm::dvec2 start, double headingDeg) : points{start}, headings{headingDeg}, at(start), deg(headingDeg) {}
     Path& straight(double metres) {
         at += metres * heading(deg);
         points.push_back(at);
+        headings.push_back(deg);
+        steps.push_back({});
         return *this;
     }
     // Turn by `turnDeg` (positive: left) on a circle of `radius`.
@@ -34,16 +46,75 @@ struct Path {
         glm::dvec2 centre = at + side * radius * leftOf(heading(deg));
         int n = std::max(2, int(std::ceil(std::abs(turnDeg) / 15)));
         double start = deg - side * 90;
-        for (int i = 1; i <= n; ++i) points.push_back(centre + radius * heading(start + turnDeg * i / n));
+        for (int i = 1; i <= n; ++i) {
+            points.push_back(centre + radius * heading(start + turnDeg * i / n));
+            headings.push_back(deg + turnDeg * i / n);
+            steps.push_back({true, centre, radius, start + turnDeg * (i - 1) / n, turnDeg / n});
+        }
         deg += turnDeg;
         at = points.back();
         return *this;
     }
+    // The point a fraction u along step i, offset by `offset` to the left, and the heading there.
+    glm::dvec2 pointAt(size_t i, double u, double offset, double& headingDeg) const {
+        headingDeg = headings[i] + u * (headings[i + 1] - headings[i]);
+        const Step& st = steps[i];
+        glm::dvec2 c = st.arc ? st.centre + st.radius * heading(st.from + u * st.sweep) : glm::mix(points[i], points[i + 1], u);
+        return c + offset * leftOf(heading(headingDeg));
+    }
 };
+
+// One edge of a ribbon (the centre line offset to the left by `offset`), as ring points
+// with their headings, from where it first crosses the line y = `from` (or its start) to
+// where it last crosses y = `to` (or its end): where a connector's pavement meets the
+// runway's or the taxiway's edge, it stops on that edge, which the two then share.
+struct EdgePoint {
+    glm::dvec2 p;
+    double headingDeg;
+};
+std::vector<EdgePoint> ribbonEdge(const Path& path, double offset, std::optional<double> from, std::optional<double> to) {
+    const size_t steps = path.steps.size();
+    auto y = [&](size_t i, double u) {
+        double h;
+        return path.pointAt(i, u, offset, h).y;
+    };
+    // The crossing of y = c within step i, by bisection (both ends' sides differ).
+    auto crossing = [&](size_t i, double c) {
+        double lo = 0, hi = 1;
+        const bool below = y(i, 0) < c;
+        for (int k = 0; k < 60; ++k) {
+            double mid = 0.5 * (lo + hi);
+            ((y(i, mid) < c) == below ? lo : hi) = mid;
+        }
+        double h;
+        glm::dvec2 p = path.pointAt(i, 0.5 * (lo + hi), offset, h);
+        p.y = c; // on the line itself, as the shared edge's other side has it
+        return EdgePoint{p, h};
+    };
+    auto crosses = [&](size_t i, double c) { return (y(i, 0) < c) != (y(i, 1) < c); };
+    size_t first = 0, last = steps; // the whole steps kept: points first+1 .. last-1 stay
+    std::vector<EdgePoint> out;
+    double h;
+    if (from) {
+        while (first < steps && !crosses(first, *from)) ++first;
+        out.push_back(crossing(first, *from));
+    } else {
+        out.push_back({path.pointAt(0, 0, offset, h), h});
+    }
+    if (to) {
+        last = steps;
+        while (last > 0 && !crosses(last - 1, *to)) --last;
+    }
+    for (size_t i = first + 1; i < last; ++i) out.push_back({path.pointAt(i, 0, offset, h), h});
+    if (to) out.push_back(crossing(last - 1, *to));
+    else out.push_back({path.pointAt(steps - 1, 1, offset, h), h});
+    return out;
+}
 
 struct Builder {
     Scene scene;
     int grass, asphalt, concrete;
+    bool triangles = false; // AirportSpec::pavementAsTriangles
 
     Builder() {
         scene.source = "<default airport>";
@@ -54,28 +125,60 @@ struct Builder {
         scene.groundColor = {0.10f, 0.19f, 0.05f};
     }
 
-    void quad(const std::string& name, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d, int material) {
-        GroundMesh m{.name = name, .material = material};
-        m.positions = {{a, 0}, {b, 0}, {c, 0}, {d, 0}};
-        m.indices = {0, 1, 2, 0, 2, 3};
-        scene.ground.push_back(m);
+    void region(const std::string& name, Ring ring, int material) {
+        scene.regions.push_back({.name = name, .rings = {std::move(ring)}, .color = scene.materials[size_t(material)].color});
     }
     void rect(const std::string& name, glm::dvec2 lo, glm::dvec2 hi, int material) {
-        quad(name, lo, {hi.x, lo.y}, hi, {lo.x, hi.y}, material);
-    }
-    // Pavement of `width` along a centre line (a triangle strip, mitred at the points).
-    void ribbon(const std::string& name, const std::vector<glm::dvec2>& path, double width, int material) {
-        GroundMesh m{.name = name, .material = material};
-        for (size_t i = 0; i < path.size(); ++i) {
-            glm::dvec2 d = glm::normalize(path[std::min(i + 1, path.size() - 1)] - path[i > 0 ? i - 1 : 0]);
-            m.positions.push_back({path[i] + 0.5 * width * leftOf(d), 0});
-            m.positions.push_back({path[i] - 0.5 * width * leftOf(d), 0});
-            if (i > 0) {
-                uint32_t k = uint32_t(2 * i);
-                m.indices.insert(m.indices.end(), {k - 2, k - 1, k, k - 1, k + 1, k});
-            }
+        if (triangles) {
+            GroundMesh m{.name = name, .material = material};
+            m.positions = {{lo, 0}, {hi.x, lo.y, 0}, {hi, 0}, {lo.x, hi.y, 0}};
+            m.indices = {0, 1, 2, 0, 2, 3};
+            scene.ground.push_back(m);
+            return;
         }
-        scene.ground.push_back(m);
+        region(name, {.points = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}, .smooth = false}, material);
+    }
+    // Pavement of `width` along a centre line: as a region, its edges are the centre line's
+    // exact offsets (arcs stay arcs), squared off at the ends; as triangles, a strip mitred
+    // at the points, which is what the ground pass drew before 0.3.
+    void ribbon(const std::string& name, const Path& path, double width, int material, std::optional<double> from = {},
+                std::optional<double> to = {}) {
+        const std::vector<glm::dvec2>& pts = path.points;
+        const size_t n = pts.size();
+        if (triangles) {
+            GroundMesh m{.name = name, .material = material};
+            for (size_t i = 0; i < n; ++i) {
+                glm::dvec2 d = glm::normalize(pts[std::min(i + 1, n - 1)] - pts[i > 0 ? i - 1 : 0]);
+                m.positions.push_back({pts[i] + 0.5 * width * leftOf(d), 0});
+                m.positions.push_back({pts[i] - 0.5 * width * leftOf(d), 0});
+                if (i > 0) {
+                    uint32_t k = uint32_t(2 * i);
+                    m.indices.insert(m.indices.end(), {k - 2, k - 1, k, k - 1, k + 1, k});
+                }
+            }
+            scene.ground.push_back(m);
+            return;
+        }
+        // Along the left edge, across the far end, back along the right edge and across the
+        // near end (the fill grid orients even-odd rings itself); each end straight across,
+        // or along the edge of the pavement it stops on.
+        std::vector<EdgePoint> left = ribbonEdge(path, 0.5 * width, from, to);
+        std::vector<EdgePoint> right = ribbonEdge(path, -0.5 * width, from, to);
+        Ring ring;
+        auto add = [&](glm::dvec2 p, glm::dvec2 arriving, glm::dvec2 leaving) {
+            ring.points.push_back(p), ring.arriving.push_back(arriving), ring.leaving.push_back(leaving);
+        };
+        const glm::dvec2 farEnd = glm::normalize(right.back().p - left.back().p);
+        const glm::dvec2 nearEnd = glm::normalize(left.front().p - right.front().p);
+        for (size_t i = 0; i < left.size(); ++i) {
+            glm::dvec2 d = heading(left[i].headingDeg);
+            add(left[i].p, i == 0 ? nearEnd : d, i + 1 == left.size() ? farEnd : d);
+        }
+        for (size_t k = right.size(); k-- > 0;) {
+            glm::dvec2 d = heading(right[k].headingDeg);
+            add(right[k].p, k + 1 == right.size() ? farEnd : -d, k == 0 ? nearEnd : -d);
+        }
+        region(name, std::move(ring), material);
     }
     void line(const std::string& name, std::vector<glm::dvec2> pts, double width, glm::vec4 color, Cap cap,
               bool smooth = true) {
@@ -117,6 +220,7 @@ glm::dvec2 alongPath(const std::vector<glm::dvec2>& pts, double d, glm::dvec2& d
 
 Scene defaultAirport(const AirportSpec& s) {
     Builder b;
+    b.triangles = s.pavementAsTriangles;
     const double half = 0.5 * s.runwayLength, hw = 0.5 * s.runwayWidth, ty = s.taxiwayOffset, tw = s.taxiwayWidth;
     // Entries turn onto the runway past its ends, so their lead-on lines meet the centre
     // line before the threshold stripes.
@@ -128,12 +232,12 @@ Scene defaultAirport(const AirportSpec& s) {
     // Connectors, each traced from the parallel taxiway to the runway centre line... or the
     // other way round: an entry at each threshold (two 90 degree turns), and a high-speed
     // exit for each landing direction that leaves the runway at 30 degrees.
-    std::vector<std::vector<glm::dvec2>> connectors;
+    std::vector<Path> connectors;
     for (int side : {-1, 1}) {
         Path entry({side * taxiEnd, ty}, side < 0 ? 180 : 0);
         double turn = side < 0 ? 90 : -90;
         entry.arc(r, turn).straight(ty - 2 * r).arc(r, turn);
-        connectors.push_back(entry.points);
+        connectors.push_back(entry);
     }
     for (int side : {-1, 1}) {
         // side -1: landing on 09 (heading east) exits to the left; +1: on 27, to the right.
@@ -142,14 +246,24 @@ Scene defaultAirport(const AirportSpec& s) {
         exit.arc(500, turn);
         exit.straight((ty - exit.at.y - r2 * (1 - std::cos(M_PI / 6))) / std::sin(M_PI / 6));
         exit.arc(r2, -turn);
-        connectors.push_back(exit.points);
+        connectors.push_back(exit);
     }
 
-    // Ground, in painting order: grass, runway and taxiways, apron.
-    b.rect("grass", {-half - 600, -500}, {half + 600, apronHi + 300}, b.grass);
+    // Ground, in painting order: grass (as triangles only: it is the ground colour, which
+    // every ground pixel has under the regions), runway and taxiways, apron.
+    if (b.triangles) b.rect("grass", {-half - 600, -500}, {half + 600, apronHi + 300}, b.grass);
     b.rect("runway", {-half - 70, -hw - 1.5}, {half + 70, hw + 1.5}, b.asphalt);
     b.rect("parallel taxiway", {-taxiEnd, ty - 0.5 * tw}, {taxiEnd, ty + 0.5 * tw}, b.asphalt);
-    for (size_t i = 0; i < connectors.size(); ++i) b.ribbon("connector " + std::to_string(i), connectors[i], tw, b.asphalt);
+    // The connectors' pavement stops on the runway's and the taxiway's edges, sharing them:
+    // overlapping regions would meet at a slant (the exits merge into the taxiway over
+    // tens of metres), where their coverages cannot be composited without knowing how
+    // much of each other they cover (the pass assumes as little as they can).
+    const double runwayEdge = hw + 1.5, taxiwayEdge = ty - 0.5 * tw;
+    for (size_t i = 0; i < connectors.size(); ++i) {
+        const bool entry = i < 2; // from the taxiway's end (abutting it) to the runway
+        b.ribbon("connector " + std::to_string(i), connectors[i], tw, b.asphalt,
+                 entry ? std::optional<double>() : runwayEdge, entry ? runwayEdge : taxiwayEdge);
+    }
     b.rect("apron", {apronX - apronHalf, apronLo - 15}, {apronX + apronHalf, apronHi}, b.concrete);
 
     // Runway markings: precision at both ends, from the shared generator.
@@ -161,7 +275,7 @@ Scene defaultAirport(const AirportSpec& s) {
     b.line("parallel taxiway centre line", {{-taxiEnd, ty}, {taxiEnd, ty}}, 0.15, kYellow, Cap::Butt, false);
     std::vector<std::pair<double, double>> southGaps;
     for (size_t i = 0; i < connectors.size(); ++i) {
-        std::vector<glm::dvec2> cl = connectors[i];
+        std::vector<glm::dvec2> cl = connectors[i].points;
         if (cl.front().y > cl.back().y) std::reverse(cl.begin(), cl.end()); // from the runway outwards
         b.line("connector centre line " + std::to_string(i), cl, 0.15, kYellow, Cap::Butt);
         glm::dvec2 dir{1, 0}, p = cl.front();
@@ -208,7 +322,7 @@ Scene defaultAirport(const AirportSpec& s) {
     // Where paths go: the runway, and a taxi route from the 09 landing's exit along the
     // taxiway to the middle stand.
     b.scene.runways.push_back({s.designators[0] + "/" + s.designators[1], {-half, 0}, {half, 0}, s.runwayWidth});
-    b.scene.taxiRoute = connectors[2];
+    b.scene.taxiRoute = connectors[2].points;
     b.scene.taxiRoute.insert(b.scene.taxiRoute.end(), routeToStand.begin(), routeToStand.end());
     b.scene.hasExtent = true;
     b.scene.extentMin = {-half - 600, -500};

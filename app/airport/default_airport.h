@@ -19,6 +19,9 @@ struct AirportSpec {
     double holdDistance = 75;   // hold-short lines from the runway centre line (250 ft)
     int stands = 3;
     double standSpacing = 80;
+    // Pavement as ground triangles (and the grass as a rectangle), as before 0.3, instead
+    // of filled regions: what the bench compares the fills with.
+    bool pavementAsTriangles = false;
 };
 
 Scene defaultAirport(const AirportSpec& spec = {});

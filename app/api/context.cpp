@@ -441,6 +441,7 @@ PassStats Context::passStats(uint32_t slot) const {
     const FrameSlot& f = m.current->method.renderer.slots.at(slot);
     out.tiles = f.tilesInViews;
     out.tilesReached = f.tilesReached;
+    out.tilesFilled = f.tilesFilled;
     out.tileListMs = f.tileListMs;
     return out;
 }

@@ -89,6 +89,13 @@ void printTargets(FILE* out, const BenchResults& r) {
             if (b.method == "bitmap" && b.view == t.view && t.error.mean > 0)
                 std::fprintf(out, "; bitmap %s (%.0f MiB vs %.1f) %.1fx error", b.setting.c_str(), mib(b.gpuBytes),
                              mib(t.gpuBytes), b.error.mean / t.error.mean);
+        // The pavement as fills against the same pavement as triangles: the whole frame.
+        if (const MethodRun* tri = find(r, "tarmac triangles", t.view)) {
+            double fills = t.passes.groundMs + t.passes.marking.median;
+            double before = tri->passes.groundMs + tri->passes.marking.median;
+            std::fprintf(out, "; frame with fills %.1f ms, with triangles %.1f (ground %.1f): %.2fx (target 1x)", fills,
+                         before, tri->passes.groundMs, fills / std::max(1e-9, before));
+        }
         std::fprintf(out, "\n");
     }
     for (const char* series : {"fixed area", "fixed density"}) {

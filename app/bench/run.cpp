@@ -17,16 +17,21 @@ double msSince(std::chrono::steady_clock::time_point t) {
 }
 
 // The method runs of one scene: a method appears once per setting (the bitmap per texel).
+// With a triangles scene, the methods without fills run on it, and tarmac on both.
 struct Setup {
     MarkingMethod method;
     SceneOptions options;
+    bool onTriangles = false;
 };
 std::vector<Setup> setups(const BenchOptions& o) {
     std::vector<Setup> s;
     for (MarkingMethod m : o.methods) {
-        if (m != MarkingMethod::Bitmap) s.push_back({m, {m}});
+        bool paintsFills = m == MarkingMethod::Tarmac || m == MarkingMethod::Brute;
+        bool onTriangles = o.triangles && !paintsFills;
+        if (m != MarkingMethod::Bitmap) s.push_back({m, {m}, onTriangles});
         else
-            for (double t : o.texels) s.push_back({m, SceneOptions{m, t}});
+            for (double t : o.texels) s.push_back({m, SceneOptions{m, t}, onTriangles});
+        if (m == MarkingMethod::Tarmac && o.triangles) s.push_back({m, {m}, true});
     }
     return s;
 }
@@ -71,7 +76,7 @@ BenchResults runBench(const Device& dev, const ReadyScene& ready, const BenchOpt
     std::vector<Context*> ctxs;
     std::vector<MarkingMethod> methods;
     for (const Setup& s : runs) {
-        contexts.push_back(methodContext(dev, ready, s.options));
+        contexts.push_back(methodContext(dev, s.onTriangles ? *o.triangles : ready, s.options));
         ctxs.push_back(contexts.back().get());
         methods.push_back(s.method);
     }
@@ -83,6 +88,7 @@ BenchResults runBench(const Device& dev, const ReadyScene& ready, const BenchOpt
             SceneInfo info = contexts[k]->sceneInfo();
             MethodRun r;
             r.method = methodName(s.method);
+            if (s.method == MarkingMethod::Tarmac && s.onTriangles) r.method += " triangles";
             r.setting = s.method == MarkingMethod::Bitmap ? texelName(s.options.bitmapTexel) : info.setting;
             r.view = views[i].name;
             r.passes = passes[k];

@@ -23,6 +23,11 @@ struct BenchOptions {
     FrameSettings scalingFrames{{320, 180}, 1, 5};
     size_t bruteUpTo = 10000; // brute force's cost grows with the scene: only this far
     PrepareOptions grid;      // the synthetic scenes' grids
+    // The same scene with its pavement as ground triangles instead of filled regions (the
+    // built-in airport's, as before 0.3), or none: the methods that paint no fills (seed,
+    // bitmap, empty) run on it, so that their frames hold the pavement too, and tarmac
+    // runs on it once more ("tarmac triangles"), the frame the fills are measured against.
+    const ReadyScene* triangles = nullptr;
 };
 
 struct ScalingRun {

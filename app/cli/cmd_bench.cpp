@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "bench/progress.h"
@@ -8,6 +9,7 @@
 #include "bench/run.h"
 #include "cli/command_setup.h"
 #include "cli/commands.h"
+#include "airport/default_airport.h"
 #include "api/bridge.h"
 #include "gpu/session.h"
 
@@ -26,6 +28,10 @@ and frames:
   brute   tarmac's evaluation of every segment for every pixel (no grid)
   bitmap  the markings baked into a mipmapped texture, trilinear, 16x anisotropic
   empty   a full-screen pass writing a constant: the floor
+On the built-in airport, whose pavement is filled regions, seed, bitmap and empty run on
+the same airport with its pavement as ground triangles (their passes paint no fills),
+and tarmac once more on it ("tarmac triangles"); the targets line compares the frame
+(ground + marking pass) with fills against that one.
 For each: the marking pass's GPU time (timestamp queries: 2 warm-up frames for every
 method, then the median and quartiles of the repeats, the methods interleaved frame by
 frame so the machine's load falls on all alike; brute force at most 3 timed frames, each
@@ -123,6 +129,16 @@ int runBench(const std::vector<std::string>& args) {
     if (!std::filesystem::is_directory(outDir)) throw InputError(outDir + ": cannot create the output directory");
 
     ReadyScene scene = prepareScene(wrapScene(loadScene(p)), prepareOptions(p));
+    // The built-in airport's pavement is filled regions; as triangles it is the frame
+    // before 0.3, which the fills are measured against (an apt.dat or glTF scene has no
+    // such twin: its regions are all there is).
+    std::optional<ReadyScene> triangles;
+    if (p.positional.empty()) {
+        AirportSpec airport;
+        airport.pavementAsTriangles = true;
+        triangles = prepareScene(wrapScene(defaultAirport(airport)), prepareOptions(p));
+        o.triangles = &*triangles;
+    }
     Session session;
     auto start = std::chrono::steady_clock::now();
     BenchResults results = runBench(session.dev, scene, o, [&](int done, int total, const std::string& what) {

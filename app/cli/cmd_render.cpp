@@ -43,8 +43,9 @@ default airport when omitted) headless.
   --out FILE.png    output file (written whole or not at all)
   --coverage        write 16-bit greyscale linear coverage of the union of all visible
                     markings instead of colour (0 = none, 65535 = full)
-  --premultiplied   write the markings alone as 16-bit RGBA: premultiplied linear colour
-                    and alpha (their coverage), no ground or sky, for compositing
+  --premultiplied   write the marking pass's layer alone as 16-bit RGBA: the filled
+                    regions with the markings over them, premultiplied linear colour and
+                    alpha (their coverage), no ground colour or sky, for compositing
   --path NAME|FILE  render a camera path: approach, taxi, or a path file (lines of
                     TIME EX,EY,EZ TX,TY,TZ [FOV]); with --frames and --out-dir
   --frames N        frames to render along the path, evenly spaced in time
@@ -207,10 +208,11 @@ int runRender(const std::vector<std::string>& args) {
                         st.pixels ? double(st.listed) / double(st.pixels) : 0.0, st.maxListedPerPixel);
             if (st.tiles > 0)
                 std::printf("screen tiles a marking may reach: %llu of %llu (%.1f%%; the rest skip the lookups%s), "
-                            "listed in %.3f ms of CPU\n",
+                            "filled flat: %llu, listed in %.3f ms of CPU\n",
                             (unsigned long long)st.tilesReached, (unsigned long long)st.tiles,
                             100.0 * double(st.tilesReached) / double(st.tiles),
-                            view.skipEmptyTiles ? "" : ", but not with --every-tile", st.tileListMs);
+                            view.skipEmptyTiles ? "" : ", but not with --every-tile", (unsigned long long)st.tilesFilled,
+                            st.tileListMs);
         }
         code = session.finish(0);
         if (code == 0) writePng(*out, toPng(std::move(last), ctx->deviceName())); // nothing from a faulted run

@@ -117,13 +117,15 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, con
                    nullptr, true, false};
     if (target.output == PassOutput::BlendOver) d.blend = PipelineDesc::Blend::Premultiplied;
     const bool reached = tiles == TileClass::Reached || tiles == TileClass::ReachedPoints;
-    const VkBool32 constants[4] = {reached ? VK_TRUE : VK_FALSE, tiles == TileClass::ReachedPoints ? VK_TRUE : VK_FALSE,
-                                   reached ? VK_FALSE : VK_TRUE, tiles == TileClass::Sky ? VK_TRUE : VK_FALSE};
-    const VkSpecializationMapEntry entries[4] = {{gpu::kSpecEvaluateMarkings, 0, sizeof(VkBool32)},
+    const VkBool32 constants[5] = {reached ? VK_TRUE : VK_FALSE, tiles == TileClass::ReachedPoints ? VK_TRUE : VK_FALSE,
+                                   reached ? VK_FALSE : VK_TRUE, tiles == TileClass::Sky ? VK_TRUE : VK_FALSE,
+                                   tiles == TileClass::Filled ? VK_TRUE : VK_FALSE};
+    const VkSpecializationMapEntry entries[5] = {{gpu::kSpecEvaluateMarkings, 0, sizeof(VkBool32)},
                                                  {gpu::kSpecPointTiles, sizeof(VkBool32), sizeof(VkBool32)},
                                                  {gpu::kSpecRectTiles, 2 * sizeof(VkBool32), sizeof(VkBool32)},
-                                                 {gpu::kSpecSkyRects, 3 * sizeof(VkBool32), sizeof(VkBool32)}};
-    const VkSpecializationInfo specialization{4, entries, sizeof constants, constants};
+                                                 {gpu::kSpecSkyRects, 3 * sizeof(VkBool32), sizeof(VkBool32)},
+                                                 {gpu::kSpecFillsOnly, 4 * sizeof(VkBool32), sizeof(VkBool32)}};
+    const VkSpecializationInfo specialization{5, entries, sizeof constants, constants};
     switch (shader) {
     case MarkingShader::Tarmac:
         d.vert = spv_tiles_vert, d.vertBytes = sizeof spv_tiles_vert;

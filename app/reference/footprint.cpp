@@ -58,8 +58,10 @@ FootprintPlanner::FootprintPlanner(const Camera& cam, int width, int height, con
     ScreenRect b{1e300, 1e300, -1e300, -1e300};
     for (glm::dvec2 p : polygon_)
         b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
-    bounds_ = {std::floor(b.x0), std::floor(b.y0), std::min(double(width), std::floor(b.x1) + 1),
-               std::min(double(height), std::floor(b.y1) + 1)};
+    // Clipped to the image, yet a vertex can land a rounding error below 0: floored, that
+    // was pixel -1 (a write before the image's first row, seen with a 1.8 degree lens).
+    bounds_ = {std::max(0.0, std::floor(b.x0)), std::max(0.0, std::floor(b.y0)),
+               std::min(double(width), std::floor(b.x1) + 1), std::min(double(height), std::floor(b.y1) + 1)};
 }
 
 bool FootprintPlanner::ground(double px, double py, glm::dvec2& hit) const {

@@ -184,6 +184,7 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
         if (r.shader == MarkingShader::Tarmac) {
             p.markingUnreached = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Unreached);
             p.markingSky = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Sky);
+            p.markingFilled = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Filled);
             if (pointTiles(dev, target.samples))
                 p.markingPoints = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedPoints);
         }
@@ -195,7 +196,7 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
 }
 
 void destroyPassPipelines(const Device& dev, PassPipelines& p) {
-    for (VkPipeline* q : {&p.markingSky, &p.markingPoints, &p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
+    for (VkPipeline* q : {&p.markingFilled, &p.markingSky, &p.markingPoints, &p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
         vkDestroyPipeline(dev.device, *q, dev.allocator);
         *q = VK_NULL_HANDLE;
     }
@@ -205,7 +206,7 @@ void beginSlot(Renderer& r, uint32_t slot) {
     FrameSlot& s = r.slots.at(slot);
     s.views = 0;
     s.tileWords = 0;
-    s.tilesInViews = s.tilesReached = 0;
+    s.tilesInViews = s.tilesReached = s.tilesFilled = 0;
     s.tileListMs = 0;
     std::memset(s.stats.mapped, 0, sizeof(gpu::PassStats)); // the slot is idle: host order suffices
 }
@@ -233,6 +234,7 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
             s.tileWords += uint32_t(words);
             s.tilesInViews += viewTiles(u);
             s.tilesReached += u.reachedTiles;
+            s.tilesFilled += counts.filledTiles;
         }
     }
     std::memcpy(static_cast<char*>(s.uniforms.mapped) + offset, &u, sizeof u);
@@ -333,6 +335,11 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     if (u.paintSky && counts.skyRects > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingSky);
         vkCmdDraw(cmd, 6 * counts.skyRects, 1, 6 * (counts.groundRects + counts.horizonRects), 0);
+    }
+    // The tiles the regions fill whole, in every output: they paint.
+    if (counts.filledRects > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingFilled);
+        vkCmdDraw(cmd, 6 * counts.filledRects, 1, 6 * (counts.groundRects + counts.horizonRects + counts.skyRects), 0);
     }
 }
 

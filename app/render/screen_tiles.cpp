@@ -188,7 +188,7 @@ Slicing leastSlicing(const gpu::FrameUniforms& v, const RayPiece& centres) {
 // pass does not reject? `slicing` holds for the pixels whose slices lie in it; `scaleZ` is
 // the largest magnitude of d.z's terms (its float rounding).
 bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, const RayPiece& piece,
-                   const Slicing& slicing, double scaleZ, bool nearHorizon) {
+                   const Slicing& slicing, double scaleZ, bool nearHorizon, bool withFills = true) {
     const TileOccupancy& occupancy = scene.tileOccupancy;
     const glm::dvec3 eye(v.eye);
     glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), points[8];
@@ -227,7 +227,7 @@ bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, cons
     // cell of a slice's point or of the pixel's: the slices' outlines and the pixel's own
     // reach (twice its parallelogram's) pick levels up to the first whose margin covers
     // twice the reach.
-    if (occupancy.fillLo.x <= occupancy.fillHi.x && lo.x - 2 * reach <= occupancy.fillHi.x &&
+    if (withFills && occupancy.fillLo.x <= occupancy.fillHi.x && lo.x - 2 * reach <= occupancy.fillHi.x &&
         lo.y - 2 * reach <= occupancy.fillHi.y && hi.x + 2 * reach >= occupancy.fillLo.x &&
         hi.y + 2 * reach >= occupancy.fillLo.y) {
         const size_t fills = std::min({size_t(v.fillLevelCount), occupancy.fillLevels.size(), scene.fills.gpuLevels.size()});
@@ -253,6 +253,106 @@ bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, cons
     const glm::dvec2 sceneLo(v.sceneLo), sceneHi(v.sceneHi);
     return occupancy.coarsestListed && lo.x - reach <= sceneHi.x && lo.y - reach <= sceneHi.y &&
            hi.x + reach >= sceneLo.x && hi.y + reach >= sceneLo.y;
+}
+
+// The list the pass finds for cell (column, row) of a fill level (markings.frag's
+// cellRangeIn): its count word's offset in the GPU's lists, kNoList for an empty cell, or
+// kUnknownList where the CPU cannot tell (a split cell, a list past the buffers).
+constexpr uint32_t kNoList = 0xFFFFFFFFu, kUnknownList = 0xFFFFFFFEu;
+uint32_t fillListAt(const PreparedScene& p, const gpu::GridLevel& l, uint32_t column, uint32_t row) {
+    const std::vector<glm::uvec2>& table = p.fills.table;
+    const size_t tableBase = p.grid.table.size();
+    if (l.tableOffset < tableBase || l.tableOffset - tableBase >= table.size() ||
+        l.hashMask >= table.size() - (l.tableOffset - tableBase))
+        return kUnknownList;
+    const uint32_t key = gpu::tm_cellKey(column, row);
+    uint32_t slot = gpu::tm_cellHash(key) & l.hashMask;
+    for (uint32_t probe = 0; probe <= std::min(l.maxProbe, l.hashMask); ++probe) {
+        const glm::uvec2 e = table[l.tableOffset - tableBase + slot];
+        if (e.x == key) return e.y;
+        if (e.x == gpu::kEmptyCellKey) return kNoList;
+        slot = (slot + 1) & l.hashMask;
+    }
+    return kNoList;
+}
+
+// Whether every pixel of a tile (its corners' rays `piece`, every one meeting the ground)
+// finds the filled regions whole, as markings.frag's fillsWhole says: its far half-pixel
+// edge lies within twice its range (-d.z at least the larger ray step's z, with room for
+// rounding), so the pass asks, and in each fill level fillsWhole can read (the finest, for
+// its clearance word, and those up to the first whose margin holds the largest pixel
+// reach) every piece listed in a cell under the tile is farther from all of it than that
+// reach, so its test rejects none. Then the fills-only variant paints what the whole pass
+// does there, by the same code.
+constexpr uint64_t kMaxFillCellsLookedInto = 64;
+bool fillsWholeAllOver(const PreparedScene& scene, const gpu::FrameUniforms& v, const RayPiece& piece, double scaleZ) {
+    const glm::dvec3 eye(v.eye), ax(v.rayDx), ay(v.rayDy);
+    const double step = std::max(std::abs(ax.z), std::abs(ay.z));
+    glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), points[8];
+    double range = 0, depth2 = 1e300;
+    for (int k = 0; k < piece.count; ++k) {
+        const glm::dvec3& dk = piece.d[k];
+        if (!(-dk.z >= 1.1 * step + 8.0 * std::ldexp(scaleZ, -24))) return false;
+        const double t = eye.z / -dk.z;
+        range = std::max(range, t * glm::length(dk));
+        const glm::dvec2 p = points[k] = glm::dvec2(eye) + glm::dvec2(dk) * t;
+        lo = glm::min(lo, p), hi = glm::max(hi, p);
+        const Numerators n = numerators(v, dk);
+        nx = glm::max(nx, glm::abs(n.x)), ny = glm::max(ny, glm::abs(n.y));
+        depth2 = std::min(depth2, dk.z * dk.z);
+    }
+    // As pieceMayReach bounds a slice's reach: here the pixel's, |jx| + |jy|.
+    const double rounding = 8.0 * std::ldexp(scaleZ, -24) / std::sqrt(depth2);
+    const double reach = 1.01 * eye.z * (glm::length(nx) + glm::length(ny)) / depth2 + 1e-6;
+    const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye))) + range * rounding;
+    const std::vector<gpu::GridLevel>& levels = scene.fills.gpuLevels;
+    if (!std::isfinite(reach) || levels.size() < v.fillLevelCount) return false;
+    const std::vector<uint32_t>& lists = scene.fills.lists;
+    const std::vector<gpu::FillPiece>& pieces = scene.fills.gpuPieces;
+    const size_t listBase = scene.grid.lists.size();
+    // Is every point of the tile's ground outside the piece's box widened by the reach?
+    auto farFrom = [&](const gpu::FillPiece& fp) {
+        const glm::dvec2 p1(fp.p1), p2(fp.p2), chord = p2 - p1;
+        const double halfLength = 0.5 * glm::length(chord);
+        if (!(halfLength > 0)) return true; // the pass skips it
+        const glm::dvec2 dir = chord / (2 * halfLength), n(-dir.y, dir.x), mid = 0.5 * (p1 + p2);
+        const double bulge = halfLength * std::max(std::abs(double(fp.halfTan1)), std::abs(double(fp.halfTan2)));
+        double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
+        for (int k = 0; k < piece.count; ++k) {
+            const glm::dvec2 r = points[k] - mid;
+            const double x = glm::dot(r, dir), y = glm::dot(r, n);
+            xlo = std::min(xlo, x), xhi = std::max(xhi, x), ylo = std::min(ylo, y), yhi = std::max(yhi, y);
+        }
+        const double nearX = xlo <= 0 && xhi >= 0 ? 0 : std::min(std::abs(xlo), std::abs(xhi));
+        const double nearY = ylo <= 0 && yhi >= 0 ? 0 : std::min(std::abs(ylo), std::abs(yhi));
+        return nearX > (halfLength + reach) * (1 + 1e-4) + pad || nearY > (bulge + reach) * (1 + 1e-4) + pad;
+    };
+    for (size_t level = 0;; ++level) {
+        if (level >= v.fillLevelCount) return false; // no level's margin holds the reach: the slices run
+        const gpu::GridLevel& l = levels[level];
+        const glm::dvec2 origin(l.origin);
+        const glm::dvec2 g0 = (lo - pad - origin) / double(l.cellSize), g1 = (hi + pad - origin) / double(l.cellSize);
+        // Outside the level's cells its answer is another (level 0: its clearance's bound).
+        if (!(g0.x >= 0 && g0.y >= 0 && g1.x < double(l.columns) && g1.y < double(l.rows))) return false;
+        const uint32_t c0 = uint32_t(g0.x), c1 = uint32_t(g1.x), r0 = uint32_t(g0.y), r1 = uint32_t(g1.y);
+        if (uint64_t(c1 - c0 + 1) * (r1 - r0 + 1) > kMaxFillCellsLookedInto) return false;
+        for (uint32_t row = r0; row <= r1; ++row)
+            for (uint32_t column = c0; column <= c1; ++column) {
+                const uint32_t at = fillListAt(scene, l, column, row);
+                if (at == kUnknownList) return false;
+                if (at == kNoList) continue;
+                if (at < listBase || at - listBase >= lists.size()) return false;
+                const size_t i = at - listBase;
+                const uint32_t count = lists[i];
+                if (count >= gpu::kCellSplit || count >= lists.size() - i) return false;
+                for (uint32_t w = 0; w < count; ++w) {
+                    const uint32_t word = lists[i + 1 + w];
+                    if ((word & gpu::kFillHeader) != 0 || word >= pieces.size()) continue;
+                    if (!farFrom(pieces[word])) return false;
+                }
+            }
+        if (double(l.margin) >= reach) return true;
+    }
 }
 
 // The farthest point from the eye's foot that a slice's pre-test can accept with no reach
@@ -294,11 +394,17 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
     // quasi-convex over the tile: largest at a corner).
     // The bound on the slices' count tightens the reach, at a cost: only where the pixel's
     // own reach leaves the tile unproven (a smaller reach proves a superset).
-    if (allDown && range < 0.5 * double(gpu::kMaxRange))
-        return pieceMayReach(scene, v, tile, Slicing{}, scaleZ, false) &&
-                       pieceMayReach(scene, v, tile, leastSlicing(v, tile), scaleZ, false)
-                   ? TileKind::Reached
-                   : TileKind::Ground;
+    // Where no marking reaches it but a region may, the fills-only variant paints it where
+    // every pixel is proven to find the regions whole.
+    if (allDown && range < 0.5 * double(gpu::kMaxRange)) {
+        const Slicing least = leastSlicing(v, tile);
+        if (pieceMayReach(scene, v, tile, Slicing{}, scaleZ, false, false) &&
+            pieceMayReach(scene, v, tile, least, scaleZ, false, false))
+            return TileKind::Reached;
+        if (!pieceMayReach(scene, v, tile, Slicing{}, scaleZ, false) || !pieceMayReach(scene, v, tile, least, scaleZ, false))
+            return TileKind::Ground;
+        return fillsWholeAllOver(scene, v, tile, scaleZ) ? TileKind::Filled : TileKind::Reached;
+    }
     // The horizon crosses the tile (or the cut-off is near). A slice that reads keeps its
     // reach r within half its range (markings.frag), and its point lies nearly its range
     // rho from the eye's foot; its pre-test accepts only points within r sqrt 2 of the ink's
@@ -381,22 +487,24 @@ TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view,
     const glm::uvec2 n = tileCounts(view);
     std::vector<TileKind> kinds(size_t(n.x) * n.y);
     std::vector<uint32_t> cut;
+    TileCounts counts;
     out.clear();
     for (uint32_t y = 0; y < n.y; ++y)
         for (uint32_t x = 0; x < n.x; ++x) {
             const TileKind kind = kinds[size_t(y) * n.x + x] = classifyTile(scene, view, x, y);
+            counts.filledTiles += kind == TileKind::Filled;
             if (kind != TileKind::Reached) continue;
             uint32_t packed = x | (y << 16);
             bool whole = (x + 1) * gpu::kScreenTile <= view.imageSize.x && (y + 1) * gpu::kScreenTile <= view.imageSize.y;
             whole ? out.push_back(packed) : cut.push_back(packed);
         }
-    TileCounts counts;
     counts.reachedWhole = uint32_t(out.size());
     out.insert(out.end(), cut.begin(), cut.end());
     counts.reached = uint32_t(out.size());
     counts.groundRects = appendRects(kinds, n, TileKind::Ground, out);
     counts.horizonRects = appendRects(kinds, n, TileKind::Horizon, out);
     counts.skyRects = appendRects(kinds, n, TileKind::Sky, out);
+    counts.filledRects = appendRects(kinds, n, TileKind::Filled, out);
     return counts;
 }
 

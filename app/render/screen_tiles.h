@@ -49,6 +49,8 @@ uint32_t viewTiles(const gpu::FrameUniforms& view);
 
 enum class TileKind {
     Reached, // some pixel may read a segment the pass does not reject: the whole pass
+    Filled,  // no marking reaches it, and every pixel finds the regions whole (no boundary
+             // within its reach): the fills-only variant, which paints what the pass would
     Ground,  // every pixel hits the ground and none reaches a marking: transparent black
     Horizon, // none reaches a marking, and some of its rays may miss the ground: the sky
              // there (or nothing), transparent black on its ground
@@ -58,10 +60,11 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& view
 
 // Lists every tile of the view into `out` (what FrameUniforms says of tileLists): the
 // reached ones, one word each (whole tiles first, then those cut by the view's edge), then
-// the rest as rectangles of tiles, two words each: the ground's, the horizon's, then the
-// sky's. At most 2 viewTiles(view) words.
+// the rest as rectangles of tiles, two words each: the ground's, the horizon's, the
+// sky's, then the filled ones'. At most 2 viewTiles(view) words.
 struct TileCounts {
-    uint32_t reached = 0, reachedWhole = 0, groundRects = 0, horizonRects = 0, skyRects = 0;
+    uint32_t reached = 0, reachedWhole = 0, groundRects = 0, horizonRects = 0, skyRects = 0, filledRects = 0;
+    uint32_t filledTiles = 0;
 };
 TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::vector<uint32_t>& out);
 
