@@ -108,6 +108,10 @@ TM_CONST kSpecSkyRects = 3u;
 // markings.frag's: true in the fills-only variant, drawn over the tiles no marking reaches
 // where every pixel finds the filled regions whole (render/screen_tiles.h).
 TM_CONST kSpecFillsOnly = 4u;
+// markings.frag's: true in the whole pass drawn over the reached tiles where every pixel
+// finds the filled regions whole (render/screen_tiles.h): the regions are taken once per
+// pixel, and the slices' fill areas are not compiled in.
+TM_CONST kSpecFillsWhole = 5u;
 
 // A cell key no real cell can have (cells are 16-bit per axis).
 TM_CONST kEmptyCellKey = 0xFFFFFFFFu;

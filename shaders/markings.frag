@@ -29,6 +29,10 @@ layout(constant_id = kSpecEvaluateMarkings) const bool kEvaluateMarkings = true;
 // pixel finds the regions whole (render/screen_tiles.h's filled tiles): there the whole
 // pass paints fillsWhole's colour alone, which this computes by the same code.
 layout(constant_id = kSpecFillsOnly) const bool kFillsOnly = false;
+// True over the reached tiles where every pixel is proven to find the regions whole: the
+// whole pass would find that too (fillsWhole before the slices, none of them cut), so the
+// slices' fill code is left out and the result is the same.
+layout(constant_id = kSpecFillsWhole) const bool kFillsWhole = false;
 
 // How markings under one footprint combine. Close up they overlap only where they cross,
 // and crossing strokes are independent layers, painted in file order. Far away a
@@ -278,8 +282,9 @@ void main() {
         // at most twice as far as the centre's (checked; near the horizon, no early-out).
         // Filled regions are taken slice by slice, unless no boundary comes near the pixel:
         // then they are the same all over it, found once.
-        bool fillSlices = frame.fillLevelCount > 0u;
+        bool fillSlices = frame.fillLevelCount > 0u && !kFillsWhole;
         vec4 wholeFill = vec4(0.0);
+        if (kFillsWhole) fillsWhole(h.p0, length(jx) + length(jy), wholeFill);
         bool marksNear = true; // as without regions: the markings' image does not depend on them
         if (n > 1u || fillSlices) {
             GroundHit farEdge = groundHit(frame, gl_FragCoord.xy + (alongX ? vec2(0.5, 0.0) : vec2(0.0, -0.5)));
@@ -366,7 +371,7 @@ void main() {
             // only where the slice is nearly affine, as the slices are made to be (the whole
             // pixel's outline, taken at once, weighs its far part by its ground area: at
             // 1 km on the approach its mean error was 0.03 against 0.002 by slices).
-            if (fillSlices) {
+            if (!kFillsWhole && fillSlices) {
                 vec4 fill = fillLayer(s.p0, outline);
                 sliceColor += (1.0 - sliceAlpha) * fill.rgb;
                 sliceAlpha += (1.0 - sliceAlpha) * fill.a;
@@ -379,7 +384,7 @@ void main() {
         color = max(color, vec3(0.0)) * inv; // a core's rim correction is negative where its rim is not listed
         alpha *= inv;
         coverage *= inv;
-        if (frame.fillLevelCount > 0u && !fillSlices) {
+        if (frame.fillLevelCount > 0u && (kFillsWhole || !fillSlices)) {
             color += (1.0 - alpha) * wholeFill.rgb;
             alpha += (1.0 - alpha) * wholeFill.a;
         }

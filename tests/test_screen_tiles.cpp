@@ -97,8 +97,9 @@ double reachedFraction(const std::vector<std::string>& view) {
     return std::stod(m[1]) / std::stod(m[2]);
 }
 
-// The tiles the pavement fills whole, with no marking near, run the fills-only variant:
-// the touchdown view has many (the views above compare them with the whole pass).
+// The tiles the pavement fills whole, with no marking near, run the fills-only variant,
+// and those with markings run the pass without the slices' fill areas: the touchdown
+// view has many of each (the views above compare them with the whole pass).
 TEST(ScreenTiles, PavementAwayFromMarkingsRunsTheFillsOnlyVariant) {
     for (const char* size : {"320x180", "1280x720"}) {
         std::vector<std::string> args = {"render", "--time", "--repeat", "1", "--size", size, "--out",
@@ -106,9 +107,14 @@ TEST(ScreenTiles, PavementAwayFromMarkingsRunsTheFillsOnlyVariant) {
         RunResult r = runTarmac(args);
         ASSERT_EQ(r.exitCode, 0) << r.err;
         std::smatch m;
-        ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(of (\d+) .*filled flat: (\d+))"))) << r.out;
+        ASSERT_TRUE(std::regex_search(
+            r.out, m, std::regex(R"(reach: (\d+) of (\d+) .* (\d+) of them with the regions whole; filled flat: (\d+))")))
+            << r.out;
         // Measured at 960x540: 797 of 2040 filled, 255 reached.
-        EXPECT_GT(std::stod(m[2]), 0.2 * std::stod(m[1])) << size;
+        EXPECT_GT(std::stod(m[4]), 0.2 * std::stod(m[2])) << size;
+        // Of the reached, those with markings inside the runway, far from its edges, run
+        // the whole pass without the slices' fill areas.
+        EXPECT_GT(std::stod(m[3]), 0.2 * std::stod(m[1])) << size;
     }
 }
 

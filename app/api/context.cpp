@@ -442,6 +442,7 @@ PassStats Context::passStats(uint32_t slot) const {
     out.tiles = f.tilesInViews;
     out.tilesReached = f.tilesReached;
     out.tilesFilled = f.tilesFilled;
+    out.tilesFillsWhole = f.tilesFillsWhole;
     out.tileListMs = f.tileListMs;
     return out;
 }

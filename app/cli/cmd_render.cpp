@@ -208,11 +208,11 @@ int runRender(const std::vector<std::string>& args) {
                         st.pixels ? double(st.listed) / double(st.pixels) : 0.0, st.maxListedPerPixel);
             if (st.tiles > 0)
                 std::printf("screen tiles a marking may reach: %llu of %llu (%.1f%%; the rest skip the lookups%s), "
-                            "filled flat: %llu, listed in %.3f ms of CPU\n",
+                            "%llu of them with the regions whole; filled flat: %llu, listed in %.3f ms of CPU\n",
                             (unsigned long long)st.tilesReached, (unsigned long long)st.tiles,
                             100.0 * double(st.tilesReached) / double(st.tiles),
-                            view.skipEmptyTiles ? "" : ", but not with --every-tile", (unsigned long long)st.tilesFilled,
-                            st.tileListMs);
+                            view.skipEmptyTiles ? "" : ", but not with --every-tile", (unsigned long long)st.tilesFillsWhole,
+                            (unsigned long long)st.tilesFilled, st.tileListMs);
         }
         code = session.finish(0);
         if (code == 0) writePng(*out, toPng(std::move(last), ctx->deviceName())); // nothing from a faulted run

@@ -116,21 +116,22 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, con
     PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert, spv_markings_frag, sizeof spv_markings_frag,
                    nullptr, true, false};
     if (target.output == PassOutput::BlendOver) d.blend = PipelineDesc::Blend::Premultiplied;
-    const bool reached = tiles == TileClass::Reached || tiles == TileClass::ReachedPoints;
-    const VkBool32 constants[5] = {reached ? VK_TRUE : VK_FALSE, tiles == TileClass::ReachedPoints ? VK_TRUE : VK_FALSE,
-                                   reached ? VK_FALSE : VK_TRUE, tiles == TileClass::Sky ? VK_TRUE : VK_FALSE,
-                                   tiles == TileClass::Filled ? VK_TRUE : VK_FALSE};
-    const VkSpecializationMapEntry entries[5] = {{gpu::kSpecEvaluateMarkings, 0, sizeof(VkBool32)},
-                                                 {gpu::kSpecPointTiles, sizeof(VkBool32), sizeof(VkBool32)},
-                                                 {gpu::kSpecRectTiles, 2 * sizeof(VkBool32), sizeof(VkBool32)},
-                                                 {gpu::kSpecSkyRects, 3 * sizeof(VkBool32), sizeof(VkBool32)},
-                                                 {gpu::kSpecFillsOnly, 4 * sizeof(VkBool32), sizeof(VkBool32)}};
-    const VkSpecializationInfo specialization{5, entries, sizeof constants, constants};
+    const bool fillsWhole = tiles == TileClass::ReachedFillsWhole || tiles == TileClass::ReachedFillsWholePoints;
+    const bool points = tiles == TileClass::ReachedPoints || tiles == TileClass::ReachedFillsWholePoints;
+    const bool reached = tiles == TileClass::Reached || tiles == TileClass::ReachedPoints || fillsWhole;
+    auto b = [](bool v) { return v ? VK_TRUE : VK_FALSE; };
+    const VkBool32 constants[6] = {b(reached), b(points), b(!reached), b(tiles == TileClass::Sky),
+                                   b(tiles == TileClass::Filled), b(fillsWhole)};
+    VkSpecializationMapEntry entries[6];
+    const uint32_t ids[6] = {gpu::kSpecEvaluateMarkings, gpu::kSpecPointTiles, gpu::kSpecRectTiles,
+                             gpu::kSpecSkyRects,         gpu::kSpecFillsOnly,   gpu::kSpecFillsWhole};
+    for (uint32_t i = 0; i < 6; ++i) entries[i] = {ids[i], i * uint32_t(sizeof(VkBool32)), sizeof(VkBool32)};
+    const VkSpecializationInfo specialization{6, entries, sizeof constants, constants};
     switch (shader) {
     case MarkingShader::Tarmac:
         d.vert = spv_tiles_vert, d.vertBytes = sizeof spv_tiles_vert;
         d.specialization = &specialization;
-        if (tiles == TileClass::ReachedPoints) d.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+        if (points) d.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
         if (tiles == TileClass::Sky) d.frag = spv_sky_frag, d.fragBytes = sizeof spv_sky_frag;
         break;
     case MarkingShader::Seed: d.frag = spv_seed_frag, d.fragBytes = sizeof spv_seed_frag; break;

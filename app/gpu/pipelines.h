@@ -33,7 +33,7 @@ struct TargetFormat {
 // pass over the tiles some marking may reach, and a variant without lookups over the rest.
 // ReachedPoints: only where pointTiles(); Unreached: the variant over rectangles of tiles;
 // Sky: sky.frag over rectangles of tiles where every ray misses the ground.
-enum class TileClass { Reached, ReachedPoints, Unreached, Sky, Filled };
+enum class TileClass { Reached, ReachedPoints, Unreached, Sky, Filled, ReachedFillsWhole, ReachedFillsWholePoints };
 
 // The marking pass into one colour attachment, depth-tested (not written) against the
 // target's depth, with the compare op set per view: tarmac's over the tiles of `tiles`,

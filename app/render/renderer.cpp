@@ -185,8 +185,12 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
             p.markingUnreached = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Unreached);
             p.markingSky = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Sky);
             p.markingFilled = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Filled);
-            if (pointTiles(dev, target.samples))
+            p.markingFillsWhole = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedFillsWhole);
+            if (pointTiles(dev, target.samples)) {
                 p.markingPoints = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedPoints);
+                p.markingFillsWholePoints =
+                    createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedFillsWholePoints);
+            }
         }
     } catch (...) {
         destroyPassPipelines(dev, p);
@@ -196,7 +200,7 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
 }
 
 void destroyPassPipelines(const Device& dev, PassPipelines& p) {
-    for (VkPipeline* q : {&p.markingFilled, &p.markingSky, &p.markingPoints, &p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
+    for (VkPipeline* q : {&p.markingFillsWholePoints, &p.markingFillsWhole, &p.markingFilled, &p.markingSky, &p.markingPoints, &p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
         vkDestroyPipeline(dev.device, *q, dev.allocator);
         *q = VK_NULL_HANDLE;
     }
@@ -206,7 +210,7 @@ void beginSlot(Renderer& r, uint32_t slot) {
     FrameSlot& s = r.slots.at(slot);
     s.views = 0;
     s.tileWords = 0;
-    s.tilesInViews = s.tilesReached = s.tilesFilled = 0;
+    s.tilesInViews = s.tilesReached = s.tilesFilled = s.tilesFillsWhole = 0;
     s.tileListMs = 0;
     std::memset(s.stats.mapped, 0, sizeof(gpu::PassStats)); // the slot is idle: host order suffices
 }
@@ -235,6 +239,7 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
             s.tilesInViews += viewTiles(u);
             s.tilesReached += u.reachedTiles;
             s.tilesFilled += counts.filledTiles;
+            s.tilesFillsWhole += counts.reached - counts.reachedAny;
         }
     }
     std::memcpy(static_cast<char*>(s.uniforms.mapped) + offset, &u, sizeof u);
@@ -319,15 +324,21 @@ void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelin
     }
     // Whole reached tiles as points where the device can: two triangles would shade the
     // blocks along their shared diagonal twice (a quarter more, on lavapipe).
-    const uint32_t points = p.markingPoints ? counts.reachedWhole : 0;
-    if (points > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingPoints);
-        vkCmdDraw(cmd, points, 1, 0, 0);
-    }
-    if (reached > points) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.marking);
-        vkCmdDraw(cmd, 6 * (reached - points), 1, 6 * points, 0);
-    }
+    // The reached tiles where the filled regions are whole everywhere follow the others,
+    // drawn the same way by the pass compiled without the slices' fill areas.
+    auto drawReached = [&](uint32_t begin, uint32_t whole, uint32_t stop, VkPipeline asPoints, VkPipeline asTriangles) {
+        const uint32_t points = asPoints ? whole : 0;
+        if (points > 0) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, asPoints);
+            vkCmdDraw(cmd, points, 1, begin, 0);
+        }
+        if (stop > begin + points) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, asTriangles);
+            vkCmdDraw(cmd, 6 * (stop - begin - points), 1, 6 * (begin + points), 0);
+        }
+    };
+    drawReached(0, counts.reachedWhole, counts.reachedAny, p.markingPoints, p.marking);
+    drawReached(counts.reachedAny, counts.fillsWholeWhole, reached, p.markingFillsWholePoints, p.markingFillsWhole);
     if (first < end) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingUnreached);
         vkCmdDraw(cmd, 6 * (end - first), 1, 6 * first, 0);

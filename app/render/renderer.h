@@ -34,7 +34,7 @@ struct FrameSlot {
     VkDescriptorSet set = VK_NULL_HANDLE;
     uint32_t views = 0;     // views written since the slot began
     uint32_t tileWords = 0; // of `tiles`, used since then
-    uint64_t tilesInViews = 0, tilesReached = 0, tilesFilled = 0; // since then: what listTiles found
+    uint64_t tilesInViews = 0, tilesReached = 0, tilesFilled = 0, tilesFillsWhole = 0; // since then: what listTiles found
     double tileListMs = 0;                       // and the CPU time it took
     // Each view as written (uniforms also in `uniforms`), for drawing its tiles.
     gpu::FrameUniforms viewUniforms[kMaxViewsPerFrame];
@@ -78,6 +78,9 @@ struct PassPipelines {
     VkPipeline markingPoints = VK_NULL_HANDLE;    // and over whole reached tiles as points, where the device can
     VkPipeline markingSky = VK_NULL_HANDLE;       // and over tiles wholly in the sky
     VkPipeline markingFilled = VK_NULL_HANDLE;    // and its fills-only variant over the filled ones
+    // The whole pass without the slices' fill areas, over the reached tiles where every
+    // pixel finds the regions whole (as triangles, and as points where markingPoints is)
+    VkPipeline markingFillsWhole = VK_NULL_HANDLE, markingFillsWholePoints = VK_NULL_HANDLE;
 };
 
 void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, const RendererOptions& options = {});

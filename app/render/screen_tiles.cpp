@@ -400,7 +400,8 @@ TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& v, u
         const Slicing least = leastSlicing(v, tile);
         if (pieceMayReach(scene, v, tile, Slicing{}, scaleZ, false, false) &&
             pieceMayReach(scene, v, tile, least, scaleZ, false, false))
-            return TileKind::Reached;
+            return v.fillLevelCount > 0 && fillsWholeAllOver(scene, v, tile, scaleZ) ? TileKind::ReachedFillsWhole
+                                                                                    : TileKind::Reached;
         if (!pieceMayReach(scene, v, tile, Slicing{}, scaleZ, false) || !pieceMayReach(scene, v, tile, least, scaleZ, false))
             return TileKind::Ground;
         return fillsWholeAllOver(scene, v, tile, scaleZ) ? TileKind::Filled : TileKind::Reached;
@@ -486,20 +487,25 @@ uint32_t appendRects(const std::vector<TileKind>& kinds, glm::uvec2 n, TileKind 
 TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::vector<uint32_t>& out) {
     const glm::uvec2 n = tileCounts(view);
     std::vector<TileKind> kinds(size_t(n.x) * n.y);
-    std::vector<uint32_t> cut;
+    std::vector<uint32_t> cut, fillsWhole, fillsWholeCut;
     TileCounts counts;
     out.clear();
     for (uint32_t y = 0; y < n.y; ++y)
         for (uint32_t x = 0; x < n.x; ++x) {
             const TileKind kind = kinds[size_t(y) * n.x + x] = classifyTile(scene, view, x, y);
             counts.filledTiles += kind == TileKind::Filled;
-            if (kind != TileKind::Reached) continue;
+            if (kind != TileKind::Reached && kind != TileKind::ReachedFillsWhole) continue;
             uint32_t packed = x | (y << 16);
             bool whole = (x + 1) * gpu::kScreenTile <= view.imageSize.x && (y + 1) * gpu::kScreenTile <= view.imageSize.y;
-            whole ? out.push_back(packed) : cut.push_back(packed);
+            if (kind == TileKind::Reached) whole ? out.push_back(packed) : cut.push_back(packed);
+            else whole ? fillsWhole.push_back(packed) : fillsWholeCut.push_back(packed);
         }
     counts.reachedWhole = uint32_t(out.size());
     out.insert(out.end(), cut.begin(), cut.end());
+    counts.reachedAny = uint32_t(out.size());
+    counts.fillsWholeWhole = uint32_t(fillsWhole.size());
+    out.insert(out.end(), fillsWhole.begin(), fillsWhole.end());
+    out.insert(out.end(), fillsWholeCut.begin(), fillsWholeCut.end());
     counts.reached = uint32_t(out.size());
     counts.groundRects = appendRects(kinds, n, TileKind::Ground, out);
     counts.horizonRects = appendRects(kinds, n, TileKind::Horizon, out);

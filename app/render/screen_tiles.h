@@ -49,6 +49,8 @@ uint32_t viewTiles(const gpu::FrameUniforms& view);
 
 enum class TileKind {
     Reached, // some pixel may read a segment the pass does not reject: the whole pass
+    ReachedFillsWhole, // as Reached, and every pixel finds the filled regions whole: the
+                       // whole pass compiled without the slices' fill areas
     Filled,  // no marking reaches it, and every pixel finds the regions whole (no boundary
              // within its reach): the fills-only variant, which paints what the pass would
     Ground,  // every pixel hits the ground and none reaches a marking: transparent black
@@ -59,11 +61,16 @@ enum class TileKind {
 TileKind classifyTile(const PreparedScene& scene, const gpu::FrameUniforms& view, uint32_t x, uint32_t y);
 
 // Lists every tile of the view into `out` (what FrameUniforms says of tileLists): the
-// reached ones, one word each (whole tiles first, then those cut by the view's edge), then
+// reached ones, one word each (those of TileKind::Reached, whole tiles first, then those
+// cut by the view's edge; then those of ReachedFillsWhole, in the same order), then
 // the rest as rectangles of tiles, two words each: the ground's, the horizon's, the
 // sky's, then the filled ones'. At most 2 viewTiles(view) words.
 struct TileCounts {
-    uint32_t reached = 0, reachedWhole = 0, groundRects = 0, horizonRects = 0, skyRects = 0, filledRects = 0;
+    uint32_t reached = 0;      // every reached tile, of both kinds
+    uint32_t reachedWhole = 0; // of TileKind::Reached, the whole ones, first
+    uint32_t reachedAny = 0;   // of TileKind::Reached, whole and cut
+    uint32_t fillsWholeWhole = 0; // of ReachedFillsWhole (after them), the whole ones first
+    uint32_t groundRects = 0, horizonRects = 0, skyRects = 0, filledRects = 0;
     uint32_t filledTiles = 0;
 };
 TileCounts listTiles(const PreparedScene& scene, const gpu::FrameUniforms& view, std::vector<uint32_t>& out);

@@ -209,7 +209,8 @@ struct PassStats {
     // may reach: where a view skips empty tiles (and collects no statistics), only these
     // run the whole pass. Counted for every view, on the CPU.
     uint64_t tiles = 0, tilesReached = 0;
-    uint64_t tilesFilled = 0; // of the others, those the filled regions paint flat (one list each)
+    uint64_t tilesFilled = 0;     // of the others, those the filled regions paint alone (the fills-only variant)
+    uint64_t tilesFillsWhole = 0; // of the reached, those where every pixel finds the regions whole
     double tileListMs = 0; // the CPU time that listing them took, in recordMarkings
 };
 
