@@ -72,3 +72,34 @@ TEST(DefaultAirport, HoldsTheMarkingsOfAPrecisionRunway) {
             EXPECT_EQ(m.cap, Cap::Butt);
         }
 }
+
+// The connectors' pavement stops on the runway's and the taxiway's edges, where an exit's
+// inner edge only touches the taxiway's (tangentially, within rounding either way): over
+// many dimensions every ring is valid and lies between the two edges it stops on.
+TEST(DefaultAirport, ConnectorPavementStopsOnTheEdgesForAnyDimensions) {
+    int checked = 0;
+    for (int k = 0; k < 40; ++k) {
+        AirportSpec spec;
+        spec.taxiwayOffset = 150 + 3.77 * k;
+        spec.taxiwayWidth = 10 + 0.41 * k;
+        spec.turnRadius = 30 + 0.93 * k;
+        spec.exitDistance = 1500 + 11.3 * k;
+        SCOPED_TRACE("spec " + std::to_string(k));
+        Scene s = defaultAirport(spec);
+        ASSERT_NO_THROW(validateScene(s));
+        const double runwayEdge = 0.5 * spec.runwayWidth + 1.5;
+        const double taxiwayFar = spec.taxiwayOffset + 0.5 * spec.taxiwayWidth;
+        for (const Region& r : s.regions) {
+            if (r.name.rfind("connector", 0) != 0) continue;
+            ASSERT_EQ(r.rings.size(), 1u);
+            const Ring& ring = r.rings[0];
+            EXPECT_GE(ring.points.size(), 6u) << r.name;
+            for (glm::dvec2 p : ring.points) {
+                EXPECT_GE(p.y, runwayEdge - 1e-6) << r.name << ": inside the runway";
+                EXPECT_LE(p.y, taxiwayFar + 1e-6) << r.name;
+            }
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 160);
+}

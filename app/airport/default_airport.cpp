@@ -95,19 +95,23 @@ std::vector<EdgePoint> ribbonEdge(const Path& path, double offset, std::optional
     size_t first = 0, last = steps; // the whole steps kept: points first+1 .. last-1 stay
     std::vector<EdgePoint> out;
     double h;
+    // An edge that only touches its line (an exit's inner edge meets the taxiway's
+    // tangentially where it ends) may miss it by a rounding error either way: then it
+    // runs from its start or to its end, which lies on the line but for that error.
+    bool cutFrom = false, cutTo = false;
     if (from) {
         while (first < steps && !crosses(first, *from)) ++first;
-        out.push_back(crossing(first, *from));
-    } else {
-        out.push_back({path.pointAt(0, 0, offset, h), h});
+        cutFrom = first < steps;
+        if (!cutFrom) first = 0;
     }
     if (to) {
-        last = steps;
         while (last > 0 && !crosses(last - 1, *to)) --last;
+        cutTo = last > 0;
+        if (!cutTo) last = steps;
     }
+    out.push_back(cutFrom ? crossing(first, *from) : EdgePoint{path.pointAt(0, 0, offset, h), h});
     for (size_t i = first + 1; i < last; ++i) out.push_back({path.pointAt(i, 0, offset, h), h});
-    if (to) out.push_back(crossing(last - 1, *to));
-    else out.push_back({path.pointAt(steps - 1, 1, offset, h), h});
+    out.push_back(cutTo ? crossing(last - 1, *to) : EdgePoint{path.pointAt(steps - 1, 1, offset, h), h});
     return out;
 }
 

@@ -94,7 +94,7 @@ BenchResults runBench(const Device& dev, const ReadyScene& ready, const BenchOpt
             r.passes = passes[k];
             r.error = coverageError(renderCoverage(dev, *contexts[k], views[i].camera, o.errorSize), references[i]);
             r.gpuBytes = info.gpuBytes;
-            r.preprocessMs = scene.prepareMs + info.preprocessMs;
+            r.preprocessMs = (s.onTriangles ? preparedOf(*o.triangles).prepareMs : scene.prepareMs) + info.preprocessMs;
             perSetup[k].push_back(r);
             progress(++done, total, r.method + " at " + r.view);
         }
