@@ -184,6 +184,38 @@ Slicing leastSlicing(const gpu::FrameUniforms& v, const RayPiece& centres) {
     return s;
 }
 
+// The ground under a piece of a tile (every ray of it meeting the ground): its corners'
+// hits, their box, the footprint numerators' largest magnitudes, the largest range and the
+// smallest d.z^2; and the float rounding of the pixels' hit points, with the pad that
+// covers it. `scaleZ` is the largest magnitude of d.z's terms.
+struct GroundQuad {
+    glm::dvec2 points[8], lo{1e300}, hi{-1e300}, nx{0}, ny{0};
+    double range = 0, depth2 = 1e300, rounding = 0, pad = 0;
+};
+GroundQuad groundQuad(const gpu::FrameUniforms& v, const RayPiece& piece, double scaleZ) {
+    const glm::dvec3 eye(v.eye);
+    GroundQuad q;
+    for (int k = 0; k < piece.count; ++k) {
+        const glm::dvec3& dk = piece.d[k];
+        double t = eye.z / -dk.z;
+        q.range = std::max(q.range, t * glm::length(dk));
+        glm::dvec2 p = glm::dvec2(eye) + glm::dvec2(dk) * t;
+        q.points[k] = p;
+        q.lo = glm::min(q.lo, p);
+        q.hi = glm::max(q.hi, p);
+        const Numerators n = numerators(v, dk);
+        q.nx = glm::max(q.nx, glm::abs(n.x));
+        q.ny = glm::max(q.ny, glm::abs(n.y));
+        q.depth2 = std::min(q.depth2, dk.z * dk.z);
+    }
+    // The pixels' hit points carry the float rounding of their rays: of d.z above all,
+    // whose relative error grows as the ray grazes the ground (t = eye.z / -d.z), up to
+    // 2^-24 of each term's magnitude, so the point moves by range * rounding / |d.z|.
+    q.rounding = 8.0 * std::ldexp(scaleZ, -24) / std::sqrt(q.depth2);
+    q.pad = 0.05 + 1e-4 * (q.range + glm::length(glm::dvec2(eye))) + q.range * q.rounding;
+    return q;
+}
+
 // Can a slice centred in `piece` (every ray of it meeting the ground) read a segment the
 // pass does not reject? `slicing` holds for the pixels whose slices lie in it; `scaleZ` is
 // the largest magnitude of d.z's terms (its float rounding).
@@ -191,25 +223,10 @@ bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, cons
                    const Slicing& slicing, double scaleZ, bool nearHorizon, bool withFills = true) {
     const TileOccupancy& occupancy = scene.tileOccupancy;
     const glm::dvec3 eye(v.eye);
-    glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), points[8];
-    double range = 0, depth2 = 1e300;
-    for (int k = 0; k < piece.count; ++k) {
-        const glm::dvec3& dk = piece.d[k];
-        double t = eye.z / -dk.z;
-        range = std::max(range, t * glm::length(dk));
-        glm::dvec2 p = glm::dvec2(eye) + glm::dvec2(dk) * t;
-        points[k] = p;
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-        const Numerators n = numerators(v, dk);
-        nx = glm::max(nx, glm::abs(n.x));
-        ny = glm::max(ny, glm::abs(n.y));
-        depth2 = std::min(depth2, dk.z * dk.z);
-    }
-    // The pixels' hit points carry the float rounding of their rays: of d.z above all,
-    // whose relative error grows as the ray grazes the ground (t = eye.z / -d.z), up to
-    // 2^-24 of each term's magnitude, so the point moves by range * rounding / |d.z|.
-    const double rounding = 8.0 * std::ldexp(scaleZ, -24) / std::sqrt(depth2);
+    const GroundQuad q = groundQuad(v, piece, scaleZ);
+    const glm::dvec2 *points = q.points, nx = q.nx, ny = q.ny;
+    const double range = q.range, depth2 = q.depth2, rounding = q.rounding, pad = q.pad;
+    glm::dvec2 lo = q.lo, hi = q.hi;
     // Every slice's reach, 0.5 (|sx| + |sy|), with its cut axis divided by its count,
     // bounded here from its own axes' largest; 1% covers the shader's rounding of it. Near
     // the horizon, a slice reaching farther than half its range reads nothing
@@ -219,7 +236,6 @@ bool pieceMayReach(const PreparedScene& scene, const gpu::FrameUniforms& v, cons
     double reach = 1.01 * 0.5 * eye.z * axes / depth2;
     if (nearHorizon) reach = std::min(reach, 0.5 * range * (1.01 + rounding));
     reach += 1e-6;
-    const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye))) + range * rounding;
     lo -= pad;
     hi += pad;
     if (!(std::isfinite(reach) && lo.x <= hi.x && lo.y <= hi.y)) return true;
@@ -288,23 +304,13 @@ constexpr uint64_t kMaxFillCellsLookedInto = 64;
 bool fillsWholeAllOver(const PreparedScene& scene, const gpu::FrameUniforms& v, const RayPiece& piece, double scaleZ) {
     const glm::dvec3 eye(v.eye), ax(v.rayDx), ay(v.rayDy);
     const double step = std::max(std::abs(ax.z), std::abs(ay.z));
-    glm::dvec2 lo(1e300), hi(-1e300), nx(0), ny(0), points[8];
-    double range = 0, depth2 = 1e300;
-    for (int k = 0; k < piece.count; ++k) {
-        const glm::dvec3& dk = piece.d[k];
-        if (!(-dk.z >= 1.1 * step + 8.0 * std::ldexp(scaleZ, -24))) return false;
-        const double t = eye.z / -dk.z;
-        range = std::max(range, t * glm::length(dk));
-        const glm::dvec2 p = points[k] = glm::dvec2(eye) + glm::dvec2(dk) * t;
-        lo = glm::min(lo, p), hi = glm::max(hi, p);
-        const Numerators n = numerators(v, dk);
-        nx = glm::max(nx, glm::abs(n.x)), ny = glm::max(ny, glm::abs(n.y));
-        depth2 = std::min(depth2, dk.z * dk.z);
-    }
+    for (int k = 0; k < piece.count; ++k)
+        if (!(-piece.d[k].z >= 1.1 * step + 8.0 * std::ldexp(scaleZ, -24))) return false;
+    const GroundQuad q = groundQuad(v, piece, scaleZ);
+    const glm::dvec2 lo = q.lo, hi = q.hi, *points = q.points;
+    const double pad = q.pad;
     // As pieceMayReach bounds a slice's reach: here the pixel's, |jx| + |jy|.
-    const double rounding = 8.0 * std::ldexp(scaleZ, -24) / std::sqrt(depth2);
-    const double reach = 1.01 * eye.z * (glm::length(nx) + glm::length(ny)) / depth2 + 1e-6;
-    const double pad = 0.05 + 1e-4 * (range + glm::length(glm::dvec2(eye))) + range * rounding;
+    const double reach = 1.01 * eye.z * (glm::length(q.nx) + glm::length(q.ny)) / q.depth2 + 1e-6;
     const std::vector<gpu::GridLevel>& levels = scene.fills.gpuLevels;
     if (!std::isfinite(reach) || levels.size() < v.fillLevelCount) return false;
     const std::vector<uint32_t>& lists = scene.fills.lists;
