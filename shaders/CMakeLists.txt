@@ -22,6 +22,26 @@ foreach(src ${TARMAC_SHADERS})
   list(APPEND headers ${out})
   string(APPEND includes "#include \"${src}.spv.h\"\n")
 endforeach()
+# Variants of a shader built again with a define: the marking pass draped on a host's
+# ground (TM_DRAPE: ray.h, surface.h), and raised geometry cut at z = 0 by a clip
+# distance (TM_CLIP_BELOW, where the device has shaderClipDistance).
+function(tarmac_shader_variant name src define stage)
+  set(out ${SHADER_OUT}/${name}.spv.h)
+  string(REPLACE "." "_" var ${name})
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 -g0 --quiet -D${define}=1
+            -I${CMAKE_CURRENT_SOURCE_DIR} --vn spv_${var} -S ${stage}
+            --depfile ${out}.d -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}
+    DEPFILE ${out}.d
+    COMMENT "glslangValidator ${src} (${define})"
+    VERBATIM)
+  set(headers ${headers} ${out} PARENT_SCOPE)
+  set(includes "${includes}#include \"${name}.spv.h\"\n" PARENT_SCOPE)
+endfunction()
+tarmac_shader_variant(markings_draped.frag markings.frag TM_DRAPE frag)
+tarmac_shader_variant(ground_clipped.vert ground.vert TM_CLIP_BELOW vert)
 file(CONFIGURE OUTPUT ${SHADER_OUT}/spirv.h CONTENT "${includes}")
 add_custom_target(tarmac_spirv DEPENDS ${headers})
 

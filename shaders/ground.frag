@@ -14,6 +14,10 @@ layout(location = 0) out vec4 outColor;
 const vec3 kSun = vec3(0.42, -0.56, 0.71); // unit: from the south-east, 45 degrees up
 
 void main() {
+    // Over the plane z = 0 what lies under it never shows: a box sunk into the ground
+    // would otherwise cover the ground in front of it. Per pixel, where the device has no
+    // clip distances (ground_clipped.vert cuts per sample).
+    if (push.clipBelowGround != 0u && position.z < 0.0) discard;
     vec4 c = push.baseColor;
     if (push.textured != 0u) c *= texture(baseColorTexture, uv);
     if (push.raised != 0u) {

@@ -43,6 +43,9 @@ TM_CONST kBindingBitmapInfo = 0;   // uniform BitmapInfo
 TM_CONST kBindingBitmapTiles = 1;  // sampler2DArray: the fine tiles, one layer each, mipmapped
 TM_CONST kBindingBitmapCoarse = 2; // sampler2D: the whole baked area at a coarser texel
 TM_CONST kBindingBitmapTable = 3;  // readonly buffer uint[]: tile (column, row) -> layer + 1, 0 = empty
+// Set 2, tarmac's draped pass only (shaders/surface.h): the host's ground depth, read by
+// texelFetch at framebuffer positions.
+TM_CONST kBindingSurfaceDepth = 0; // sampler2D: the depth aspect the host drew its ground into
 
 // Ground triangles with every vertex within this height of z = 0 lie on the ground; the
 // rest are raised (buildings) and hide the markings behind them.
@@ -337,6 +340,12 @@ struct FrameUniforms {
     uint fillLevelCount;
     uint longestFillList;
     uint pad0, pad1, pad2;
+    // Draped (markings.frag built with TM_DRAPE): where the host's depth z at framebuffer position f lies along
+    // the ray d through f: eye + s d with s = depthRow2.w / (z dot(depthRow3.xyz, d) -
+    // dot(depthRow2.xyz, d)), from the projection's depth and w rows (exact for any
+    // perspective; with reversed Z as precise far away as near).
+    vec4 depthRow2;
+    vec4 depthRow3;
 };
 
 // The bitmap's geometry (std140). Fine texel (i, j) covers scene-local
@@ -361,7 +370,8 @@ struct GroundPush {
     vec4 baseColor; // linear
     uint raised;    // 1: writes the "raised" mask (alpha) that hides markings
     uint textured;
-    uint pad0, pad1;
+    uint clipBelowGround; // 1: raised geometry under the ground plane z = 0 is not drawn
+    uint pad0;
 };
 
 // Overlay (help text) push constants, shared by its vertex and fragment shaders.
@@ -383,7 +393,7 @@ static_assert(sizeof(Segment) == 56, "Segment must match std430");
 static_assert(sizeof(GridLevel) == 48, "GridLevel must match std430");
 static_assert(sizeof(PassStats) == 48, "PassStats must match std430");
 static_assert(sizeof(Marking) == 48, "Marking must match std430");
-static_assert(sizeof(FrameUniforms) == 272, "FrameUniforms must match std140");
+static_assert(sizeof(FrameUniforms) == 304, "FrameUniforms must match std140");
 static_assert(sizeof(FillPiece) == 32 && sizeof(FillRegion) == 32, "fill structs must match std430");
 static_assert(sizeof(FrameUniforms) % 16 == 0, "FrameUniforms must be a multiple of 16 bytes");
 static_assert(sizeof(BitmapInfo) == 48, "BitmapInfo must match std140");
@@ -396,7 +406,8 @@ static_assert(offsetof(GridLevel, cellSize) == 8 && offsetof(GridLevel, columns)
 static_assert(offsetof(Marking, dashOn) == 16 && offsetof(Marking, lines) == 28, "Marking offsets");
 static_assert(offsetof(FrameUniforms, eye) == 64 && offsetof(FrameUniforms, rayBase) == 80 && offsetof(FrameUniforms, sceneLo) == 160 &&
                   offsetof(FrameUniforms, imageSize) == 176 && offsetof(FrameUniforms, variant) == 200 &&
-                  offsetof(FrameUniforms, viewOrigin) == 224 && offsetof(FrameUniforms, firstFillLevel) == 248,
+                  offsetof(FrameUniforms, viewOrigin) == 224 && offsetof(FrameUniforms, firstFillLevel) == 248 &&
+                  offsetof(FrameUniforms, depthRow2) == 272,
               "FrameUniforms offsets");
 static_assert(offsetof(GroundPush, raised) == 16, "GroundPush offsets");
 static_assert(offsetof(OverlayPush, viewport) == 16 && offsetof(OverlayPush, offset) == 24, "OverlayPush offsets");

@@ -21,6 +21,9 @@ layout(std430, binding = kBindingLevels) readonly buffer LevelBlock { GridLevel 
 layout(std430, binding = kBindingStats) buffer StatsBlock { PassStats stats; };
 
 layout(location = 0) out vec4 outColor;
+#ifdef TM_DRAPE
+#include "surface.h"
+#endif
 
 // False in the variant drawn over the screen tiles that no marking reaches (tiles.vert):
 // there every list is empty, so the whole block below would add nothing.
@@ -247,8 +250,14 @@ uvec2 footprintList(vec2 p0, vec2 jx, vec2 jy, float reach) {
 #include "fills.h"
 
 void main() {
+#ifdef TM_DRAPE
+    // The host drew no ground here: as where a ray misses the plane.
+    bool onSurface = drapeOnSurface(frame, gl_FragCoord.xy);
+#else
+    const bool onSurface = true;
+#endif
     GroundHit h = groundHit(frame, gl_FragCoord.xy);
-    if (!h.hit) {
+    if (!onSurface || !h.hit) {
         if (frame.paintSky == 0u) discard;
         gl_FragDepth = frame.depthFar;
         outColor = skyOutput(frame);
@@ -315,7 +324,7 @@ void main() {
             // (render/screen_tiles.cpp skips the horizon's tiles so). Steeper, a footprint
             // as large as its range is only a wide pixel, and is right.
             float rayLength = length(s.dir);
-            if (-s.dir.z < kHorizonSine * rayLength && 2.0 * reach > s.t * rayLength) continue;
+            if (rayDescent(s.dir) < kHorizonSine * rayLength && 2.0 * reach > s.t * rayLength) continue;
             Accum a;
             a.overColor = vec3(0.0);
             a.overAlpha = 0.0;

@@ -18,7 +18,7 @@ target_compile_definitions(tarmac_test_support PUBLIC
 # The accuracy harness of issue 8 (frames along the built-in paths, tarmac's coverage
 # images, per-band figures and flicker) and a program that prints them.
 add_library(tarmac_accuracy_lib STATIC accuracy/frames.cpp accuracy/render.cpp accuracy/metrics.cpp
-  accuracy/reference_runs.cpp)
+  accuracy/reference_runs.cpp accuracy/layer_runs.cpp)
 target_link_libraries(tarmac_accuracy_lib PUBLIC tarmac_reference tarmac_camera tarmac_test_support)
 target_compile_options(tarmac_accuracy_lib PRIVATE ${TARMAC_WARNINGS})
 add_executable(tarmac_accuracy accuracy/tarmac_accuracy.cpp)
@@ -78,6 +78,12 @@ target_link_libraries(tarmac_fill_tests PRIVATE tarmac_airport tarmac_accuracy_l
 target_compile_options(tarmac_fill_tests PRIVATE ${TARMAC_WARNINGS})
 add_dependencies(tarmac_fill_tests tarmac)
 gtest_discover_tests(tarmac_fill_tests PROPERTIES LABELS render)
+
+add_executable(tarmac_terrain_tests test_terrain.cpp)
+target_link_libraries(tarmac_terrain_tests PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)
+target_compile_options(tarmac_terrain_tests PRIVATE ${TARMAC_WARNINGS})
+add_dependencies(tarmac_terrain_tests tarmac)
+gtest_discover_tests(tarmac_terrain_tests PROPERTIES LABELS render)
 
 add_executable(tarmac_far_field_targets test_far_field_targets.cpp)
 target_link_libraries(tarmac_far_field_targets PRIVATE tarmac_airport tarmac_accuracy_lib GTest::gtest_main)

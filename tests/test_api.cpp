@@ -190,6 +190,9 @@ TEST_F(ApiHost, UnsupportedTargetsAreRefused) {
     EXPECT_THROW(ctx->addTarget({VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, VkSampleCountFlagBits(3)}), tarmac::InputError);
     EXPECT_THROW(ctx->addTarget({VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, VK_SAMPLE_COUNT_16_BIT}), tarmac::InputError);
     EXPECT_THROW(ctx->addTarget({VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM}), tarmac::InputError);
+    tarmac::TargetDesc stencilless{VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT};
+    stencilless.groundStencilBits = 1; // a ground mask needs stencil bits
+    EXPECT_THROW(ctx->addTarget(stencilless), tarmac::InputError);
     // What the issue names: UNORM, SRGB and half-float colour, 1 to 8 samples.
     ctx->setScene(tarmac::prepareScene(lineScene()));
     for (VkFormat f : {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R16G16B16A16_SFLOAT})
@@ -216,6 +219,11 @@ TEST_F(ApiHost, BadViewsAndPolylinesAreRefused) {
     ctx->beginFrame(cmd, 0);
     std::string msg = messageOf<tarmac::InputError>([&] { ctx->recordMarkings(cmd, frames.target, ortho); });
     EXPECT_NE(msg.find("perspective"), std::string::npos) << msg;
+    // Draping needs a target made for it (refused before the view is read).
+    tarmac::ViewDesc draped = camera();
+    draped.groundDepth = reinterpret_cast<VkImageView>(uintptr_t(1));
+    msg = messageOf<tarmac::InputError>([&] { ctx->recordMarkings(cmd, frames.target, draped); });
+    EXPECT_NE(msg.find("drape"), std::string::npos) << msg;
     ctx->endFrame(cmd);
     example::endSubmitWait(d, cmd);
 }

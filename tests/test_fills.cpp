@@ -12,6 +12,7 @@
 #include "accuracy/reference_runs.h"
 #include "accuracy/render.h"
 #include "accuracy/frames.h"
+#include "accuracy/layer_runs.h"
 #include "airport/apt_scene.h"
 #include "airport/builtin_scene.h"
 #include "marking/curve.h"
@@ -84,49 +85,12 @@ std::vector<Shot> views() {
             {"approach 3 km", Camera{{0, -3000, 157}, {0, 40, 0}, 4}}};
 }
 
-struct Figures {
-    ColourFigures all, edges; // every pixel either covers; those the reference covers partly
-    double area = 0;          // sum of alpha over the reference's
-    size_t edgePixels = 0;
-};
-
-Figures figures(const std::vector<glm::dvec4>& gpu, const std::vector<glm::dvec4>& ref) {
-    Figures f;
-    f.all = colourError(gpu, ref);
-    std::vector<glm::dvec4> g, r;
-    double a = 0, b = 0;
-    for (size_t i = 0; i < ref.size(); ++i) {
-        a += gpu[i].w, b += ref[i].w;
-        if (ref[i].w > 0.002 && ref[i].w < 0.998) g.push_back(gpu[i]), r.push_back(ref[i]);
-    }
-    f.edges = colourError(g, r);
-    f.edgePixels = g.size();
-    f.area = b > 0 ? a / b : 0;
-    return f;
-}
-
-struct FillRun {
-    std::vector<Figures> figures;
-    std::vector<std::vector<glm::dvec4>> gpu;
-    std::vector<ReferenceLayers> ref;
-};
+using Figures = LayerFigures;
+using FillRun = LayerRun;
 
 FillRun measure(const Scene& scene, const std::vector<Shot>& shots, const std::string& name) {
-    FillRun run;
-    std::string dir = test::outputDir(name);
-    writeGltf(dir + "/scene.glb", scene);
-    LayerRenderResult layers = renderPremultiplied(shots, kWidth, kHeight, dir + "/colour", dir + "/scene.glb");
-    EXPECT_TRUE(layers.ok) << layers.error;
-    if (!layers.ok) return run;
-    run.gpu = layers.images;
-    run.ref = referenceLayerImages(shots, scene, buildSegments(scene), kWidth, kHeight, {});
-    for (size_t i = 0; i < shots.size(); ++i) {
-        run.figures.push_back(figures(run.gpu[i], run.ref[i].premultiplied));
-        const Figures& f = run.figures.back();
-        std::printf("%-16s colour mean %.4f p99 %.4f max %.3f (%zu px) | edges mean %.4f p99 %.4f (%zu px) | area %.4f\n",
-                    shots[i].name.c_str(), f.all.meanError, f.all.p99Error, f.all.maxError, f.all.pixels,
-                    f.edges.meanError, f.edges.p99Error, f.edgePixels, f.area);
-    }
+    FillRun run = measureLayers(scene, shots, name, kWidth, kHeight);
+    EXPECT_TRUE(run.error.empty()) << run.error;
     return run;
 }
 
@@ -315,26 +279,9 @@ TEST(Fills, DefaultAirportMatchesTheReference) {
         SCOPED_TRACE("flicker at " + std::to_string(int(at[r])) + " m");
         std::vector<Shot> move = flickerShots(s, at[r], frames, 3.0, fov[r]);
         std::string dir = test::outputDir("fills-default-airport-flicker-" + std::to_string(r));
-        LayerRenderResult gpu = renderPremultiplied(move, kWidth, kHeight, dir, "");
-        ASSERT_TRUE(gpu.ok) << gpu.error;
-        ReferenceOptions a, b;
-        a.scale = b.scale = kFlickerScale;
-        b.seed = 2;
-        std::vector<CurveSegment> segs = buildSegments(s);
-        std::vector<ReferenceLayers> ra = referenceLayerImages(move, s, segs, kWidth, kHeight, a);
-        std::vector<ReferenceLayers> rb = referenceLayerImages(move, s, segs, kWidth, kHeight, b);
-        Frames t, fa, fb;
-        for (int k = 0; k < frames; ++k) {
-            auto alpha = [](const std::vector<glm::dvec4>& img) {
-                std::vector<double> out;
-                for (const glm::dvec4& p : img) out.push_back(p.w);
-                return out;
-            };
-            t.push_back(alpha(gpu.images[size_t(k)]));
-            fa.push_back(alpha(ra[size_t(k)].premultiplied));
-            fb.push_back(alpha(rb[size_t(k)].premultiplied));
-        }
-        Flicker f = flicker(t, fa, fb);
+        LayerFlicker moved = measureLayerFlicker(s, move, dir, "", kWidth, kHeight);
+        ASSERT_TRUE(moved.error.empty()) << moved.error;
+        const Flicker& f = moved.figures;
         std::printf("flicker %5.0f m (%.1f deg): mean |change| ratio %.3f (tarmac %.4g, reference %.4g); RMS ratio %.3f "
                     "(tarmac %.4g, reference %.4g, its noise %.4g)\n",
                     at[r], fov[r], f.ratio(), f.tarmacChange, f.referenceChange, f.rmsRatio(), f.tarmacRms, f.referenceRms,

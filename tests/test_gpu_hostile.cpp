@@ -58,11 +58,11 @@ Frame render(MarkingMethod method, const std::function<void(PreparedScene&)>& co
         // The CPU's screen-tile listing reads the changed buffers too, and must come
         // through; but it drops ids past the buffers itself, so what is measured is a
         // frame without it: the shader's own guards on every pixel.
-        renderFrame(*loop, keep, recordViews(*ctx, target, {view}));
+        renderFrame(*loop, keep, recordViews(*ctx, target, *loop, {view}));
         finishFrames(*loop, keep);
         view.skipEmptyTiles = false;
         auto start = std::chrono::steady_clock::now();
-        renderFrame(*loop, keep, recordViews(*ctx, target, {view}));
+        renderFrame(*loop, keep, recordViews(*ctx, target, *loop, {view}));
         finishFrames(*loop, keep);
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }

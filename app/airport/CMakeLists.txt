@@ -20,5 +20,5 @@ add_custom_target(update-default-airport
 
 # apt.dat import; the local frame is GeographicLib's tangent plane (libgeographiclib-dev).
 set(apt_sources apt_dat.cpp apt_lines.cpp apt_scene.cpp bezier_fit.cpp local_frame.cpp)
-tarmac_layer(airport SOURCES ${generator_sources} ${apt_sources} builtin_scene.cpp synthetic_scene.cpp ${AIRPORT_CPP} LAYERS scene
+tarmac_layer(airport SOURCES ${generator_sources} ${apt_sources} builtin_scene.cpp synthetic_scene.cpp terrain.cpp ${AIRPORT_CPP} LAYERS scene
   LINK PkgConfig::GEOGRAPHICLIB)

@@ -85,6 +85,7 @@ std::unique_ptr<Device> workerDevice(const Device& dev, DeferredUploads* uploads
     w->memory = dev.memory;
     w->anisotropy = dev.anisotropy;
     w->largePoints = dev.largePoints;
+    w->clipDistance = dev.clipDistance;
     w->allocator = dev.allocator;
     w->pipelineCache = dev.pipelineCache;
     w->memoryPool = dev.memoryPool;
@@ -157,6 +158,7 @@ struct Context::Impl {
         s->info.setting = s->method.setting;
         s->info.groundTriangles = scene.groundTriangles;
         s->info.raisedGeometry = !scene.raisedDraws.empty();
+        s->info.terrain = !scene.terrainDraws.empty();
         s->sky = scene.scene.skyColor;
         s->ground = scene.scene.groundColor;
         return s;
@@ -267,6 +269,7 @@ std::unique_ptr<Context> Context::create(const HostDevice& host) {
     dev.pipelineCache = host.pipelineCache;
     dev.anisotropy = host.enabledFeatures->features.samplerAnisotropy == VK_TRUE;
     dev.largePoints = host.enabledFeatures->features.largePoints == VK_TRUE;
+    dev.clipDistance = host.enabledFeatures->features.shaderClipDistance == VK_TRUE;
     vkGetPhysicalDeviceMemoryProperties(dev.physical, &dev.memory);
     VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -313,7 +316,9 @@ TargetId Context::addTarget(const TargetDesc& t) {
                       t.samples == VK_SAMPLE_COUNT_4_BIT || t.samples == VK_SAMPLE_COUNT_8_BIT;
     if (!oneToEight || !(counts & t.samples))
         throw InputError("tarmac target: " + std::to_string(t.samples) + " samples are not supported (1, 2, 4 or 8 where the device has them)");
-    TargetFormat f{t.colorFormat, t.depthFormat, t.samples, internalOutput(t.output)};
+    if (t.groundStencilBits != 0 && (!hasStencil(t.depthFormat) || t.groundStencilBits > 0xFF))
+        throw InputError("tarmac target: groundStencilBits needs a depth format with 8 stencil bits, and bits within them");
+    TargetFormat f{t.colorFormat, t.depthFormat, t.samples, internalOutput(t.output), t.groundStencilBits, t.drape};
     if (m.current) m.current->pipelines.push_back(createPassPipelines(m.dev, m.current->method.renderer, f));
     m.targets.push_back(f);
     return TargetId(m.targets.size() - 1);
@@ -381,7 +386,8 @@ void recordView(Context::Impl& m, SceneGpu& s, TargetId target, const ViewDesc& 
     uint32_t kind = t.output == PassOutput::Coverage ? gpu::kOutputCoverage : gpu::kOutputColor;
     ViewSetup setup = viewSetup(s.method.renderer, m.matrices(v), kind, s.method.variant, v.paintSky);
     setup.uniforms.collectStats = v.collectStats ? 1u : 0u;
-    setup.uniforms.tilesListed = marking && v.skipEmptyTiles ? 1u : 0u; // the ground pass draws no tiles
+    // The ground pass draws no tiles; a draped view's tile proofs would need the surface.
+    setup.uniforms.tilesListed = marking && v.skipEmptyTiles && !v.groundDepth ? 1u : 0u;
     setup.uniforms.showSkippedTiles = v.showSkippedTiles ? 1u : 0u;
     m.statsThisFrame |= v.collectStats;
     Renderer& renderer = s.method.renderer; // its slot's uniforms are the frame's
@@ -395,7 +401,7 @@ void Context::recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc&
     Impl& m = *impl_;
     SceneGpu* s = m.drawable(target, "recordGround");
     if (!s) return;
-    recordView(m, *s, target, view, false, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
+    recordView(m, *s, target, view, false, [&](Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
         recordGroundPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);
     });
 }
@@ -404,8 +410,15 @@ void Context::recordMarkings(VkCommandBuffer cmd, TargetId target, const ViewDes
     Impl& m = *impl_;
     SceneGpu* s = m.drawable(target, "recordMarkings");
     if (!s) return;
-    recordView(m, *s, target, view, true, [&](const Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
-        recordMarkingPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);
+    if (view.groundDepth) {
+        if (!m.targets[target].drape)
+            throw InputError("recordMarkings: the view drapes on groundDepth, but its target was not added with drape");
+        if (!s->method.renderer.surfaceLayout)
+            throw InputError("recordMarkings: only tarmac's method and brute force drape on a host's ground");
+    }
+    recordView(m, *s, target, view, true, [&](Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
+        recordMarkingPass(cmd, m.dev, r, p, uint32_t(m.slot), offset, view.viewport, reversed,
+                          {view.groundDepth, view.groundDepthLayout});
     });
 }
 

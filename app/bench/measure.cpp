@@ -62,7 +62,7 @@ PassTimer::~PassTimer() = default;
 void PassTimer::frame(bool timed) {
     Impl& m = *impl_;
     m.timedInFlight.push_back(timed);
-    renderFrame(*m.loop, m.keep, recordViews(m.ctx, m.target, {m.view}));
+    renderFrame(*m.loop, m.keep, recordViews(m.ctx, m.target, *m.loop, {m.view}));
 }
 
 PassFigures PassTimer::finish() {
@@ -76,7 +76,7 @@ PassFigures PassTimer::finish() {
         ViewDesc view = m.view;
         view.collectStats = true;
         ReadbackPresenter discard([](uint64_t, HeadlessFrame&&, const PassTimes&) {});
-        renderFrame(*m.loop, discard, recordViews(m.ctx, m.target, {view}));
+        renderFrame(*m.loop, discard, recordViews(m.ctx, m.target, *m.loop, {view}));
         finishFrames(*m.loop, discard);
         PassStats st = m.ctx.passStats(lastSlot(*m.loop));
         f.segmentsMean = st.pixels ? double(st.evaluated) / double(st.pixels) : 0.0;
@@ -114,7 +114,7 @@ std::vector<double> renderCoverage(const Device& dev, Context& ctx, const Camera
     ReadbackPresenter keep([&](uint64_t, HeadlessFrame&& f, const PassTimes&) {
         coverage = coverageOf(f.samples);
     });
-    renderFrame(*loop, keep, recordViews(ctx, target, {cameraViewDesc(cam, size, {}, false)}));
+    renderFrame(*loop, keep, recordViews(ctx, target, *loop, {cameraViewDesc(cam, size, {}, false)}));
     finishFrames(*loop, keep);
     return coverage;
 }

@@ -44,7 +44,7 @@ void runwayOf(const Scene& scene, glm::dvec2& threshold, glm::dvec2& dir, double
 
 } // namespace
 
-Camera evaluatePath(const CameraPath& path, double time) {
+Camera evaluatePath(const CameraPath& path, double time, double eyeFloor) {
     const std::vector<Keyframe>& k = path.keys;
     if (k.empty()) return Camera{};
     if (time <= k.front().time || k.size() == 1) return k.front().camera;
@@ -62,7 +62,7 @@ Camera evaluatePath(const CameraPath& path, double time) {
     c.fovDeg = std::clamp(hermite(k[i].camera.fovDeg, tangent<double>(k, i, fov), k[i + 1].camera.fovDeg,
                                   tangent<double>(k, i + 1, fov), h, s),
                           1.0, 170.0);
-    c.eye.z = std::max(c.eye.z, kEyeHeightFloor);
+    c.eye.z = std::max(c.eye.z, eyeFloor);
     if (glm::length(c.target - c.eye) < 1e-3) c.target = c.eye + glm::dvec3(1, 0, -0.1);
     return c;
 }

@@ -24,9 +24,10 @@ struct CameraPath {
 constexpr double kEyeHeightFloor = 0.5;
 
 // Cubic Hermite interpolation with tangents from the neighbouring keyframes (one-sided at
-// the ends): C1 in time, exact at every keyframe, eye height clamped to the floor. Times
-// outside the path hold its ends.
-Camera evaluatePath(const CameraPath& path, double time);
+// the ends): C1 in time, exact at every keyframe, eye height clamped to `eyeFloor` (over
+// terrain, whose ground is not z = 0, the caller passes -infinity: the keys say where).
+// Times outside the path hold its ends.
+Camera evaluatePath(const CameraPath& path, double time, double eyeFloor = kEyeHeightFloor);
 
 // `approach`: a 3 degree glide slope from 10 km to the aiming point, flare, touchdown and
 // rollout to taxi speed on the scene's first runway (else along the long axis of its

@@ -128,7 +128,10 @@ int runBench(const std::vector<std::string>& args) {
     std::filesystem::create_directories(outDir, ec);
     if (!std::filesystem::is_directory(outDir)) throw InputError(outDir + ": cannot create the output directory");
 
-    ReadyScene scene = prepareScene(wrapScene(loadScene(p)), prepareOptions(p));
+    Scene loaded = loadScene(p);
+    // The methods it compares paint on the plane z = 0; only tarmac's drapes on terrain.
+    if (hasTerrain(loaded)) throw InputError(loaded.source + ": bench compares methods on flat ground; this scene has terrain");
+    ReadyScene scene = prepareScene(wrapScene(std::move(loaded)), prepareOptions(p));
     // The built-in airport's pavement is filled regions; as triangles it is the frame
     // before 0.3, which the fills are measured against (an apt.dat or glTF scene has no
     // such twin: its regions are all there is).

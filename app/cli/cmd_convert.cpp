@@ -8,12 +8,13 @@
 namespace tarmac {
 
 namespace {
-const char* kConvertHelp = R"(usage: tarmac convert SCENE [--airport ICAO] --out FILE.glb|FILE.gltf
+const char* kConvertHelp = R"(usage: tarmac convert SCENE [--airport ICAO] [--terrain FILE] --out FILE.glb|FILE.gltf
 
 Writes SCENE (an X-Plane apt.dat with --airport ICAO, or glTF) as glTF 2.0 for other
 tools: markings as line primitives (LINE_STRIP / LINE_LOOP, with NORMAL where the curve's
 normals are known) with their style in extras (width, cap, dash, lines, spacing), ground
-as triangles with a base colour, runways in the scene's extras. A path ending in .glb gets
+as triangles with a base colour (terrain, from --terrain FILE, with "terrain": true in
+extras), runways in the scene's extras. A path ending in .glb gets
 the binary container; the file is written whole or not at all.
 
 Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
@@ -22,7 +23,7 @@ Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
 
 int runConvert(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kConvertHelp), 0;
-    ParsedArgs p = parseArgs(args, {{"--out", "--airport"}, {}});
+    ParsedArgs p = parseArgs(args, {{"--out", "--airport", "--terrain"}, {}});
     if (p.positional.empty()) throw InputError("convert: SCENE is required (see --help)");
     auto out = p.value("--out");
     if (!out) throw InputError("convert: --out FILE.glb is required (see --help)");

@@ -25,8 +25,8 @@ std::string peakMemory() {
     return out;
 }
 
-const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--airport ICAO] [--cell-size M] [--filter-margin M]
-                   [--no-cell-split] [--no-overlap-shares]
+const char* kInfoHelp = R"(usage: tarmac info [SCENE] [--airport ICAO] [--terrain FILE] [--cell-size M]
+                   [--filter-margin M] [--no-cell-split] [--no-overlap-shares]
 
 Prints the scene's segment count, extent, ground geometry, domain grid (cell size, cells,
 segments per cell), the bytes of every GPU buffer, how many segments later markings
@@ -34,13 +34,14 @@ overlap (far away each adds only what they leave showing; --no-overlap-shares: a
 it), the preprocessing time per phase and the peak memory (VmHWM). SCENE defaults to
 the built-in default airport; an X-Plane apt.dat file (FILE.dat) needs --airport ICAO,
 and info then also prints the airport's datum (the origin of its x east, y north frame)
-and what the import drew and skipped.
+and what the import drew and skipped. --terrain FILE (glTF) adds its triangles as the
+ground surface the markings drape onto (the terrain draws).
 )";
 }
 
 int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kInfoHelp), 0;
-    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin", "--airport"}, {"--no-cell-split", "--no-overlap-shares"}});
+    ParsedArgs p = parseArgs(args, {{"--cell-size", "--filter-margin", "--airport", "--terrain"}, {"--no-cell-split", "--no-overlap-shares"}});
     std::vector<std::string> details;
     const GridOptions options = gridOptions(p);
     PreparedScene s = prepareScene(loadScene(p, &details), options);
@@ -67,8 +68,10 @@ int runInfo(const std::vector<std::string>& args) {
                     s.fills.longestList, f.crowdedPoints);
     }
     std::printf("extent: (%.1f, %.1f) to (%.1f, %.1f), %.0f x %.0f m\n", lo.x, lo.y, hi.x, hi.y, hi.x - lo.x, hi.y - lo.y);
-    std::printf("ground: %zu meshes, %zu triangles (%zu flat, %zu raised draws, %zu below the ground dropped), %zu textures\n",
-                s.scene.ground.size(), s.groundTriangles, s.flatDraws.size(), s.raisedDraws.size(), s.droppedTriangles,
+    std::printf("ground: %zu meshes, %zu triangles (%zu flat, %zu raised, %zu terrain draws, %zu below the ground dropped), "
+                "%zu textures\n",
+                s.scene.ground.size(), s.groundTriangles, s.flatDraws.size(), s.raisedDraws.size(), s.terrainDraws.size(),
+                s.droppedTriangles,
                 s.scene.textures.size());
     for (const Runway& r : s.scene.runways)
         std::printf("runway %s: (%.1f, %.1f) to (%.1f, %.1f), %.0f m wide\n", r.name.c_str(), r.threshold1.x, r.threshold1.y,

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "bench/measure.h"
 #include "bench/progress.h"
@@ -28,6 +29,9 @@ Renders SCENE (glTF .gltf/.glb, or an X-Plane apt.dat with --airport; the built-
 default airport when omitted) headless.
 
   --airport ICAO    the airport to open from an apt.dat SCENE
+  --terrain FILE    a glTF file whose triangles are the ground: markings and regions
+                    drape onto it (x east, y north, z up, metres, in the scene's frame);
+                    `hill`: a built-in 40 m hill under the default airport
   --eye X,Y,Z       camera position, world metres (Z up); default: the scene's runway
                     touchdown view, else an oblique view of its markings
   --target X,Y,Z    point looked at
@@ -85,7 +89,7 @@ PngImage toPng(HeadlessFrame&& f, const std::string& renderer) {
 int runRender(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kRenderHelp), 0;
     OptionSpec spec{{"--eye", "--target", "--fov", "--size", "--out", "--repeat", "--cell-size", "--filter-margin",
-                     "--path", "--frames", "--out-dir", "--airport", "--method", "--texel", "--frustum", "--approach"},
+                     "--path", "--frames", "--out-dir", "--airport", "--terrain", "--method", "--texel", "--frustum", "--approach"},
                     {"--coverage", "--premultiplied", "--time", "--brute-force", "--no-cell-split", "--no-overlap-shares", "--reverse-z",
                      "--every-tile", "--show-tiles"}};
     ParsedArgs p = parseArgs(args, spec);
@@ -152,6 +156,12 @@ int runRender(const std::vector<std::string>& args) {
     std::unique_ptr<Context> ctx = createHostedContext(session.dev);
     ctx->setScene(ready, sceneOptions);
     SceneInfo info = ctx->sceneInfo();
+    // Markings draped on terrain find their ground in its depth: reversed-Z float keeps it
+    // precise at 10 km (standard depth would lose metres there).
+    if (info.terrain) projection.reversedDepth = true;
+    if (info.terrain && method != MarkingMethod::Tarmac && method != MarkingMethod::Brute)
+        throw InputError(std::string("render: --method ") + methodName(method) +
+                         " paints on the plane z = 0; over terrain only tarmac and brute drape");
     HostedOutput output = p.has("--coverage")        ? HostedOutput::Coverage
                           : p.has("--premultiplied") ? HostedOutput::Premultiplied
                                                      : HostedOutput::Colour;
@@ -180,7 +190,7 @@ int runRender(const std::vector<std::string>& args) {
             last = std::move(f);
         });
         ViewDesc view = viewOf(cam);
-        for (int i = 0; i < repeats + (timed ? 1 : 0); ++i) renderFrame(*loop, keepLast, recordViews(*ctx, target, {view}));
+        for (int i = 0; i < repeats + (timed ? 1 : 0); ++i) renderFrame(*loop, keepLast, recordViews(*ctx, target, *loop, {view}));
         finishFrames(*loop, keepLast);
         if (timed) {
             std::printf("marking pass: median %.3f ms, min %.3f ms over %zu frames after a warm-up at %ux%u (%s, %zu "
@@ -195,7 +205,7 @@ int runRender(const std::vector<std::string>& args) {
             ViewDesc counted = view;
             counted.collectStats = true;
             ReadbackPresenter discard([](uint64_t, HeadlessFrame&&, const PassTimes&) {});
-            renderFrame(*loop, discard, recordViews(*ctx, target, {counted}));
+            renderFrame(*loop, discard, recordViews(*ctx, target, *loop, {counted}));
             finishFrames(*loop, discard);
             PassStats st = ctx->passStats(lastSlot(*loop));
             std::printf("segments evaluated per pixel: mean %.2f, max %u (over %llu pixels that look up markings; "
@@ -229,8 +239,9 @@ int runRender(const std::vector<std::string>& args) {
         });
         for (int i = 0; i < frames && clean(); ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;
-            Camera c = evaluatePath(path, path.keys.front().time + t);
-            renderFrame(*loop, writeFiles, recordViews(*ctx, target, {viewOf(c)}));
+            Camera c = evaluatePath(path, path.keys.front().time + t,
+                                    info.terrain ? -std::numeric_limits<double>::infinity() : kEyeHeightFloor);
+            renderFrame(*loop, writeFiles, recordViews(*ctx, target, *loop, {viewOf(c)}));
         }
         finishFrames(*loop, writeFiles);
         code = session.finish(0);

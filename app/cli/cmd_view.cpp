@@ -17,6 +17,9 @@ airport when omitted) in a window that shows the same offscreen frame as headles
 rendering.
 
   --airport ICAO     the airport to open from an apt.dat SCENE
+  --terrain FILE     a glTF file whose triangles are the ground: markings and regions
+                     drape onto it (x east, y north, z up, metres, in the scene's frame);
+                     `hill`: a built-in 40 m hill under the default airport
   --size WxH         window size (default 1280x720)
   --fullscreen       fill the primary monitor
   --no-vsync         present without waiting for vertical blank where possible
@@ -51,7 +54,7 @@ second, with ffmpeg), and says where they went.
 int runView(const std::vector<std::string>& args) {
     if (wantsHelp(args)) return std::printf("%s", kViewHelp), 0;
     OptionSpec spec{{"--size", "--eye", "--target", "--fov", "--path", "--frames", "--screenshot", "--resize-to",
-                     "--cell-size", "--filter-margin", "--airport", "--frustum"},
+                     "--cell-size", "--filter-margin", "--airport", "--terrain", "--frustum"},
                     {"--fullscreen", "--no-vsync", "--no-cell-split", "--reverse-z"}};
     ParsedArgs p = parseArgs(args, spec);
     std::string why;

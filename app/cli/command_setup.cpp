@@ -9,6 +9,7 @@
 #include "airport/apt_dat.h"
 #include "airport/apt_scene.h"
 #include "airport/builtin_scene.h"
+#include "airport/terrain.h"
 #include "scene/gltf_loader.h"
 
 namespace tarmac {
@@ -26,7 +27,41 @@ std::string extensionOf(const std::string& path) {
 
 bool isAptDat(const std::string& path) { return extensionOf(path) == ".dat"; }
 
+namespace {
+
+// --terrain FILE (or `hill`, the built-in one): the file's triangles become the scene's ground surface (glTF, in the
+// scene's x east, y north frame), its materials and textures appended to the scene's.
+void addTerrain(Scene& scene, const std::string& path) {
+    std::string ext = extensionOf(path);
+    if (path != "hill" && ext != ".gltf" && ext != ".glb")
+        throw InputError(path + ": --terrain reads a glTF file (.gltf or .glb), or `hill`");
+    Scene t = path == "hill" ? hillTerrain() : loadGltf(path);
+    if (!t.markings.empty() || !t.regions.empty())
+        throw InputError(path + ": --terrain takes triangles only, and this file has " + std::to_string(t.markings.size()) +
+                         " markings and " + std::to_string(t.regions.size()) + " filled regions");
+    if (t.ground.empty()) throw InputError(path + ": --terrain found no triangles in it");
+    const int materials = int(scene.materials.size()), textures = int(scene.textures.size());
+    for (GroundMaterial m : t.materials) {
+        if (m.texture >= 0) m.texture += textures;
+        scene.materials.push_back(m);
+    }
+    scene.textures.insert(scene.textures.end(), t.textures.begin(), t.textures.end());
+    for (GroundMesh& g : t.ground) {
+        g.terrain = true;
+        if (g.material >= 0) g.material += materials;
+        scene.ground.push_back(std::move(g));
+    }
+}
+
+} // namespace
+
 Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details) {
+    Scene scene = loadSceneFile(p, details);
+    if (auto terrain = p.value("--terrain")) addTerrain(scene, *terrain);
+    return scene;
+}
+
+Scene loadSceneFile(const ParsedArgs& p, std::vector<std::string>* details) {
     if (p.positional.size() > 1) throw InputError("expected at most one SCENE, got " + std::to_string(p.positional.size()));
     auto airport = p.value("--airport");
     if (!p.positional.empty()) {

@@ -17,8 +17,10 @@ std::string extensionOf(const std::string& path);
 
 // SCENE (at most one positional argument), or the built-in default airport. An apt.dat
 // file (FILE.dat) needs --airport ICAO; its import summary goes to stderr, or into
-// `details` (with the datum) when given.
+// `details` (with the datum) when given. --terrain FILE.glb adds that file's triangles
+// as the ground surface the markings drape onto.
 Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details = nullptr);
+Scene loadSceneFile(const ParsedArgs& p, std::vector<std::string>* details = nullptr); // without --terrain
 GridOptions gridOptions(const ParsedArgs& p);
 // The same as the library's preparation options.
 PrepareOptions prepareOptions(const ParsedArgs& p);

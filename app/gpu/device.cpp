@@ -127,6 +127,7 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     dev.anisotropy = features.samplerAnisotropy == VK_TRUE;
     dev.robustBufferAccess = features.robustBufferAccess == VK_TRUE;
     dev.largePoints = features.largePoints == VK_TRUE;
+    dev.clipDistance = features.shaderClipDistance == VK_TRUE;
 
     vkGetPhysicalDeviceQueueFamilyProperties(dev.physical, &n, nullptr);
     std::vector<VkQueueFamilyProperties> families(n);
@@ -166,6 +167,8 @@ void createDevice(Device& dev, const DeviceOptions& options) {
     f2.features.robustBufferAccess = dev.robustBufferAccess ? VK_TRUE : VK_FALSE;
     // Screen tiles drawn as points (pointTiles).
     f2.features.largePoints = dev.largePoints ? VK_TRUE : VK_FALSE;
+    // Raised geometry cut at the ground plane per sample, not per pixel.
+    f2.features.shaderClipDistance = dev.clipDistance ? VK_TRUE : VK_FALSE;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;

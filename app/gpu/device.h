@@ -50,6 +50,7 @@ struct Device {
     bool anisotropy = false;       // samplerAnisotropy is enabled (properties.limits.maxSamplerAnisotropy)
     bool robustBufferAccess = false; // enabled where the device has it: a bad read is bounded, not undefined
     bool largePoints = false;      // enabled: tarmac draws screen tiles as points (pointTiles)
+    bool clipDistance = false;     // shaderClipDistance enabled: raised geometry is cut at z = 0 per sample
     bool validationActive = false; // the Khronos validation layer is loaded
     std::unique_ptr<ValidationStats> validation = std::make_unique<ValidationStats>();
     const VkAllocationCallbacks* allocator = nullptr; // the host's, for every object tarmac makes

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "layout.h"
+#include "gpu/resources.h"
 #include "gpu/vk_check.h"
 
 namespace tarmac {
@@ -31,7 +32,11 @@ struct PipelineDesc {
     bool writeColor = true;
     const VkSpecializationInfo* specialization = nullptr; // both stages
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    // The target's ground stencil bits: tested (markings), set (ground) or cleared (raised).
+    enum class Stencil { None, TestGround, SetGround, ClearGround } stencil = Stencil::None;
+    uint32_t stencilBits = 0;
 };
+
 
 VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc& d, VkFormat format,
                  VkSampleCountFlagBits samples, VkFormat depthFormat) {
@@ -80,6 +85,22 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
     depth.depthTestEnable = d.depthTest && depthFormat != VK_FORMAT_UNDEFINED;
     depth.depthWriteEnable = d.depthWrite && depth.depthTestEnable;
     depth.depthCompareOp = VK_COMPARE_OP_GREATER; // set per view: the host's depth convention
+    if (d.stencil != PipelineDesc::Stencil::None && d.stencilBits != 0 && hasStencil(depthFormat)) {
+        VkStencilOpState op{};
+        op.failOp = op.depthFailOp = VK_STENCIL_OP_KEEP;
+        if (d.stencil == PipelineDesc::Stencil::TestGround) {
+            op.passOp = VK_STENCIL_OP_KEEP;
+            op.compareOp = VK_COMPARE_OP_EQUAL;
+            op.compareMask = op.reference = d.stencilBits;
+        } else {
+            op.passOp = VK_STENCIL_OP_REPLACE;
+            op.compareOp = VK_COMPARE_OP_ALWAYS;
+            op.writeMask = d.stencilBits;
+            op.reference = d.stencil == PipelineDesc::Stencil::SetGround ? d.stencilBits : 0;
+        }
+        depth.stencilTestEnable = VK_TRUE;
+        depth.front = depth.back = op;
+    }
     // Core in Vulkan 1.3: the compare op follows each view's projection (reversed or not).
     VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
                                       VK_DYNAMIC_STATE_DEPTH_COMPARE_OP};
@@ -90,6 +111,7 @@ VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc&
     rendering.colorAttachmentCount = 1;
     rendering.pColorAttachmentFormats = &format;
     rendering.depthAttachmentFormat = depthFormat;
+    if (hasStencil(depthFormat)) rendering.stencilAttachmentFormat = depthFormat; // the host's rendering binds both
 
     VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
     pci.stageCount = 2;
@@ -116,9 +138,12 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, con
     PipelineDesc d{spv_fullscreen_vert, sizeof spv_fullscreen_vert, spv_markings_frag, sizeof spv_markings_frag,
                    nullptr, true, false};
     if (target.output == PassOutput::BlendOver) d.blend = PipelineDesc::Blend::Premultiplied;
+    d.stencil = PipelineDesc::Stencil::TestGround;
+    d.stencilBits = target.groundStencil;
     const bool fillsWhole = tiles == TileClass::ReachedFillsWhole || tiles == TileClass::ReachedFillsWholePoints;
     const bool points = tiles == TileClass::ReachedPoints || tiles == TileClass::ReachedFillsWholePoints;
-    const bool reached = tiles == TileClass::Reached || tiles == TileClass::ReachedPoints || fillsWhole;
+    const bool reached =
+        tiles == TileClass::Reached || tiles == TileClass::ReachedPoints || fillsWhole || tiles == TileClass::Draped;
     auto b = [](bool v) { return v ? VK_TRUE : VK_FALSE; };
     const VkBool32 constants[6] = {b(reached), b(points), b(!reached), b(tiles == TileClass::Sky),
                                    b(tiles == TileClass::Filled), b(fillsWhole)};
@@ -133,6 +158,7 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, con
         d.specialization = &specialization;
         if (points) d.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
         if (tiles == TileClass::Sky) d.frag = spv_sky_frag, d.fragBytes = sizeof spv_sky_frag;
+        if (tiles == TileClass::Draped) d.frag = spv_markings_draped_frag, d.fragBytes = sizeof spv_markings_draped_frag;
         break;
     case MarkingShader::Seed: d.frag = spv_seed_frag, d.fragBytes = sizeof spv_seed_frag; break;
     case MarkingShader::Empty: d.frag = spv_empty_frag, d.fragBytes = sizeof spv_empty_frag; break;
@@ -141,7 +167,8 @@ VkPipeline createMarkingPipeline(const Device& dev, VkPipelineLayout layout, con
     return build(dev, layout, d, target.color, target.samples, target.depth);
 }
 
-VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, const TargetFormat& target) {
+VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, GroundKind kind, const TargetFormat& target,
+                                bool clipBelow) {
     VkVertexInputBindingDescription binding{0, sizeof(gpu::GroundVertex), VK_VERTEX_INPUT_RATE_VERTEX};
     VkVertexInputAttributeDescription attributes[2] = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gpu::GroundVertex, position))},
@@ -151,9 +178,12 @@ VkPipeline createGroundPipeline(const Device& dev, VkPipelineLayout layout, Grou
     input.pVertexBindingDescriptions = &binding;
     input.vertexAttributeDescriptionCount = 2;
     input.pVertexAttributeDescriptions = attributes;
-    bool raised = kind == GroundKind::Raised;
-    PipelineDesc d{spv_ground_vert, sizeof spv_ground_vert, spv_ground_frag, sizeof spv_ground_frag, &input, raised,
-                   raised};
+    bool depthTested = kind != GroundKind::Flat;
+    PipelineDesc d{spv_ground_vert, sizeof spv_ground_vert, spv_ground_frag, sizeof spv_ground_frag, &input, depthTested,
+                   depthTested};
+    d.stencil = kind == GroundKind::Raised ? PipelineDesc::Stencil::ClearGround : PipelineDesc::Stencil::SetGround;
+    if (clipBelow && dev.clipDistance) d.vert = spv_ground_clipped_vert, d.vertBytes = sizeof spv_ground_clipped_vert;
+    d.stencilBits = target.groundStencil;
     // Into a coverage or premultiplied target the ground writes depth only: what it hides
     // reads 0, and the markings there are written, not blended, so a colour under them
     // would be lost where they are translucent.

@@ -130,8 +130,37 @@ Image createArrayImage(const Device& dev, VkExtent2D extent, VkFormat format, Vk
                      VK_IMAGE_VIEW_TYPE_2D_ARRAY);
 }
 
-Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples) {
-    return makeImage(dev, extent, format, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, 1, samples, VK_IMAGE_ASPECT_DEPTH_BIT);
+void writeImageDescriptor(const Device& dev, VkDescriptorSet set, uint32_t binding, VkSampler sampler, VkImageView view,
+                          VkImageLayout layout) {
+    VkDescriptorImageInfo image{sampler, view, layout};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set;
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = &image;
+    vkUpdateDescriptorSets(dev.device, 1, &w, 0, nullptr);
+}
+
+bool hasStencil(VkFormat f) {
+    return f == VK_FORMAT_D32_SFLOAT_S8_UINT || f == VK_FORMAT_D24_UNORM_S8_UINT || f == VK_FORMAT_D16_UNORM_S8_UINT;
+}
+
+Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples,
+                       VkImageUsageFlags extraUsage) {
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_DEPTH_BIT | (hasStencil(format) ? VK_IMAGE_ASPECT_STENCIL_BIT : 0);
+    return makeImage(dev, extent, format, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | extraUsage, 1, samples, aspect);
+}
+
+VkImageView createDepthSampleView(const Device& dev, const Image& depth) {
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = depth.image;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = depth.format;
+    vi.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+    VkImageView view;
+    VK_CHECK(vkCreateImageView(dev.device, &vi, dev.allocator, &view));
+    return view;
 }
 
 void destroyImage(const Device& dev, Image& img) {

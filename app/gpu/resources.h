@@ -35,7 +35,15 @@ Image createColorImage(const Device& dev, VkExtent2D extent, VkFormat format, Vk
 // A 2D array image of `layers` layers, viewed as an array (sampler2DArray).
 Image createArrayImage(const Device& dev, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                        uint32_t mipLevels, uint32_t layers);
-Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples);
+bool hasStencil(VkFormat depthFormat); // a depth format with a stencil aspect
+// Points `binding` of `set` at one combined image sampler.
+void writeImageDescriptor(const Device& dev, VkDescriptorSet set, uint32_t binding, VkSampler sampler, VkImageView view,
+                          VkImageLayout layout);
+// Its view holds every aspect of the format (depth, and stencil where it has one).
+Image createDepthImage(const Device& dev, VkExtent2D extent, VkFormat format, VkSampleCountFlagBits samples,
+                       VkImageUsageFlags extraUsage = 0);
+// A view of the image's depth aspect alone, for sampling.
+VkImageView createDepthSampleView(const Device& dev, const Image& depth);
 void destroyImage(const Device& dev, Image& img);
 
 } // namespace tarmac

@@ -31,6 +31,7 @@ std::unique_ptr<Context> createHostedContext(const Device& dev) {
     features.features.samplerAnisotropy = dev.anisotropy ? VK_TRUE : VK_FALSE;
     features.features.robustBufferAccess = dev.robustBufferAccess ? VK_TRUE : VK_FALSE;
     features.features.largePoints = dev.largePoints ? VK_TRUE : VK_FALSE;
+    features.features.shaderClipDistance = dev.clipDistance ? VK_TRUE : VK_FALSE;
     HostDevice host;
     host.instance = dev.instance;
     host.physicalDevice = dev.physical;
@@ -67,7 +68,20 @@ FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkEx
     // single-sampled the ground pass costs a quarter of what it did with 4 samples.
     s.samples = ctx.sceneInfo().raisedGeometry ? multisampleCount(dev) : VK_SAMPLE_COUNT_1_BIT;
     s.reversedDepth = reversedDepth;
-    std::array<float, 3> g = ctx.groundColor();
+    // Draped, the marking pass reads the ground's depth per pixel: one sample (a depth
+    // resolve would do for multisampling; not done yet), and the ground's stencil bit.
+    s.drape = ctx.sceneInfo().terrain;
+    if (s.drape) {
+        // Float depth (reversed Z) keeps the ground point precise far away; Vulkan promises
+        // D32S8 or D24S8 as a depth attachment, not both, and not as a sampled image.
+        s.depthFormat = VK_FORMAT_D32_SFLOAT_S8_UINT, s.samples = VK_SAMPLE_COUNT_1_BIT;
+        VkFormatProperties fp;
+        vkGetPhysicalDeviceFormatProperties(dev.physical, s.depthFormat, &fp);
+        const VkFormatFeatureFlags want = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+        if ((fp.optimalTilingFeatures & want) != want)
+            throw UnsupportedError("this device cannot render and sample D32_SFLOAT_S8_UINT depth, which draping on terrain needs");
+    }
+    std::array<float, 3> g = s.drape ? ctx.skyColor() : ctx.groundColor();
     s.clearColor = output == HostedOutput::Coverage        ? glm::vec4(0, 0, 0, 1)
                    : output == HostedOutput::Premultiplied ? glm::vec4(0)
                                                            : glm::vec4(g[0], g[1], g[2], 1);
@@ -78,11 +92,15 @@ TargetDesc hostedTarget(const FrameLoopSettings& s, HostedOutput output) {
     OutputMode mode = output == HostedOutput::Coverage        ? OutputMode::Coverage
                       : output == HostedOutput::Premultiplied ? OutputMode::Premultiplied
                                                               : OutputMode::BlendOver;
-    return {s.outputFormat, s.depthFormat, s.samples, mode};
+    TargetDesc t{s.outputFormat, s.depthFormat, s.samples, mode};
+    t.drape = s.drape;
+    t.groundStencilBits = s.drape ? 1u : 0u;
+    return t;
 }
 
-FrameRecorder recordViews(Context& ctx, TargetId target, std::vector<ViewDesc> views) {
-    return [&ctx, target, views = std::move(views)](VkCommandBuffer cmd, uint32_t slot, FramePhase phase) {
+FrameRecorder recordViews(Context& ctx, TargetId target, const FrameLoop& loop, std::vector<ViewDesc> views) {
+    return [&ctx, &loop, target, views = std::move(views)](VkCommandBuffer cmd, uint32_t slot, FramePhase phase) mutable {
+        for (ViewDesc& v : views) v.groundDepth = loop.slots[slot].target.depthSampled;
         switch (phase) {
         case FramePhase::Begin: ctx.beginFrame(cmd, slot); break;
         case FramePhase::Ground:

@@ -40,14 +40,16 @@ enum class HostedOutput { Colour, Coverage, Premultiplied };
 
 // The frame loop's settings for a context's scene: the output's format, the clear colour
 // (the scene's ground colour, coverage 0, or transparent), multisampling where the scene
-// has raised geometry, and the depth convention.
+// has raised geometry, and the depth convention. Over terrain the markings drape on the
+// ground the loop draws: depth with a stencil bit for the ground, read by the marking
+// rendering, single-sampled, the sky's colour as the clear colour.
 FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkExtent2D extent, HostedOutput output,
                                      bool reversedDepth);
 // The context's target matching those settings.
 TargetDesc hostedTarget(const FrameLoopSettings& s, HostedOutput output);
 
 // Records the views into the frame loop's frame: beginFrame, the scene's ground, the
-// markings, endFrame.
-FrameRecorder recordViews(Context& ctx, TargetId target, std::vector<ViewDesc> views);
+// markings, endFrame. Where the loop drapes, the views drape on its slot's ground depth.
+FrameRecorder recordViews(Context& ctx, TargetId target, const FrameLoop& loop, std::vector<ViewDesc> views);
 
 } // namespace tarmac

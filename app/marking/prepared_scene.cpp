@@ -17,16 +17,19 @@ static_assert(kMaxParallelLines == int(gpu::kMaxLinesPerMarking), "the shader bo
 
 namespace {
 
-// Splits each mesh's triangles into flat and raised runs. Flat runs keep file order (they
-// are painted over one another); raised ones are depth-tested.
+// Splits each mesh's triangles into flat, raised and terrain runs. Flat runs keep file
+// order (they are painted over one another); raised and terrain ones are depth-tested.
+// Over terrain every other triangle stands on it (depth-tested, no marking drapes on it),
+// and none is dropped for lying below z = 0 (a valley may).
 void prepareGround(PreparedScene& p) {
     if (p.segments.empty() && !p.scene.ground.empty()) {
         glm::dvec2 lo, hi;
         sceneBounds(p.scene, lo, hi);
         p.localOrigin = glm::floor(0.5 * (lo + hi));
     }
-    std::vector<uint32_t> raised;
-    std::vector<std::pair<size_t, int>> raisedRuns; // (count, material) in raised order
+    const bool overTerrain = hasTerrain(p.scene);
+    std::vector<uint32_t> raised, terrain;
+    std::vector<std::pair<size_t, int>> raisedRuns, terrainRuns; // (count, material) in their order
     for (const GroundMesh& mesh : p.scene.ground) {
         uint32_t base = uint32_t(p.groundVertices.size());
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -34,7 +37,7 @@ void prepareGround(PreparedScene& p) {
             p.groundVertices.push_back({glm::vec3(local), mesh.uvs.empty() ? glm::vec2(0) : mesh.uvs[i]});
         }
         uint32_t flatStart = uint32_t(p.groundIndices.size());
-        size_t raisedStart = raised.size();
+        size_t raisedStart = raised.size(), terrainStart = terrain.size();
         for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
             double zmin = 1e300, zmax = -1e300;
             for (int k = 0; k < 3; ++k) {
@@ -42,23 +45,30 @@ void prepareGround(PreparedScene& p) {
                 zmin = std::min(zmin, z), zmax = std::max(zmax, z);
             }
             ++p.groundTriangles;
-            if (zmax < -gpu::kFlatHeight) {
+            std::vector<uint32_t>* dst = &raised;
+            if (mesh.terrain) dst = &terrain;
+            else if (!overTerrain && zmax < -gpu::kFlatHeight) {
                 ++p.droppedTriangles;
                 continue;
-            }
-            std::vector<uint32_t>& dst = (zmin >= -gpu::kFlatHeight && zmax <= gpu::kFlatHeight) ? p.groundIndices : raised;
-            for (int k = 0; k < 3; ++k) dst.push_back(base + mesh.indices[t + size_t(k)]);
+            } else if (!overTerrain && zmin >= -gpu::kFlatHeight && zmax <= gpu::kFlatHeight) dst = &p.groundIndices;
+            for (int k = 0; k < 3; ++k) dst->push_back(base + mesh.indices[t + size_t(k)]);
         }
         if (p.groundIndices.size() > flatStart)
             p.flatDraws.push_back({flatStart, uint32_t(p.groundIndices.size() - flatStart), mesh.material});
         if (raised.size() > raisedStart) raisedRuns.push_back({raised.size() - raisedStart, mesh.material});
+        if (terrain.size() > terrainStart) terrainRuns.push_back({terrain.size() - terrainStart, mesh.material});
     }
-    uint32_t at = uint32_t(p.groundIndices.size());
-    p.groundIndices.insert(p.groundIndices.end(), raised.begin(), raised.end());
-    for (auto [count, material] : raisedRuns) {
-        p.raisedDraws.push_back({at, uint32_t(count), material});
-        at += uint32_t(count);
-    }
+    auto append = [&](const std::vector<uint32_t>& indices, const std::vector<std::pair<size_t, int>>& runs,
+                      std::vector<GroundDraw>& draws) {
+        uint32_t at = uint32_t(p.groundIndices.size());
+        p.groundIndices.insert(p.groundIndices.end(), indices.begin(), indices.end());
+        for (auto [count, material] : runs) {
+            draws.push_back({at, uint32_t(count), material});
+            at += uint32_t(count);
+        }
+    };
+    append(raised, raisedRuns, p.raisedDraws);
+    append(terrain, terrainRuns, p.terrainDraws);
 }
 
 } // namespace
@@ -169,7 +179,7 @@ size_t hostBytes(const PreparedScene& p) {
          bytesOf(p.fills.table) + bytesOf(p.fills.lists) + bytesOf(p.fills.gpuLevels) + bytesOf(p.fills.levels);
     for (const Grid& g : p.fills.levels) n += bytesOf(g.table) + bytesOf(g.lists);
     n += bytesOf(p.gpuSegments) + bytesOf(p.gpuMarkings) + bytesOf(p.gpuLevels) + bytesOf(p.groundVertices) +
-         bytesOf(p.groundIndices) + bytesOf(p.flatDraws) + bytesOf(p.raisedDraws);
+         bytesOf(p.groundIndices) + bytesOf(p.flatDraws) + bytesOf(p.raisedDraws) + bytesOf(p.terrainDraws);
     return n;
 }
 

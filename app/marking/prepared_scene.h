@@ -35,7 +35,8 @@ struct PreparedScene {
     std::vector<uint32_t> groundIndices;
     std::vector<GroundDraw> flatDraws;   // lying on z = 0: painter's order, no depth
     std::vector<GroundDraw> raisedDraws; // standing above it: depth-tested, hide markings
-    size_t groundTriangles = 0, droppedTriangles = 0; // dropped: wholly below the ground
+    std::vector<GroundDraw> terrainDraws; // the ground surface markings drape onto: depth-tested
+    size_t groundTriangles = 0, droppedTriangles = 0; // dropped: wholly below the ground z = 0 (no terrain)
     OverlapStats overlaps; // what far away each segment adds of its ink (marking/overlap.h)
     double prepareMs = 0;
     std::vector<PhaseTime> phases; // curves, the pyramid's phases, GPU images, ground

@@ -8,6 +8,7 @@
 #include "camera/camera.h"
 #include "reference/reference.h"
 #include "reference/stroke_box.h"
+#include "reference/surface.h"
 
 namespace tarmac {
 
@@ -22,14 +23,20 @@ struct PixelFootprint {
     int across = 0, along = 0; // samples along screen x and screen y
 };
 
+// Over a surface (terrain) every pixel is visited; a footprint's ground bounds are those
+// of its corner rays between the lowest and highest heights of the surface under them
+// (from the corners' hits, widened until the surface under the box stays within them),
+// or the whole scene where a corner sees no ground.
 class FootprintPlanner {
 public:
-    FootprintPlanner(const Camera& cam, int width, int height, const GroundBox& scene, const ReferenceOptions& opt);
+    FootprintPlanner(const Camera& cam, int width, int height, const GroundBox& scene, const ReferenceOptions& opt,
+                     const RaySurface* surface = nullptr);
     // The screen rectangle worth visiting (whole pixels), empty when x0 >= x1.
     ScreenRect screenBounds() const { return bounds_; }
     PixelFootprint pixel(int x, int y) const;
 
-    // The ray through (px, py) and its ground hit; false when it does not meet z = 0.
+    // The ray through (px, py) and its ground hit; false when it does not meet z = 0 (or
+    // the surface, or meets something standing on it first).
     bool ground(double px, double py, glm::dvec2& hit) const;
 
 private:
@@ -38,6 +45,8 @@ private:
     int width_, height_;
     ReferenceOptions opt_;
     GroundBox scene_;
+    const RaySurface* surface_ = nullptr;
+    PixelFootprint onSurface(int x, int y) const;
     std::vector<glm::dvec2> polygon_; // the scene box on the screen, clipped to the screen
     ScreenRect bounds_{0, 0, 0, 0};
 };

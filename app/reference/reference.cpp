@@ -10,6 +10,7 @@
 #include <chrono>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "reference/fill.h"
@@ -63,7 +64,10 @@ void samplePixels(const std::vector<CurveSegment>& segs, const Scene& scene, con
         fills.emplace_back(scene.regions[r], r);
         all.lo = glm::min(all.lo, fills.back().box.lo), all.hi = glm::max(all.hi, fills.back().box.hi);
     }
-    FootprintPlanner planner(cam, width, height, all, opt);
+    // Over terrain the rays meet its triangles (and what stands on them), else z = 0.
+    std::optional<RaySurface> surface;
+    if (hasTerrain(scene)) surface.emplace(scene);
+    FootprintPlanner planner(cam, width, height, all, opt, surface ? &*surface : nullptr);
     ScreenRect bounds = planner.screenBounds();
     out.assign(size_t(width) * height, typename Shade::Value{});
     std::atomic<int> nextRow{int(bounds.y0)};

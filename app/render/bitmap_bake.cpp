@@ -74,7 +74,7 @@ BakedBitmap bakeBitmap(const Device& dev, const PreparedScene& scene, const Bitm
         renderFrame(*loop, take, [&](VkCommandBuffer cmd, uint32_t slot, FramePhase phase) {
             if (phase == FramePhase::Begin) return beginSlot(*renderer, slot);
             if (phase == FramePhase::Markings)
-                recordMarkingPass(cmd, *renderer, *pipes, slot, writeView(*renderer, slot, view.uniforms),
+                recordMarkingPass(cmd, dev, *renderer, *pipes, slot, writeView(*renderer, slot, view.uniforms),
                                   {{0, 0}, extent}, false);
         });
     }

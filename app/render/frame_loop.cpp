@@ -32,7 +32,8 @@ void createTargets(FrameLoop& loop) {
         t.samples = s.samples;
         if (s.samples != VK_SAMPLE_COUNT_1_BIT)
             t.msaa = createColorImage(*loop.dev, s.extent, s.outputFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 1, s.samples);
-        t.depth = createDepthImage(*loop.dev, s.extent, s.depthFormat, s.samples);
+        t.depth = createDepthImage(*loop.dev, s.extent, s.depthFormat, s.samples, s.drape ? VK_IMAGE_USAGE_SAMPLED_BIT : 0);
+        if (s.drape) t.depthSampled = createDepthSampleView(*loop.dev, t.depth);
         t.output = createColorImage(*loop.dev, s.extent, s.outputFormat,
                                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
         slot.readback = createHostBuffer(*loop.dev, readbackSize(s.extent, s.outputFormat), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -43,6 +44,8 @@ void destroyTargets(FrameLoop& loop) {
     for (FrameLoopSlot& s : loop.slots) {
         destroyBuffer(*loop.dev, s.readback);
         destroyImage(*loop.dev, s.target.output);
+        vkDestroyImageView(loop.dev->device, s.target.depthSampled, loop.dev->allocator);
+        s.target.depthSampled = VK_NULL_HANDLE;
         destroyImage(*loop.dev, s.target.depth);
         destroyImage(*loop.dev, s.target.msaa);
     }
@@ -74,6 +77,12 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     const VkAccessFlags2 colorRW = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
     const VkAccessFlags2 depthRW =
         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    // With stencil (the ground's mark, where the markings drape) both aspects move together.
+    const bool stencil = hasStencil(loop.settings.depthFormat);
+    const VkImageAspectFlags depthAspect = VK_IMAGE_ASPECT_DEPTH_BIT | (stencil ? VK_IMAGE_ASPECT_STENCIL_BIT : 0);
+    const VkImageLayout depthLayout =
+        stencil ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    const bool drape = t.depthSampled != VK_NULL_HANDLE;
     record(cmd, slot, FramePhase::Begin);
     vkCmdResetQueryPool(cmd, loop.timestamps, q, kTimestampsPerSlot);
     // Last frame's copy or blit read the output; this frame overwrites every image, so
@@ -81,8 +90,8 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     const VkImage color = msaa ? t.msaa.image : t.output.image;
     transition(cmd, {{color, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | attach, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED,
                       attach, colorRW, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
-                     {t.depth.image, tests, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED, tests, depthRW,
-                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_ASPECT_DEPTH_BIT}});
+                     {t.depth.image, tests | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                      VK_IMAGE_LAYOUT_UNDEFINED, tests, depthRW, depthLayout, depthAspect}});
     if (msaa)
         transition(cmd, {{t.output.image, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED,
                           attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}});
@@ -97,7 +106,7 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     colorInfo.clearValue.color = {{c.x, c.y, c.z, c.w}};
     VkRenderingAttachmentInfo depthInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depthInfo.imageView = t.depth.view;
-    depthInfo.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depthInfo.imageLayout = depthLayout;
     depthInfo.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     depthInfo.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     depthInfo.clearValue.depthStencil = {loop.settings.reversedDepth ? 0.0f : 1.0f, 0}; // infinitely far
@@ -107,17 +116,22 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     ri.colorAttachmentCount = 1;
     ri.pColorAttachments = &colorInfo;
     ri.pDepthAttachment = &depthInfo;
+    if (stencil) ri.pStencilAttachment = &depthInfo;
     vkCmdBeginRendering(cmd, &ri);
     record(cmd, slot, FramePhase::Ground);
     vkCmdEndRendering(cmd);
     vkCmdWriteTimestamp2(cmd, attach, loop.timestamps, q + 1);
 
-    // The marking rendering blends over the ground's colour and tests against its depth.
+    // The marking rendering blends over the ground's colour and tests against its depth;
+    // draped, it also reads that depth in its fragment shader (read-only both ways).
+    const VkImageLayout markingDepthLayout = drape ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL : depthLayout;
     transition(cmd, {{color, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                       attach, colorRW, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
-                     {t.depth.image, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
-                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_ASPECT_DEPTH_BIT}});
+                     {t.depth.image, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthLayout,
+                      tests | (drape ? VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT : VK_PIPELINE_STAGE_2_NONE),
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | (drape ? VK_ACCESS_2_SHADER_SAMPLED_READ_BIT : VK_ACCESS_2_NONE),
+                      markingDepthLayout, depthAspect}});
+    depthInfo.imageLayout = markingDepthLayout;
     colorInfo.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     if (msaa) {
         colorInfo.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
@@ -126,7 +140,7 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
         colorInfo.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     }
     depthInfo.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    depthInfo.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depthInfo.storeOp = drape ? VK_ATTACHMENT_STORE_OP_NONE : VK_ATTACHMENT_STORE_OP_DONT_CARE; // NONE: no write where it is also read
     vkCmdBeginRendering(cmd, &ri);
     record(cmd, slot, FramePhase::Markings);
     vkCmdEndRendering(cmd);
@@ -146,6 +160,8 @@ VkSampleCountFlagBits multisampleCount(const Device& dev) {
 }
 
 void createFrameLoop(const Device& dev, const FrameLoopSettings& settings, FrameLoop& loop) {
+    if (settings.drape && settings.samples != VK_SAMPLE_COUNT_1_BIT)
+        throw std::logic_error("createFrameLoop: a draped loop samples its depth, so it is single-sampled");
     loop.dev = &dev;
     loop.settings = settings;
     VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};

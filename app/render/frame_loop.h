@@ -28,6 +28,7 @@ struct FrameTarget {
     VkExtent2D extent{};
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     Image msaa, depth, output;
+    VkImageView depthSampled = VK_NULL_HANDLE; // draped: depth's depth aspect, read by the marking rendering
 };
 
 struct FrameLoopSettings {
@@ -37,6 +38,9 @@ struct FrameLoopSettings {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     bool reversedDepth = false;     // clear depth to 0 (reversed Z) or 1
     glm::vec4 clearColor{0, 0, 0, 1}; // linear
+    // The markings drape on the ground the ground rendering drew: the marking rendering
+    // reads its depth (read-only attachment, and sampled through depthSampled; single-sampled).
+    bool drape = false;
 };
 
 struct FrameLoopSlot {

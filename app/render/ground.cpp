@@ -131,14 +131,8 @@ void createGround(const Device& dev, const PreparedScene& scene, VkDescriptorSet
         ai.pSetLayouts = &materialLayout;
         VkDescriptorSet set;
         VK_CHECK(vkAllocateDescriptorSets(dev.device, &ai, &set));
-        VkDescriptorImageInfo ii{tex.sampler, tex.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = set;
-        w.dstBinding = gpu::kBindingMaterialTexture;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w.pImageInfo = &ii;
-        vkUpdateDescriptorSets(dev.device, 1, &w, 0, nullptr);
+        writeImageDescriptor(dev, set, gpu::kBindingMaterialTexture, tex.sampler, tex.image.view,
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         g.materialSets.push_back(set);
         gpu::GroundPush push{};
         push.baseColor = none ? glm::vec4(1) : materials[i].color;

@@ -78,10 +78,23 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     li.bindingCount = 1;
     li.pBindings = &texture;
     VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &r.materialLayout));
-    VkDescriptorSetLayout layouts[3] = {r.setLayout, r.materialLayout, options.extraLayout};
+    // Tarmac's own pass has no extra set: its set 2 is the draped pass's host depth.
+    VkDescriptorSetLayout extra = options.extraLayout;
+    if (!extra && options.shader == MarkingShader::Tarmac) {
+        VkDescriptorSetLayoutBinding depth{gpu::kBindingSurfaceDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                           VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+        li.pBindings = &depth;
+        VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &r.surfaceLayout));
+        extra = r.surfaceLayout;
+        VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+        si.magFilter = si.minFilter = VK_FILTER_NEAREST;
+        si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        VK_CHECK(vkCreateSampler(dev.device, &si, dev.allocator, &r.surfaceSampler));
+    }
+    VkDescriptorSetLayout layouts[3] = {r.setLayout, r.materialLayout, extra};
     VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GroundPush)};
     VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    pli.setLayoutCount = options.extraLayout ? 3 : 2;
+    pli.setLayoutCount = extra ? 3 : 2;
     pli.pSetLayouts = layouts;
     pli.pushConstantRangeCount = 1;
     pli.pPushConstantRanges = &push;
@@ -90,12 +103,17 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     createGround(dev, scene, r.materialLayout, r.ground);
     r.flatDraws = scene.flatDraws;
     r.raisedDraws = scene.raisedDraws;
+    r.terrainDraws = scene.terrainDraws;
+    r.clipBelowGround = r.terrainDraws.empty(); // over terrain, its depth hides what is under it
+    r.discardBelowGround = r.clipBelowGround && !dev.clipDistance;
 
-    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, slots},
-                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * slots}};
+    const uint32_t surfaceSets = r.surfaceLayout ? slots * kMaxViewsPerFrame : 0;
+    VkDescriptorPoolSize sizes[3] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, slots},
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * slots},
+                                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, surfaceSets}};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    dpi.maxSets = slots;
-    dpi.poolSizeCount = 2;
+    dpi.maxSets = slots + surfaceSets;
+    dpi.poolSizeCount = surfaceSets ? 3 : 2;
     dpi.pPoolSizes = sizes;
     VK_CHECK(vkCreateDescriptorPool(dev.device, &dpi, dev.allocator, &r.descriptorPool));
     r.slots.resize(slots);
@@ -108,6 +126,13 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
         ai.descriptorSetCount = 1;
         ai.pSetLayouts = &r.setLayout;
         VK_CHECK(vkAllocateDescriptorSets(dev.device, &ai, &slot.set));
+        if (r.surfaceLayout) {
+            VkDescriptorSetLayout same[kMaxViewsPerFrame];
+            std::fill(std::begin(same), std::end(same), r.surfaceLayout);
+            ai.descriptorSetCount = kMaxViewsPerFrame;
+            ai.pSetLayouts = same;
+            VK_CHECK(vkAllocateDescriptorSets(dev.device, &ai, slot.surfaceSets));
+        }
         const std::pair<uint32_t, const Buffer*> buffers[] = {
             {gpu::kBindingFrame, &slot.uniforms}, {gpu::kBindingSegments, &r.segments},
             {gpu::kBindingMarkings, &r.markings}, {gpu::kBindingCellTable, &r.cellTable},
@@ -157,6 +182,8 @@ void destroyRenderer(const Device& dev, Renderer& r) {
     vkDestroyDescriptorPool(dev.device, r.descriptorPool, dev.allocator);
     destroyGround(dev, r.ground);
     vkDestroyPipelineLayout(dev.device, r.pipelineLayout, dev.allocator);
+    vkDestroySampler(dev.device, r.surfaceSampler, dev.allocator);
+    vkDestroyDescriptorSetLayout(dev.device, r.surfaceLayout, dev.allocator);
     vkDestroyDescriptorSetLayout(dev.device, r.materialLayout, dev.allocator);
     vkDestroyDescriptorSetLayout(dev.device, r.setLayout, dev.allocator);
     destroyBuffer(dev, r.fillRegions);
@@ -179,7 +206,10 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
     p.target = target;
     try {
         p.flat = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Flat, target);
-        p.raised = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Raised, target);
+        p.raised = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Raised, target, r.clipBelowGround);
+        if (!r.terrainDraws.empty()) p.terrain = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Terrain, target);
+        if (target.drape && r.surfaceLayout)
+            p.markingDraped = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Draped);
         p.marking = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Reached);
         if (r.shader == MarkingShader::Tarmac) {
             p.markingUnreached = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Unreached);
@@ -200,7 +230,8 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
 }
 
 void destroyPassPipelines(const Device& dev, PassPipelines& p) {
-    for (VkPipeline* q : {&p.markingFillsWholePoints, &p.markingFillsWhole, &p.markingFilled, &p.markingSky, &p.markingPoints, &p.markingUnreached, &p.marking, &p.raised, &p.flat}) {
+    for (VkPipeline* q : {&p.markingFillsWholePoints, &p.markingFillsWhole, &p.markingFilled, &p.markingSky, &p.markingPoints,
+                          &p.markingUnreached, &p.marking, &p.markingDraped, &p.terrain, &p.raised, &p.flat}) {
         vkDestroyPipeline(dev.device, *q, dev.allocator);
         *q = VK_NULL_HANDLE;
     }
@@ -269,6 +300,7 @@ void drawGround(VkCommandBuffer cmd, const Renderer& r, const std::vector<Ground
         size_t m = materialSlot(r.ground, d.material);
         gpu::GroundPush push = r.ground.materialPush[m];
         push.raised = raised ? 1u : 0u;
+        push.clipBelowGround = raised && r.discardBelowGround ? 1u : 0u;
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 1, 1, &r.ground.materialSets[m], 0,
                                 nullptr);
         vkCmdPushConstants(cmd, r.pipelineLayout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
@@ -280,7 +312,7 @@ void drawGround(VkCommandBuffer cmd, const Renderer& r, const std::vector<Ground
 
 void recordGroundPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelines& p, uint32_t slot, uint32_t viewOffset,
                       const VkRect2D& viewport, bool reversedDepth) {
-    if (r.flatDraws.empty() && r.raisedDraws.empty()) return;
+    if (r.flatDraws.empty() && r.raisedDraws.empty() && r.terrainDraws.empty()) return;
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &r.ground.vertices.buffer, &offset);
     vkCmdBindIndexBuffer(cmd, r.ground.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -294,10 +326,24 @@ void recordGroundPass(VkCommandBuffer cmd, const Renderer& r, const PassPipeline
         bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, false);
         drawGround(cmd, r, r.raisedDraws, true);
     }
+    if (!r.terrainDraws.empty()) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.terrain);
+        bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, false);
+        drawGround(cmd, r, r.terrainDraws, true);
+    }
 }
 
-void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelines& p, uint32_t slot,
-                       uint32_t viewOffset, const VkRect2D& viewport, bool reversedDepth) {
+void recordMarkingPass(VkCommandBuffer cmd, const Device& dev, Renderer& r, const PassPipelines& p, uint32_t slot,
+                       uint32_t viewOffset, const VkRect2D& viewport, bool reversedDepth, const SurfaceImage& surface) {
+    if (surface.depth) {
+        // The slot's set for this view: the slot's last frame is done with it (beginSlot).
+        VkDescriptorSet set = r.slots.at(slot).surfaceSets[viewOffset / r.uniformStride];
+        writeImageDescriptor(dev, set, gpu::kBindingSurfaceDepth, r.surfaceSampler, surface.depth, surface.layout);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingDraped);
+        bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, true);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 2, 1, &set, 0, nullptr);
+        return vkCmdDraw(cmd, 3, 1, 0, 0);
+    }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.marking);
     bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, true);
     if (r.extraSet)

@@ -40,6 +40,8 @@ struct FrameSlot {
     gpu::FrameUniforms viewUniforms[kMaxViewsPerFrame];
     TileCounts viewTiles[kMaxViewsPerFrame];
     std::vector<uint32_t> tileScratch;           // where a view's list is made
+    // Set 2 of the draped pass, one per view: the host's ground depth it reads.
+    VkDescriptorSet surfaceSets[kMaxViewsPerFrame]{};
 };
 
 struct RendererOptions {
@@ -57,11 +59,16 @@ struct Renderer {
     MarkingShader shader = MarkingShader::Tarmac;
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;      // set 0: frame and scene
     VkDescriptorSetLayout materialLayout = VK_NULL_HANDLE; // set 1: material texture
+    VkDescriptorSetLayout surfaceLayout = VK_NULL_HANDLE;  // set 2 of tarmac's draped pass: the host's depth
+    VkSampler surfaceSampler = VK_NULL_HANDLE;             // unused by texelFetch, but a combined sampler needs one
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
     VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
     std::vector<FrameSlot> slots;
     VkDeviceSize uniformStride = 0;
-    std::vector<GroundDraw> flatDraws, raisedDraws;
+    std::vector<GroundDraw> flatDraws, raisedDraws, terrainDraws;
+    // Over the plane z = 0 raised geometry is cut there: by the raised pipeline's clip
+    // distance, or, without them, by ground.frag's discard.
+    bool clipBelowGround = false, discardBelowGround = false;
     glm::dvec2 localOrigin{0};
     gpu::FrameUniforms sceneUniforms{}; // the scene's part of the uniforms
     VkDescriptorSet extraSet = VK_NULL_HANDLE; // RendererOptions::extraSet
@@ -73,7 +80,8 @@ struct Renderer {
 // The pipelines of one renderer for one target format.
 struct PassPipelines {
     TargetFormat target;
-    VkPipeline flat = VK_NULL_HANDLE, raised = VK_NULL_HANDLE, marking = VK_NULL_HANDLE;
+    VkPipeline flat = VK_NULL_HANDLE, raised = VK_NULL_HANDLE, terrain = VK_NULL_HANDLE, marking = VK_NULL_HANDLE;
+    VkPipeline markingDraped = VK_NULL_HANDLE; // tarmac's pass on the host's ground, where the target drapes
     VkPipeline markingUnreached = VK_NULL_HANDLE; // tarmac's pass over tiles no marking reaches
     VkPipeline markingPoints = VK_NULL_HANDLE;    // and over whole reached tiles as points, where the device can
     VkPipeline markingSky = VK_NULL_HANDLE;       // and over tiles wholly in the sky
@@ -88,6 +96,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
 size_t sceneBufferBytes(const Renderer& r);
 void destroyRenderer(const Device& dev, Renderer& r);
 
+// With target.drape, also the pass that drapes on a host's ground (tarmac's shader only).
 PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const TargetFormat& target);
 void destroyPassPipelines(const Device& dev, PassPipelines& p);
 
@@ -103,8 +112,14 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
 // `reversedDepth` says which way the view's depth runs (the compare op).
 void recordGroundPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelines& p, uint32_t slot, uint32_t viewOffset,
                       const VkRect2D& viewport, bool reversedDepth);
-void recordMarkingPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelines& p, uint32_t slot,
-                       uint32_t viewOffset, const VkRect2D& viewport, bool reversedDepth);
+// `surface`: the host's ground depth the view drapes on (p.markingDraped), readable by
+// the fragment shader in `surfaceLayout`; null: the ground z = 0.
+struct SurfaceImage {
+    VkImageView depth = VK_NULL_HANDLE;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+};
+void recordMarkingPass(VkCommandBuffer cmd, const Device& dev, Renderer& r, const PassPipelines& p, uint32_t slot,
+                       uint32_t viewOffset, const VkRect2D& viewport, bool reversedDepth, const SurfaceImage& surface = {});
 
 // The marking pass's counts in the slot's last frame (views that set collectStats).
 gpu::PassStats passStats(const Renderer& r, uint32_t slot);

@@ -69,6 +69,10 @@ ViewSetup viewSetup(const Renderer& r, const ViewMatrices& v, uint32_t outputKin
     glm::dmat4 eyeFromLocal(toEye);
     eyeFromLocal[3] = glm::dvec4(-(toEye * eyeLocal), 1);
     u.clipFromLocal = glm::mat4(P * eyeFromLocal);
+    // The projection's depth and w rows on scene-local directions: the draped pass finds
+    // where a depth lies along a pixel's ray from them (layout.h).
+    u.depthRow2 = glm::vec4(glm::vec3(glm::transpose(toEye) * row3(P, 2)), float(P[3][2]));
+    u.depthRow3 = glm::vec4(glm::vec3(glm::transpose(toEye) * row3(P, 3)), 0);
     u.imageSize = glm::uvec2(v.viewport.extent.width, v.viewport.extent.height);
     u.outputKind = outputKind;
     u.variant = variant;

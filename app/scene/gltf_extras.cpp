@@ -158,6 +158,13 @@ std::vector<double> fillTangents(const V& primitiveExtras, size_t points, const 
     return t;
 }
 
+bool terrainExtra(const std::vector<const V*>& chain, const std::string& where) {
+    const V* t = lookup(chain, "terrain");
+    if (!t) return false;
+    if (!t->IsBool()) throw InputError(where + ": extras.terrain must be true or false");
+    return t->Get<bool>();
+}
+
 bool applyFillExtras(Region& r, const std::vector<const V*>& chain, const std::string& where) {
     auto fail = [&](const std::string& what) { throw InputError(where + ": " + what); };
     const V* f = lookup(chain, "fill");

@@ -10,6 +10,8 @@
 // "fillRule" "evenodd" (the default) or "nonzero"; the primitive's "tangents" [lx, ly, ax,
 // ay, ...] (world xy, 4 per point) give each point's leaving and arriving tangent (a corner
 // where they differ), as apt.dat's Beziers do.
+// Ground: "terrain" true on a triangle primitive (or its mesh or node) makes it the ground
+// surface the markings and regions drape onto (without terrain the ground is z = 0).
 // Scene extras: "sky" / "ground" linear [r, g, b], "extent" [xmin, ymin, xmax, ymax],
 // "runways" [{name, ends [x1, y1, x2, y2], width}], "taxiRoute" [x, y, x, y, ...], all in
 // world metres (Z up).
@@ -33,6 +35,8 @@ void applyMarkingExtras(Marking& m, const std::vector<const tinygltf::Value*>& c
 // Whether the chain asks for a fill ("fill": true); sets the region's rule from "fillRule".
 // A fill primitive's "tangents", 4 per point, or none.
 std::vector<double> fillTangents(const tinygltf::Value& primitiveExtras, size_t points, const std::string& where);
+// Whether the chain marks triangles as terrain ("terrain": true).
+bool terrainExtra(const std::vector<const tinygltf::Value*>& chain, const std::string& where);
 bool applyFillExtras(Region& r, const std::vector<const tinygltf::Value*>& chain, const std::string& where);
 // `path` names the file in messages.
 void applySceneExtras(const tinygltf::Value& extras, Scene& scene, const std::string& path);

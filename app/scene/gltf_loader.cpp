@@ -256,12 +256,14 @@ struct SceneBuilder {
         }
     }
 
-    void addTriangles(const tinygltf::Primitive& prim, const glm::dmat4& xf, const std::string& name) {
+    void addTriangles(const tinygltf::Primitive& prim, const tinygltf::Mesh& gltfMesh, const tinygltf::Node& node,
+                      const glm::dmat4& xf, const std::string& name) {
         std::string where = path + ": " + name;
         PrimitiveInputs in = inputsOf(prim);
         Geometry g = readGeometry(in, where, "triangle");
         GroundMesh mesh;
         mesh.name = name;
+        mesh.terrain = terrainExtra({&prim.extras, &gltfMesh.extras, &node.extras}, where);
         mesh.material = sceneMaterial(prim.material, where);
         bool textured = mesh.material >= 0 && scene.materials[size_t(mesh.material)].texture >= 0;
         if (in.texcoord >= 0 && textured) {
@@ -297,7 +299,7 @@ struct SceneBuilder {
             const tinygltf::Primitive& prim = mesh.primitives[i];
             std::string name = primitiveName(node.mesh, mesh, i);
             if (prim.mode == TINYGLTF_MODE_POINTS) warnOnce("point primitives are skipped");
-            else if (isTriangles(prim.mode)) addTriangles(prim, inst.world, name);
+            else if (isTriangles(prim.mode)) addTriangles(prim, mesh, node, inst.world, name);
             else if (isLines(prim.mode)) addLines(prim, mesh, node, inst.world, name);
             else fail(name + ": unknown primitive mode " + std::to_string(prim.mode));
         }

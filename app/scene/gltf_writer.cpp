@@ -87,6 +87,11 @@ struct ModelBuilder {
         prim.attributes["POSITION"] = addVec3(g.positions, true);
         prim.indices = addIndices(g.indices);
         prim.material = material(g.material >= 0 ? scene.materials[size_t(g.material)].color : glm::vec4(1));
+        if (g.terrain) {
+            tinygltf::Value::Object e;
+            e["terrain"] = tinygltf::Value(true);
+            prim.extras = tinygltf::Value(e);
+        }
         tinygltf::Mesh mesh;
         mesh.primitives.push_back(prim);
         addNode(mesh, g.name);

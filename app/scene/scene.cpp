@@ -6,6 +6,12 @@ namespace tarmac {
 
 const char* capName(Cap cap) { return cap == Cap::Round ? "round" : "butt"; }
 
+bool hasTerrain(const Scene& scene) {
+    for (const GroundMesh& g : scene.ground)
+        if (g.terrain) return true;
+    return false;
+}
+
 static bool finite(glm::dvec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 static bool inRange(double v) { return std::abs(v) <= kMaxCoordinate; }
 

@@ -91,6 +91,9 @@ struct GroundMesh {
     std::vector<glm::vec2> uvs;  // empty, or one per position
     std::vector<uint32_t> indices; // triangle list
     int material = -1;           // index into Scene::materials, or -1 for white
+    // The ground surface itself (glTF extras "terrain": true): drawn as ground, and the
+    // markings and regions drape onto it vertically. Without terrain the ground is z = 0.
+    bool terrain = false;
 };
 
 // Where the scene says its runways and taxi routes are (glTF scene extras), for camera
@@ -118,6 +121,9 @@ struct Scene {
 };
 
 const char* capName(Cap cap);
+
+// Whether any ground mesh is terrain: the markings then drape onto the drawn surface.
+bool hasTerrain(const Scene& scene);
 
 // The markings' and ground's extent in the plane (or the scene's own, when it gives one).
 void sceneBounds(const Scene& scene, glm::dvec2& lo, glm::dvec2& hi);

@@ -151,7 +151,7 @@ void run(GLFWwindow* window, const ViewOptions& options, const Device& dev, Cont
         }
         VkExtent2D extent = frameExtent(loop);
         ViewDesc view = cameraViewDesc(cam, extent, options.projection);
-        if (!renderFrame(loop, presenter, recordViews(ctx, target, {view}))) {
+        if (!renderFrame(loop, presenter, recordViews(ctx, target, loop, {view}))) {
             --frame; // the swapchain was out of date: the same frame again once re-created
             continue;
         }
@@ -237,12 +237,15 @@ int runViewer(const ReadyScene& ready, const ViewOptions& options) {
         SwapchainPresenter presenter(dev, *overlay, {uint32_t(std::max(fw, 1)), uint32_t(std::max(fh, 1))}, options.vsync);
         in.presenter = &presenter;
         ScopeExit detach([&] { in.presenter = nullptr; }); // no callback reaches a destroyed presenter
+        // Over terrain the markings find their ground in its depth: reversed-Z float.
+        ViewOptions viewing = options;
+        if (ctx->sceneInfo().terrain) viewing.projection.reversedDepth = true;
         FrameLoopSettings settings =
-            hostedLoopSettings(dev, *ctx, presenter.extent(), HostedOutput::Colour, options.projection.reversedDepth);
+            hostedLoopSettings(dev, *ctx, presenter.extent(), HostedOutput::Colour, viewing.projection.reversedDepth);
         TargetId target = ctx->addTarget(hostedTarget(settings, HostedOutput::Colour));
         Owned<FrameLoop, destroyFrameLoop> loop(dev);
         createFrameLoop(dev, settings, *loop);
-        run(window, options, dev, *ctx, target, *loop, presenter, in);
+        run(window, viewing, dev, *ctx, target, *loop, presenter, in);
     }
     return session.finish(0); // counts what the owners' destruction reported as well
 }

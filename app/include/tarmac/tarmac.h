@@ -47,7 +47,8 @@ struct HostDevice {
     // The features the device was created with (VkDeviceCreateInfo's pNext chain, from a
     // VkPhysicalDeviceFeatures2): Vulkan 1.3's dynamicRendering and synchronization2 are
     // needed; fragmentStoresAndAtomics for pass statistics; samplerAnisotropy is used
-    // where enabled. Vulkan cannot report a device's enabled features, hence this.
+    // where enabled, and shaderClipDistance (recordGround then cuts raised geometry at
+    // the ground per sample, else per pixel). Vulkan cannot report a device's enabled features, hence this.
     const VkPhysicalDeviceFeatures2* enabledFeatures = nullptr;
     const VkAllocationCallbacks* allocator = nullptr;
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;
@@ -157,6 +158,7 @@ struct SceneInfo {
     std::string setting;       // what the method was set up with ("10 cm texels, ...")
     size_t groundTriangles = 0;
     bool raisedGeometry = false; // the scene's ground has triangles above z = 0 (buildings)
+    bool terrain = false;        // its ground is a surface (glTF "terrain"): recordGround draws it, markings drape on it
 };
 
 // ---- Views and targets ----------------------------------------------------------------
@@ -180,6 +182,20 @@ struct ViewDesc {
     // image, much cheaper where markings are sparse. Off only to compare.
     bool skipEmptyTiles = true;
     bool showSkippedTiles = false; // tints those tiles (full coverage in Coverage output), to see them
+    // The host's ground, for markings and regions draped on it (terrain, sloped runways),
+    // on a target with `drape`: a view of the depth aspect of the single-sampled depth
+    // image the host drew its ground into, in `groundDepthLayout` while recordMarkings'
+    // pass runs (it may be the rendering's own depth attachment, then read-only:
+    // DEPTH_STENCIL_READ_ONLY_OPTIMAL or DEPTH_READ_ONLY_OPTIMAL, depth writes off). Each
+    // pixel's ground is the point that depth shows, its footprint the pixel's square on the
+    // surface's tangent plane there (the normal from the depths around it, on the same
+    // surface), mapped to x, y: markings are defined in x, y and hang vertically onto the
+    // surface. What that depth holds must be ground only, or the target's
+    // groundStencilBits must mark the ground: markings drape on whatever depth shows.
+    // Reversed-Z float depth keeps the ground point precise far away (METHOD.md). Every
+    // screen tile runs the whole pass. Null: the ground is the plane z = 0, as before.
+    VkImageView groundDepth = VK_NULL_HANDLE;
+    VkImageLayout groundDepthLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
 };
 
 enum class OutputMode {
@@ -193,9 +209,19 @@ enum class OutputMode {
 // (an aircraft, a building); the depth is tested, never written.
 struct TargetDesc {
     VkFormat colorFormat = VK_FORMAT_UNDEFINED; // UNORM, SRGB or R16G16B16A16_SFLOAT colour
-    VkFormat depthFormat = VK_FORMAT_UNDEFINED; // or none
+    // or none; a format with stencil is declared as the rendering's stencil attachment too
+    // (the host's vkCmdBeginRendering binds it as pStencilAttachment as well)
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // 1 to 8, as the attachments
     OutputMode output = OutputMode::BlendOver;
+    // Its views may drape on the host's ground (ViewDesc::groundDepth; tarmac's method
+    // and brute force): the draped pass is built too.
+    bool drape = false;
+    // Stencil bits of depthFormat (a format with stencil) that mark the host's ground:
+    // tarmac paints (markings, regions, the sky) only where they are all set, and its own
+    // ground pass (recordGround) sets them where ground shows and clears them where
+    // raised geometry does. 0: no stencil test.
+    uint32_t groundStencilBits = 0;
 };
 using TargetId = uint32_t;
 
