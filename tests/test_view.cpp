@@ -79,6 +79,18 @@ TEST(View, AptDatAirportMatchesHeadless) {
     expectWindowMatchesHeadless(view, dir + "/shot.png", render, dir + "/headless.png");
 }
 
+// The default airport draped on the built-in hill in the window: the window's frame loop
+// drapes as the headless one does (stencil bit, reversed Z, one sample).
+TEST(View, TerrainMatchesHeadless) {
+    std::string dir = test::outputDir("view-terrain");
+    std::vector<std::string> camera = {"--terrain", "hill", "--eye", "-1800,0,40", "--target", "-1300,0,12", "--size", "320x180"};
+    std::vector<std::string> view = {"view", "--frames", "2", "--screenshot", dir + "/shot.png"};
+    view.insert(view.end(), camera.begin(), camera.end());
+    std::vector<std::string> render = {"render", "--out", dir + "/headless.png"};
+    render.insert(render.end(), camera.begin(), camera.end());
+    expectWindowMatchesHeadless(view, dir + "/shot.png", render, dir + "/headless.png");
+}
+
 TEST(View, WithoutADisplayItSaysSoAndSuggestsRender) {
     test::RunResult r = test::runTarmac({"view"}, "env -u DISPLAY -u WAYLAND_DISPLAY");
     EXPECT_EQ(r.exitCode, 2);
