@@ -351,3 +351,25 @@ TEST(Terrain, AptDatAirportOnATerrainFile) {
     EXPECT_NE(refused.err.find("--terrain takes triangles only"), std::string::npos) << refused.err;
     EXPECT_EQ(test::lines(refused.err).size(), 1u) << refused.err;
 }
+
+// The cameras the command line places (the default touchdown view, --approach) keep their
+// heights above the terrain under them: over the built-in hill the touchdown view sees
+// sky at the top and runway at the bottom, not the terrain's underside.
+TEST(Terrain, PlacedCamerasRiseWithTheGround) {
+    std::string dir = test::outputDir("terrain-cameras");
+    for (std::vector<std::string> camera : {std::vector<std::string>{}, {"--approach", "30"}}) {
+        std::vector<std::string> args = {"render", "--terrain", "hill", "--size", "160x90", "--out", dir + "/shot.png"};
+        args.insert(args.end(), camera.begin(), camera.end());
+        test::RunResult r = test::runTarmac(args);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        PngImage png = readPng(dir + "/shot.png");
+        auto at = [&](int x, int y) {
+            size_t i = 4 * (size_t(y) * size_t(png.width) + size_t(x));
+            return glm::ivec3(png.samples[i], png.samples[i + 1], png.samples[i + 2]);
+        };
+        glm::ivec3 top = at(80, 2), bottom = at(80, 87);
+        EXPECT_GT(top.z, top.x + 40) << "sky at the top";
+        EXPECT_LT(std::abs(bottom.x - bottom.z), 20) << "grey or white runway at the bottom";
+        EXPECT_GT(bottom.x, 40);
+    }
+}

@@ -24,6 +24,25 @@ GroundMesh gridTerrain(glm::dvec2 lo, glm::dvec2 hi, double spacing, const std::
     return m;
 }
 
+std::optional<double> terrainHeightAt(const Scene& scene, glm::dvec2 p) {
+    std::optional<double> top;
+    for (const GroundMesh& m : scene.ground) {
+        if (!m.terrain) continue;
+        for (size_t i = 0; i + 2 < m.indices.size(); i += 3) {
+            const glm::dvec3 &a = m.positions[m.indices[i]], &b = m.positions[m.indices[i + 1]], &c = m.positions[m.indices[i + 2]];
+            // Barycentric coordinates of p in the triangle's ground projection.
+            double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+            if (det == 0) continue;
+            double u = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
+            double v = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
+            if (u < 0 || v < 0 || u + v > 1) continue;
+            double z = a.z + u * (b.z - a.z) + v * (c.z - a.z);
+            if (!top || z > *top) top = z;
+        }
+    }
+    return top;
+}
+
 double hillHeight(glm::dvec2 p) { return 40 * std::exp(-glm::dot(p, p) / (2 * 900.0 * 900.0)); }
 
 Scene hillTerrain() {

@@ -6,6 +6,7 @@
 
 #include "bench/measure.h"
 #include "bench/progress.h"
+#include "airport/terrain.h"
 #include "camera/camera_path.h"
 #include "cli/command_setup.h"
 #include "api/bridge.h"
@@ -127,7 +128,21 @@ int runRender(const std::vector<std::string>& args) {
         cam = approachCameraAt(scene.scene, metres, cam.fovDeg);
     }
     if (sequence) path = pathByName(*p.value("--path"), scene.scene);
-    else cam = cameraOptions(p, cam);
+    // The cameras placed for the scene (its default, --approach, the built-in paths) are
+    // placed over z = 0: over terrain their eyes keep their heights above the ground under
+    // them, and their targets sit as high over the ground under those. A path file and
+    // --eye say where they are.
+    if (hasTerrain(scene.scene)) {
+        auto lift = [&](Camera& c) {
+            c.eye.z += terrainHeightAt(scene.scene, glm::dvec2(c.eye)).value_or(0);
+            c.target.z += terrainHeightAt(scene.scene, glm::dvec2(c.target)).value_or(0);
+        };
+        lift(cam);
+        const auto name = p.value("--path");
+        if (name && (*name == "approach" || *name == "taxi"))
+            for (Keyframe& k : path.keys) lift(k.camera);
+    }
+    if (!sequence) cam = cameraOptions(p, cam);
     if (sequence) {
         std::error_code ec;
         std::filesystem::create_directories(*outDir, ec);
