@@ -18,6 +18,9 @@ struct GroundPlane {
 };
 GroundPlane drapePlane;
 
+// How fast a ray nears the ground per unit of its parameter (-dir.z on z = 0).
+float rayDescent(vec3 dir) { return kDrape ? -dot(drapePlane.normal, dir) : -dir.z; }
+
 struct GroundHit {
     bool hit;
     vec3 dir;  // unnormalised ray direction
@@ -30,7 +33,7 @@ GroundHit groundHit(FrameUniforms frame, vec2 fragCoord) {
     h.dir = frame.rayBase.xyz + fragCoord.x * frame.rayDx.xyz + fragCoord.y * frame.rayDy.xyz;
     vec3 eye = frame.eye.xyz;
     if (kDrape) {
-        float descent = -dot(drapePlane.normal, h.dir);
+        float descent = rayDescent(h.dir);
         h.hit = descent * kMaxRange > drapePlane.height * length(h.dir);
         h.t = h.hit ? drapePlane.height / descent : 0.0;
     } else {
@@ -40,9 +43,6 @@ GroundHit groundHit(FrameUniforms frame, vec2 fragCoord) {
     h.p0 = eye.xy + h.dir.xy * h.t;
     return h;
 }
-
-// How fast the ray nears the ground per unit of its parameter (-dir.z on z = 0).
-float rayDescent(vec3 dir) { return kDrape ? -dot(drapePlane.normal, dir) : -dir.z; }
 
 // The pixel's square on the ground: the derivatives of the hit point along the
 // framebuffer's x and y, from the ray itself (d p0 = t (dv - v dv.z / v.z)), not from

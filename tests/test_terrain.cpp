@@ -33,15 +33,11 @@ namespace {
 const int kWidth = 160, kHeight = 90;
 using Height = std::function<double(glm::dvec2)>;
 
-GroundMesh terrainMesh(glm::dvec2 lo, glm::dvec2 hi, double spacing, const Height& h, int material) {
-    return gridTerrain(lo, hi, spacing, h, material);
-}
-
 // The default airport on the terrain `h` (grass-coloured), covering its markings.
 Scene airportOn(const Height& h) {
     Scene s = builtinScene();
     s.materials.push_back({{0.05f, 0.09f, 0.04f, 1}, -1});
-    s.ground.push_back(terrainMesh({-2600, -1000}, {2600, 1000}, 20, h, int(s.materials.size() - 1)));
+    s.ground.push_back(gridTerrain({-2600, -1000}, {2600, 1000}, 20, h, int(s.materials.size() - 1)));
     return s;
 }
 
@@ -116,7 +112,7 @@ void expectTargets(const Scene& scene, const LayerRun& run, const std::vector<Sh
 TEST(Terrain, RaysMeetTheTrianglesExactly) {
     Scene s;
     const Height tilt = [](glm::dvec2 p) { return 0.1 * p.x - 0.05 * p.y + 3; };
-    s.ground.push_back(terrainMesh({-100, -100}, {100, 100}, 10, tilt, -1));
+    s.ground.push_back(gridTerrain({-100, -100}, {100, 100}, 10, tilt, -1));
     RaySurface surface(s);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -329,7 +325,7 @@ TEST(Terrain, AptDatAirportOnATerrainFile) {
     std::string dir = test::outputDir("terrain-apt");
     Scene t;
     t.materials.push_back({{0.05f, 0.09f, 0.04f, 1}, -1});
-    t.ground.push_back(terrainMesh({-4000, -4000}, {4000, 4000}, 100, [](glm::dvec2 p) { return 0.01 * p.x - 5; }, 0));
+    t.ground.push_back(gridTerrain({-4000, -4000}, {4000, 4000}, 100, [](glm::dvec2 p) { return 0.01 * p.x - 5; }, 0));
     t.ground.back().terrain = false; // any triangles: --terrain makes them the ground
     writeGltf(dir + "/terrain.glb", t);
     const std::string apt = test::sourcePath("tests/data/apt/xplane_airports_test_apt.dat");
