@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "airport/builtin_scene.h"
+#include "airport/terrain.h"
 #include "camera/flight.h"
 #include "scene/scene.h"
 
@@ -133,4 +134,38 @@ TEST(Flight, ScriptedCameraRunsThePathEndToEnd) {
     expectNear(scriptedCamera(path, fixed, 0, 12).eye, path.keys.front().camera.eye, 1e-6);
     expectNear(scriptedCamera(path, fixed, 11, 12).eye, path.keys.back().camera.eye, 1e-6);
     expectNear(scriptedCamera(std::nullopt, fixed, 5, 12).eye, fixed.eye);
+}
+
+// Over terrain (the built-in hill) the presets and the approach stand as high over the
+// ground as they do over z = 0, and the flight's floor follows the ground: descending
+// into the hill stops 0.5 m above it, not at z = 0.5 (the touchdown view had been 11 m
+// inside the hill).
+TEST(Flight, KeepsAboveTerrain) {
+    const Scene scene = builtinScene();
+    const TerrainHeights heights(hillTerrain());
+    const GroundHeight ground = [&](glm::dvec2 p) { return heights.at(p).value_or(0); };
+    Flight plane = createFlight(scene), hill = createFlight(scene, std::nullopt, ground);
+    for (int k = 0; k < 3; ++k) {
+        SCOPED_TRACE(k);
+        glm::dvec3 eye = hill.presets[k].eye;
+        EXPECT_NEAR(eye.z - ground(glm::dvec2(eye)), plane.presets[k].eye.z, 1e-9);
+        EXPECT_NEAR(hill.presets[k].target.z - ground(glm::dvec2(hill.presets[k].target)), plane.presets[k].target.z, 1e-9);
+    }
+    EXPECT_GT(ground(glm::dvec2(hill.presets[0].eye)), 10) << "the touchdown view stands on the hill's flank";
+    EXPECT_NEAR(flightCamera(hill).eye.z, hill.presets[0].eye.z, 1e-9);
+    // Straight down for a minute at 20 m/s: it stops on the ground, where the hill is.
+    FlightKeys down;
+    down.down = true;
+    for (int i = 0; i < 60; ++i) advanceFlight(hill, down, 1.0);
+    const double under = ground(glm::dvec2(hill.eye));
+    EXPECT_GT(under, 10);
+    EXPECT_NEAR(hill.eye.z, under + kEyeHeightFloor, 1e-9);
+    // Playback runs the lifted path: mid-approach the eye is as high over the ground as
+    // over the plane.
+    applyFlightCommand(hill, FlightCommand::TogglePlayback);
+    applyFlightCommand(plane, FlightCommand::TogglePlayback);
+    advanceFlight(hill, {}, 130);
+    advanceFlight(plane, {}, 130);
+    EXPECT_GT(ground(glm::dvec2(hill.eye)), 2) << "over the hill's foot";
+    EXPECT_NEAR(hill.eye.z - ground(glm::dvec2(hill.eye)), plane.eye.z, 1.0);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <random>
 
 #include "accuracy/layer_runs.h"
@@ -155,6 +156,28 @@ TEST(Terrain, RaysMeetTheTrianglesExactly) {
     EXPECT_FALSE(ground);
 }
 
+// The heights under a point the cameras are placed by: the terrain triangles' own (the
+// hill's mesh within its facets' 2 cm bound of the hill), nothing off the terrain, and
+// never what stands on it.
+TEST(Terrain, HeightsAreTheTerrainTriangles) {
+    Scene s = hillTerrain();
+    s.ground.push_back(test::boxMesh({-10, -10, 0}, {10, 10, 80}, 0));
+    const TerrainHeights heights(s);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> x(-11990, 5990), y(-3990, 3990);
+    double worst = 0;
+    for (int k = 0; k < 5000; ++k) {
+        glm::dvec2 p(x(rng), y(rng));
+        std::optional<double> h = heights.at(p);
+        ASSERT_TRUE(h.has_value()) << p.x << ", " << p.y;
+        worst = std::max(worst, std::abs(*h - hillHeight(p)));
+    }
+    EXPECT_LT(worst, 0.04);
+    EXPECT_NEAR(*heights.at({0, 0}), 40, 1e-9) << "a vertex, not the box's top";
+    EXPECT_FALSE(heights.at({6100, 0}).has_value());
+    EXPECT_TRUE(TerrainHeights(builtinScene()).empty());
+}
+
 TEST(Terrain, GltfKeepsTheTerrainFlag) {
     Scene s = airportOn([](glm::dvec2) { return 0.0; });
     std::string path = test::outputDir("terrain-gltf") + "/scene.glb";
@@ -166,11 +189,12 @@ TEST(Terrain, GltfKeepsTheTerrainFlag) {
 }
 
 // On a level terrain mesh the draped pass paints what the plane's pass does: the same
-// footprints, from the depth instead of the ray's algebra.
+// footprints, from the depth instead of the ray's algebra. At 10 km too, through a 6 degree
+// lens (3 m pixels): what the reversed-Z float depth loses there is what this measures.
 TEST(Terrain, LevelTerrainDrapesAsThePlane) {
     Scene plane = builtinScene();
     Scene level = airportOn([](glm::dvec2) { return 0.0; });
-    std::vector<Shot> shots = shotsOver(plane, [](glm::dvec2) { return 0.0; }, {1000, 300, 30});
+    std::vector<Shot> shots = shotsOver(plane, [](glm::dvec2) { return 0.0; }, {10000, 3000, 1000, 300, 30});
     const int w = 320, h = 180;
     std::string dir = test::outputDir("terrain-level");
     writeGltf(dir + "/plane.glb", plane);
@@ -215,6 +239,43 @@ TEST(Terrain, CrestValleyAndCliffMatchTheReference) {
         Scene s = airportOn(h);
         std::vector<Shot> shots = shotsOver(s, h, {1000, 300, 30});
         expectTargets(s, measureLayers(s, shots, std::string("terrain-") + name, kWidth, kHeight), shots);
+    }
+}
+
+// The built-in hill as the product draws it (its 40 m mesh) against the hill itself, the
+// function it was made from: the reference traces the Gaussian, so the figures hold the
+// mesh's own error too (its facets stand up to a few centimetres off the hill, which the
+// markings follow). The reference on the mesh beside it tells the two apart.
+TEST(Terrain, TheHillMatchesItsFunction) {
+    Scene s = builtinScene();
+    for (GroundMesh& g : hillTerrain().ground) {
+        g.material = int(s.materials.size());
+        s.ground.push_back(g);
+    }
+    s.materials.push_back(hillTerrain().materials.at(0));
+    // The Gaussian's steepest slope (at one sigma) and a bound on the 40 m grid's
+    // interpolation error: its largest second derivative (40 / 900^2) times a facet's
+    // circumradius squared (20 sqrt 2 m, squared: 800) over 2, doubled for margin. Were it
+    // wrong, the trace would throw.
+    HeightField hill{hillHeight, 40.0 / 900.0 * std::exp(-0.5), 40.0 / (900.0 * 900.0) * 800.0};
+    std::vector<Shot> shots = shotsOver(s, hillHeight, {8000, 3000, 1000, 300, 30});
+    ReferenceOptions opt;
+    opt.ground = &hill;
+    LayerRun run = measureLayers(s, shots, "terrain-hill", kWidth, kHeight, opt);
+    expectTargets(s, run, shots);
+    ASSERT_EQ(run.ref.size(), shots.size());
+    std::vector<ReferenceLayers> mesh = referenceLayerImages(shots, s, buildSegments(s), kWidth, kHeight, {});
+    for (size_t i = 0; i < shots.size(); ++i) {
+        LayerFigures facets = layerFigures(mesh[i].premultiplied, run.ref[i].premultiplied);
+        LayerFigures onMesh = layerFigures(run.gpu[i], mesh[i].premultiplied);
+        std::printf("  %s: the mesh against the hill (references): mean %.4f p99 %.4f area %.4f | the render against "
+                    "the mesh's: mean %.4f p99 %.4f\n",
+                    shots[i].name.c_str(), facets.all.meanError, facets.all.p99Error, facets.area, onMesh.all.meanError,
+                    onMesh.all.p99Error);
+        // The facets' own error, measured so, is a tenth of the targets or less.
+        EXPECT_LE(facets.all.meanError, 0.002) << shots[i].name;
+        EXPECT_LE(facets.all.p99Error, 0.02) << shots[i].name;
+        EXPECT_NEAR(facets.area, 1.0, 0.003) << shots[i].name;
     }
 }
 

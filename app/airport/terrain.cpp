@@ -1,6 +1,8 @@
 #include "airport/terrain.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tarmac {
 
@@ -24,21 +26,39 @@ GroundMesh gridTerrain(glm::dvec2 lo, glm::dvec2 hi, double spacing, const std::
     return m;
 }
 
-std::optional<double> terrainHeightAt(const Scene& scene, glm::dvec2 p) {
-    std::optional<double> top;
+TerrainHeights::TerrainHeights(const Scene& scene) {
+    const double inf = std::numeric_limits<double>::infinity();
+    lo_ = glm::dvec2(inf), hi_ = glm::dvec2(-inf);
+    std::vector<GroundBox2> boxes;
     for (const GroundMesh& m : scene.ground) {
         if (!m.terrain) continue;
         for (size_t i = 0; i + 2 < m.indices.size(); i += 3) {
-            const glm::dvec3 &a = m.positions[m.indices[i]], &b = m.positions[m.indices[i + 1]], &c = m.positions[m.indices[i + 2]];
-            // Barycentric coordinates of p in the triangle's ground projection.
-            double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-            if (det == 0) continue;
-            double u = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
-            double v = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
-            if (u < 0 || v < 0 || u + v > 1) continue;
-            double z = a.z + u * (b.z - a.z) + v * (c.z - a.z);
-            if (!top || z > *top) top = z;
+            Triangle t{m.positions[m.indices[i]], m.positions[m.indices[i + 1]], m.positions[m.indices[i + 2]]};
+            triangles_.push_back(t);
+            boxes.push_back({glm::min(glm::dvec2(t.a), glm::min(glm::dvec2(t.b), glm::dvec2(t.c))),
+                             glm::max(glm::dvec2(t.a), glm::max(glm::dvec2(t.b), glm::dvec2(t.c)))});
+            lo_ = glm::min(lo_, boxes.back().lo), hi_ = glm::max(hi_, boxes.back().hi);
         }
+    }
+    grid_ = buildTriangleGrid(boxes, lo_, hi_);
+}
+
+std::optional<double> TerrainHeights::at(glm::dvec2 p) const {
+    if (triangles_.empty() || !(p.x >= lo_.x && p.y >= lo_.y && p.x <= hi_.x && p.y <= hi_.y)) return std::nullopt;
+    const size_t cell = grid_.index(grid_.column(p.x), grid_.row(p.y));
+    std::optional<double> top;
+    // A point on an edge two triangles share must not fall between them by rounding.
+    const double slack = 1e-12;
+    for (uint32_t k = grid_.start[cell]; k < grid_.start[cell + 1]; ++k) {
+        const Triangle& t = triangles_[grid_.items[k]];
+        // Barycentric coordinates of p in the triangle's ground projection.
+        double det = (t.b.x - t.a.x) * (t.c.y - t.a.y) - (t.c.x - t.a.x) * (t.b.y - t.a.y);
+        if (det == 0) continue;
+        double u = ((p.x - t.a.x) * (t.c.y - t.a.y) - (t.c.x - t.a.x) * (p.y - t.a.y)) / det;
+        double v = ((t.b.x - t.a.x) * (p.y - t.a.y) - (p.x - t.a.x) * (t.b.y - t.a.y)) / det;
+        if (u < -slack || v < -slack || u + v > 1 + slack) continue;
+        double z = t.a.z + u * (t.b.z - t.a.z) + v * (t.c.z - t.a.z);
+        if (!top || z > *top) top = z;
     }
     return top;
 }

@@ -194,6 +194,12 @@ void writePathFile(const std::string& path, const CameraPath& p) {
     writeFileAtomically(path, [&](FILE* f, std::string&) { return std::fwrite(text.data(), 1, text.size(), f) == text.size(); });
 }
 
+void liftCamera(Camera& c, const GroundHeight& ground) {
+    if (!ground) return;
+    c.eye.z += ground(glm::dvec2(c.eye));
+    c.target.z += ground(glm::dvec2(c.target));
+}
+
 namespace {
 // Distance of the eye past the runway's first threshold, along the runway.
 double pastThreshold(const Scene& scene, const Camera& c) {

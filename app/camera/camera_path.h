@@ -1,6 +1,7 @@
 // Camera paths: timed keyframes (eye, target, fov) interpolated C1-smoothly, the built-in
 // `approach` and `taxi` paths defined against the scene, and a small text file format.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,14 @@ constexpr double kEyeHeightFloor = 0.5;
 // terrain, whose ground is not z = 0, the caller passes -infinity: the keys say where).
 // Times outside the path hold its ends.
 Camera evaluatePath(const CameraPath& path, double time, double eyeFloor = kEyeHeightFloor);
+
+// The height of the ground under a point, over terrain (airport/terrain.h's heights); null
+// where the ground is z = 0.
+using GroundHeight = std::function<double(glm::dvec2)>;
+// A camera placed over z = 0 (a scene's default, the approach and taxi paths), placed over
+// `ground`: its eye keeps its height above the ground under it, and its target sits as
+// high over the ground under that.
+void liftCamera(Camera& c, const GroundHeight& ground);
 
 // `approach`: a 3 degree glide slope from 10 km to the aiming point, flare, touchdown and
 // rollout to taxi speed on the scene's first runway (else along the long axis of its

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "scene/scene.h"
 
@@ -11,11 +12,14 @@ namespace {
 
 constexpr double kDegrees = 180 / M_PI;
 
+// Over terrain a path's keys say where the eye is (the flight's own floor follows the ground).
+double pathFloor(const GroundHeight& ground) { return ground ? -std::numeric_limits<double>::infinity() : kEyeHeightFloor; }
+
 void keepSane(Flight& f) {
     if (!(std::isfinite(f.eye.x) && std::isfinite(f.eye.y) && std::isfinite(f.eye.z) && std::isfinite(f.yawDeg) &&
           std::isfinite(f.pitchDeg)))
         setFlightCamera(f, f.presets[0]);
-    f.eye.z = std::max(f.eye.z, kEyeHeightFloor);
+    f.eye.z = std::max(f.eye.z, (f.ground ? f.ground(glm::dvec2(f.eye)) : 0.0) + kEyeHeightFloor);
     f.pitchDeg = std::clamp(f.pitchDeg, -89.9, 89.9); // cameraBasis needs a horizon to level with
     f.yawDeg = std::remainder(f.yawDeg, 360.0);
     if (!std::isfinite(f.speed)) f.speed = kFlightSpeed;
@@ -24,12 +28,16 @@ void keepSane(Flight& f) {
 
 } // namespace
 
-Flight createFlight(const Scene& scene, const std::optional<Camera>& start) {
+Flight createFlight(const Scene& scene, const std::optional<Camera>& start, const GroundHeight& ground) {
     Flight f;
+    f.ground = ground;
     f.approach = approachPath(scene);
+    for (Keyframe& k : f.approach.keys) liftCamera(k.camera, ground);
     f.presets[0] = defaultCamera(scene);
+    liftCamera(f.presets[0], ground);
     f.presets[1] = f.approach.keys.size() > 3 ? f.approach.keys[3].camera : f.presets[0];
     f.presets[2] = topCamera(scene);
+    liftCamera(f.presets[2], ground);
     setFlightCamera(f, start ? *start : f.presets[0]);
     keepSane(f);
     return f;
@@ -77,7 +85,7 @@ void scrollSpeed(Flight& f, double clicks) {
 void advanceFlight(Flight& f, const FlightKeys& keys, double dt) {
     if (f.playing) {
         f.playTime += dt;
-        setFlightCamera(f, evaluatePath(f.approach, f.playTime));
+        setFlightCamera(f, evaluatePath(f.approach, f.playTime, pathFloor(f.ground)));
         if (f.playTime > f.approach.duration()) f.playing = false;
     } else {
         Camera c = flightCamera(f);
@@ -98,10 +106,11 @@ void advanceFlight(Flight& f, const FlightKeys& keys, double dt) {
     keepSane(f);
 }
 
-Camera scriptedCamera(const std::optional<CameraPath>& path, const Camera& fixed, int frame, int frames) {
+Camera scriptedCamera(const std::optional<CameraPath>& path, const Camera& fixed, int frame, int frames,
+                      const GroundHeight& ground) {
     if (!path) return fixed;
     double t = frames > 1 ? double(frame) / (frames - 1) : 1.0;
-    return evaluatePath(*path, path->keys.front().time + t * path->duration());
+    return evaluatePath(*path, path->keys.front().time + t * path->duration(), pathFloor(ground));
 }
 
 } // namespace tarmac

@@ -32,10 +32,13 @@ struct Flight {
     double playTime = 0;   // seconds into it
     Camera presets[3];     // touchdown (also the fallback), approach, top
     CameraPath approach;
+    GroundHeight ground;   // over terrain: the eye stays kEyeHeightFloor above it
 };
 
-// The scene's presets and approach path; starts at `start`, else at the touchdown view.
-Flight createFlight(const Scene& scene, const std::optional<Camera>& start = std::nullopt);
+// The scene's presets and approach path, over `ground` when it is terrain (liftCamera);
+// starts at `start` (taken as given), else at the touchdown view.
+Flight createFlight(const Scene& scene, const std::optional<Camera>& start = std::nullopt,
+                    const GroundHeight& ground = {});
 
 Camera flightCamera(const Flight& f);
 void setFlightCamera(Flight& f, const Camera& c);
@@ -46,12 +49,14 @@ void dragLook(Flight& f, double dx, double dy);
 // Scroll clicks change the speed by 1.25 each.
 void scrollSpeed(Flight& f, double clicks);
 // dt seconds on: along the path while playing, else by the keys held (any move stops
-// playback). Then the camera is kept sane: never below kEyeHeightFloor, never NaN, never
-// looking quite vertically, speed within its bounds.
+// playback). Then the camera is kept sane: never below kEyeHeightFloor over the ground,
+// never NaN, never looking quite vertically, speed within its bounds.
 void advanceFlight(Flight& f, const FlightKeys& keys, double dt);
 
 // Scripted runs: frame `frame` of `frames` evenly along `path` (first to last key), or
-// `fixed` when there is no path.
-Camera scriptedCamera(const std::optional<CameraPath>& path, const Camera& fixed, int frame, int frames);
+// `fixed` when there is no path; over terrain (`ground`) the path's keys say where the eye
+// is, as evaluatePath's caller over terrain decides.
+Camera scriptedCamera(const std::optional<CameraPath>& path, const Camera& fixed, int frame, int frames,
+                      const GroundHeight& ground = {});
 
 } // namespace tarmac

@@ -6,7 +6,6 @@
 
 #include "bench/measure.h"
 #include "bench/progress.h"
-#include "airport/terrain.h"
 #include "camera/camera_path.h"
 #include "cli/command_setup.h"
 #include "api/bridge.h"
@@ -129,19 +128,8 @@ int runRender(const std::vector<std::string>& args) {
     }
     if (sequence) path = pathByName(*p.value("--path"), scene.scene);
     // The cameras placed for the scene (its default, --approach, the built-in paths) are
-    // placed over z = 0: over terrain their eyes keep their heights above the ground under
-    // them, and their targets sit as high over the ground under those. A path file and
-    // --eye say where they are.
-    if (hasTerrain(scene.scene)) {
-        auto lift = [&](Camera& c) {
-            c.eye.z += terrainHeightAt(scene.scene, glm::dvec2(c.eye)).value_or(0);
-            c.target.z += terrainHeightAt(scene.scene, glm::dvec2(c.target)).value_or(0);
-        };
-        lift(cam);
-        const auto name = p.value("--path");
-        if (name && (*name == "approach" || *name == "taxi"))
-            for (Keyframe& k : path.keys) lift(k.camera);
-    }
+    // placed over z = 0: over terrain they keep their heights above the ground.
+    placeOverGround(groundHeights(scene.scene), cam, &path, p.value("--path"));
     if (!sequence) cam = cameraOptions(p, cam);
     if (sequence) {
         std::error_code ec;

@@ -71,9 +71,13 @@ int runView(const std::vector<std::string>& args) {
     o.projection = projectionOptions(p);
     ReadyScene ready = prepareScene(wrapScene(loadScene(p)), prepareOptions(p));
     const Scene& scene = preparedOf(ready).scene;
+    // Over terrain the presets, the built-in paths and the flight keep above the ground.
+    o.ground = groundHeights(scene);
+    Camera start = defaultCamera(scene);
     if (auto v = p.value("--path")) o.path = pathByName(*v, scene);
+    placeOverGround(o.ground, start, o.path ? &*o.path : nullptr, p.value("--path"));
     if (p.has("--eye") || p.has("--target") || p.has("--fov") || (o.frames > 0 && !o.path))
-        o.fixed = cameraOptions(p, defaultCamera(scene));
+        o.fixed = cameraOptions(p, start);
     return runViewer(ready, o);
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "airport/apt_dat.h"
 #include "airport/apt_scene.h"
@@ -139,6 +140,19 @@ Projection projectionOptions(const ParsedArgs& p) {
         frustum(proj.left, proj.right, proj.bottom, proj.top); // refuses unusable angles now
     }
     return proj;
+}
+
+GroundHeight groundHeights(const Scene& scene) {
+    if (!hasTerrain(scene)) return {};
+    auto heights = std::make_shared<const TerrainHeights>(scene);
+    return [heights](glm::dvec2 p) { return heights->at(p).value_or(0); };
+}
+
+void placeOverGround(const GroundHeight& ground, Camera& camera, CameraPath* path, const std::optional<std::string>& pathName) {
+    if (!ground) return;
+    liftCamera(camera, ground);
+    if (path && pathName && (*pathName == "approach" || *pathName == "taxi"))
+        for (Keyframe& k : path->keys) liftCamera(k.camera, ground);
 }
 
 Camera cameraOptions(const ParsedArgs& p, Camera cam) {

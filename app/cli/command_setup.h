@@ -1,9 +1,11 @@
 // What the subcommands share: the scene, grid and camera options.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "camera/camera.h"
+#include "camera/camera_path.h"
 #include "cli/args.h"
 #include "host/hosting.h"
 #include "marking/prepared_scene.h"
@@ -29,5 +31,12 @@ Projection projectionOptions(const ParsedArgs& p);
 
 // --eye, --target, --fov over `base`; throws InputError when unusable.
 Camera cameraOptions(const ParsedArgs& p, Camera base);
+
+// The scene's terrain heights (null without terrain), and the cameras the command places
+// for the scene lifted onto them: `camera` (its default or --approach) and, for the
+// built-in `approach` and `taxi` paths (by `pathName`), `path`'s keys. A path file, --eye
+// and --target say where they are.
+GroundHeight groundHeights(const Scene& scene);
+void placeOverGround(const GroundHeight& ground, Camera& camera, CameraPath* path, const std::optional<std::string>& pathName);
 
 } // namespace tarmac

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -64,9 +65,9 @@ void samplePixels(const std::vector<CurveSegment>& segs, const Scene& scene, con
         fills.emplace_back(scene.regions[r], r);
         all.lo = glm::min(all.lo, fills.back().box.lo), all.hi = glm::max(all.hi, fills.back().box.hi);
     }
-    // Over terrain the rays meet its triangles (and what stands on them), else z = 0.
+    // Over terrain the rays meet its triangles or its function (and what stands on it), else z = 0.
     std::optional<RaySurface> surface;
-    if (hasTerrain(scene)) surface.emplace(scene);
+    if (hasTerrain(scene)) surface.emplace(scene, opt.ground);
     FootprintPlanner planner(cam, width, height, all, opt, surface ? &*surface : nullptr);
     ScreenRect bounds = planner.screenBounds();
     out.assign(size_t(width) * height, typename Shade::Value{});
@@ -120,9 +121,22 @@ void samplePixels(const std::vector<CurveSegment>& segs, const Scene& scene, con
         total.maxAlong = std::max(total.maxAlong, mine.maxAlong);
     };
     int threads = opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    // A worker's exception (the surface's trace refusing a ray) ends its rows and reaches
+    // the caller once every worker has stopped, instead of terminating the process.
+    std::exception_ptr failure;
+    auto guarded = [&] {
+        try {
+            worker();
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(statsLock);
+            if (!failure) failure = std::current_exception();
+            nextRow = int(bounds.y1); // the others stop at their next row
+        }
+    };
     std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (int t = 0; t < threads; ++t) pool.emplace_back(guarded);
     for (std::thread& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
     total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (stats) *stats = total;
 }

@@ -10,6 +10,8 @@
 
 namespace tarmac {
 
+struct HeightField;
+
 // Far away a pixel's square covers a ground footprint many times longer than wide, and a
 // fixed grid of samples would leave strata tens of metres long on dashes and bars. So the
 // samples along each screen axis follow the footprint's ground extent along that axis:
@@ -24,6 +26,9 @@ struct ReferenceOptions {
     double scale = 1;
     unsigned seed = 1;
     int threads = 0; // 0: every hardware thread
+    // Over terrain: its surface as a function (reference/surface.h), traced instead of the
+    // scene's terrain triangles, which then only guide the rays to it.
+    const HeightField* ground = nullptr;
 };
 
 // What a run cost, for harnesses and the convergence check to print.

@@ -3,72 +3,76 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace tarmac {
 
-RaySurface::RaySurface(const Scene& scene) {
-    const double inf = std::numeric_limits<double>::infinity();
-    lo_ = glm::dvec3(inf), hi_ = glm::dvec3(-inf);
+RaySurface::RaySurface(const Scene& scene, const HeightField* field) {
+    std::vector<Triangle> guide;
     for (const GroundMesh& m : scene.ground)
         for (size_t i = 0; i + 2 < m.indices.size(); i += 3) {
             glm::dvec3 a = m.positions[m.indices[i]], b = m.positions[m.indices[i + 1]], c = m.positions[m.indices[i + 2]];
-            triangles_.push_back({a, b - a, c - a, m.terrain});
-            lo_ = glm::min(lo_, glm::min(a, glm::min(b, c)));
-            hi_ = glm::max(hi_, glm::max(a, glm::max(b, c)));
-        }
-    if (triangles_.empty()) return;
-    // About two triangles per cell where they tile the ground.
-    glm::dvec2 size = glm::dvec2(hi_ - lo_);
-    cell_ = std::max(0.01, std::sqrt(std::max(size.x * size.y, 1e-4) / (0.5 * double(triangles_.size()))));
-    columns_ = std::max(1, int(std::ceil(size.x / cell_)));
-    rows_ = std::max(1, int(std::ceil(size.y / cell_)));
-    auto cellRange = [&](const Triangle& t, int& i0, int& j0, int& i1, int& j1) {
-        glm::dvec3 b = t.a + t.e1, c = t.a + t.e2;
-        // Shrunk by a rounding margin: a grid's triangle that only touches a cell's side is
-        // not listed there (a ray through that side meets it in its own cell).
-        const double in = 1e-9 * cell_ * (1 + double(std::max(columns_, rows_)));
-        glm::dvec2 l = glm::dvec2(glm::min(t.a, glm::min(b, c)) - lo_) + in, h = glm::dvec2(glm::max(t.a, glm::max(b, c)) - lo_) - in;
-        i0 = std::clamp(int(std::floor(l.x / cell_)), 0, columns_ - 1), i1 = std::clamp(int(std::floor(h.x / cell_)), 0, columns_ - 1);
-        j0 = std::clamp(int(std::floor(l.y / cell_)), 0, rows_ - 1), j1 = std::clamp(int(std::floor(h.y / cell_)), 0, rows_ - 1);
-        // A wall with no extent along an axis, on a cell's side, stays in one of them.
-        i1 = std::max(i1, i0), j1 = std::max(j1, j0);
-    };
-    start_.assign(size_t(columns_) * rows_ + 1, 0);
-    for (const Triangle& t : triangles_) {
-        int i0, j0, i1, j1;
-        cellRange(t, i0, j0, i1, j1);
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) ++start_[size_t(j) * columns_ + i + 1];
-    }
-    for (size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
-    items_.resize(start_.back());
-    cellTop_.assign(size_t(columns_) * rows_, -inf);
-    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (uint32_t n = 0; n < triangles_.size(); ++n) {
-        const Triangle& t = triangles_[n];
-        const double top = std::max(t.a.z, std::max(t.a.z + t.e1.z, t.a.z + t.e2.z));
-        int i0, j0, i1, j1;
-        cellRange(t, i0, j0, i1, j1);
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) {
-                items_[fill[size_t(j) * columns_ + i]++] = n;
-                double& c = cellTop_[size_t(j) * columns_ + i];
-                c = std::max(c, top);
+            if (field && m.terrain) {
+                const glm::dvec3 up(0, 0, field->meshTolerance);
+                guide.push_back({a + up, b - a, c - a, true});
+            } else {
+                triangles_.push_back({a, b - a, c - a, m.terrain});
             }
+        }
+    if (field) {
+        field_ = *field;
+        guide_.reset(new RaySurface(std::move(guide)));
     }
+    build();
+}
+
+RaySurface::RaySurface(std::vector<Triangle> triangles) : triangles_(std::move(triangles)) { build(); }
+
+void RaySurface::build() {
+    const double inf = std::numeric_limits<double>::infinity();
+    lo_ = glm::dvec3(inf), hi_ = glm::dvec3(-inf);
+    for (const Triangle& t : triangles_) {
+        glm::dvec3 b = t.a + t.e1, c = t.a + t.e2;
+        lo_ = glm::min(lo_, glm::min(t.a, glm::min(b, c)));
+        hi_ = glm::max(hi_, glm::max(t.a, glm::max(b, c)));
+    }
+    if (triangles_.empty()) return;
+    std::vector<GroundBox2> boxes;
+    for (const Triangle& t : triangles_) {
+        glm::dvec3 b = t.a + t.e1, c = t.a + t.e2;
+        boxes.push_back({glm::dvec2(glm::min(t.a, glm::min(b, c))), glm::dvec2(glm::max(t.a, glm::max(b, c)))});
+    }
+    grid_ = buildTriangleGrid(boxes, glm::dvec2(lo_), glm::dvec2(hi_), 1e-9);
+    cellTop_.assign(size_t(grid_.columns) * grid_.rows, -inf);
+    for (size_t cell = 0; cell + 1 < grid_.start.size(); ++cell)
+        for (uint32_t k = grid_.start[cell]; k < grid_.start[cell + 1]; ++k) {
+            const Triangle& t = triangles_[grid_.items[k]];
+            cellTop_[cell] = std::max(cellTop_[cell], std::max(t.a.z, std::max(t.a.z + t.e1.z, t.a.z + t.e2.z)));
+        }
 }
 
 bool RaySurface::offsets(glm::dvec2 lo, glm::dvec2 hi, const glm::dvec3& n, double c, double& low, double& high) const {
+    bool any = triangleOffsets(lo, hi, n, c, low, high);
+    double l, h;
+    // The field lies between its guide and the guide lowered by twice the tolerance.
+    if (guide_ && guide_->triangleOffsets(lo, hi, n, c, l, h)) {
+        const double drop = 2 * field_.meshTolerance * std::abs(n.z);
+        low = any ? std::min(low, l - drop) : l - drop;
+        high = any ? std::max(high, h + drop) : h + drop;
+        any = true;
+    }
+    return any;
+}
+
+bool RaySurface::triangleOffsets(glm::dvec2 lo, glm::dvec2 hi, const glm::dvec3& n, double c, double& low,
+                                 double& high) const {
     if (triangles_.empty()) return false;
-    const int i0 = std::clamp(int(std::floor((lo.x - lo_.x) / cell_)), 0, columns_ - 1);
-    const int i1 = std::clamp(int(std::floor((hi.x - lo_.x) / cell_)), 0, columns_ - 1);
-    const int j0 = std::clamp(int(std::floor((lo.y - lo_.y) / cell_)), 0, rows_ - 1);
-    const int j1 = std::clamp(int(std::floor((hi.y - lo_.y) / cell_)), 0, rows_ - 1);
+    const int i0 = grid_.column(lo.x), i1 = grid_.column(hi.x), j0 = grid_.row(lo.y), j1 = grid_.row(hi.y);
     low = std::numeric_limits<double>::infinity(), high = -low;
     for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i)
-            for (uint32_t k = start_[size_t(j) * columns_ + i]; k < start_[size_t(j) * columns_ + i + 1]; ++k) {
-                const Triangle& t = triangles_[items_[k]];
+            for (uint32_t k = grid_.start[grid_.index(i, j)]; k < grid_.start[grid_.index(i, j) + 1]; ++k) {
+                const Triangle& t = triangles_[grid_.items[k]];
                 for (const glm::dvec3& p : {t.a, t.a + t.e1, t.a + t.e2}) {
                     double d = glm::dot(n, p) - c;
                     low = std::min(low, d), high = std::max(high, d);
@@ -78,6 +82,56 @@ bool RaySurface::offsets(glm::dvec2 lo, glm::dvec2 hi, const glm::dvec3& n, doub
 }
 
 bool RaySurface::hit(const glm::dvec3& eye, const glm::dvec3& v, double& tHit, bool& ground) const {
+    if (!guide_) return trace(eye, v, tHit, ground);
+    double t = 0, f = 0;
+    bool standing = trace(eye, v, t, ground); // what stands on the field: never ground
+    if (!fieldHit(eye, v, f)) {
+        tHit = t;
+        return standing;
+    }
+    if (!standing || f < t) t = f, ground = true;
+    tHit = t;
+    return true;
+}
+
+// The ray's first meeting with the field: from where it meets the raised guide (over the
+// field), sphere tracing in one dimension. Along the ray the gap z - height changes at
+// most |v.z| + maxSlope |v.xy| per unit of t, so a step of gap / that rate cannot pass the
+// surface. A ray whose gap grows past twice the tolerance is over the guide again (it
+// passes over a crest) and meets the guide further on; an eye already that low starts
+// tracing where it is.
+bool RaySurface::fieldHit(const glm::dvec3& eye, const glm::dvec3& v, double& tHit) const {
+    const double rate = std::abs(v.z) + field_.maxSlope * glm::length(glm::dvec2(v));
+    const double tol = field_.meshTolerance, settled = 1e-7; // metres: the gap counted as a hit
+    if (!(rate > 0)) return false;
+    auto gap = [&](double t) { return eye.z + t * v.z - field_.height(glm::dvec2(eye) + t * glm::dvec2(v)); };
+    double t = 0, g = gap(0);
+    for (int guideHits = 0; guideHits < 1000; ++guideHits) {
+        if (g > 2 * tol) {
+            double along;
+            bool ground;
+            if (!guide_->trace(eye + t * v, v, along, ground)) return false;
+            t += along;
+            g = gap(t);
+            if (g < -1e-9 * (1 + std::abs(eye.z) + t * std::abs(v.z)))
+                throw std::logic_error("the height field lies above its mesh raised by the tolerance");
+        }
+        for (int step = 0; g <= 2 * tol; ++step) {
+            if (g <= settled) {
+                tHit = t;
+                return true;
+            }
+            // A ray this close to tangent for this long is beyond what the trace resolves:
+            // say so rather than report a crossing further on.
+            if (step == 1000000) throw std::logic_error("a ray grazes the height field too long to trace");
+            t += g / rate;
+            g = gap(t);
+        }
+    }
+    throw std::logic_error("a ray passes over the height field's guide 1000 times");
+}
+
+bool RaySurface::trace(const glm::dvec3& eye, const glm::dvec3& v, double& tHit, bool& ground) const {
     if (triangles_.empty()) return false;
     // Where the ray is inside the triangles' box (padded by a rounding margin).
     double t0 = 0, t1 = std::numeric_limits<double>::infinity();
@@ -94,30 +148,30 @@ bool RaySurface::hit(const glm::dvec3& eye, const glm::dvec3& v, double& tHit, b
     }
     if (!(t0 <= t1)) return false;
     // Amanatides and Woo's walk through the cells the ray's ground track crosses.
-    glm::dvec2 p = glm::dvec2(eye + t0 * v) - glm::dvec2(lo_);
-    int i = std::clamp(int(std::floor(p.x / cell_)), 0, columns_ - 1);
-    int j = std::clamp(int(std::floor(p.y / cell_)), 0, rows_ - 1);
+    const double cell = grid_.cell;
+    glm::dvec2 p = glm::dvec2(eye + t0 * v);
+    int i = grid_.column(p.x), j = grid_.row(p.y);
     const int si = v.x > 0 ? 1 : -1, sj = v.y > 0 ? 1 : -1;
     const double inf = std::numeric_limits<double>::infinity();
     auto boundary = [&](int c, int s, double origin, double dir) {
         if (dir == 0) return inf;
-        double edge = (c + (s > 0 ? 1 : 0)) * cell_;
+        double edge = (c + (s > 0 ? 1 : 0)) * cell;
         return (edge - origin) / dir;
     };
     const glm::dvec2 o = glm::dvec2(eye) - glm::dvec2(lo_);
     double tx = boundary(i, si, o.x, v.x), ty = boundary(j, sj, o.y, v.y);
-    const double dx = v.x != 0 ? cell_ / std::abs(v.x) : inf, dy = v.y != 0 ? cell_ / std::abs(v.y) : inf;
+    const double dx = v.x != 0 ? cell / std::abs(v.x) : inf, dy = v.y != 0 ? cell / std::abs(v.y) : inf;
     double best = inf;
     bool bestGround = false;
     const double tMin = 1e-9 * (1 + glm::length(eye));
     double enter = t0;
     for (;;) {
-        const size_t cell = size_t(j) * columns_ + i;
+        const size_t c = grid_.index(i, j);
         const double exit = std::min(tx, ty);
         // A ray that stays above the cell's highest point meets nothing in it.
         const double lowest = eye.z + v.z * (v.z < 0 ? std::min(exit, t1) : enter);
-        for (uint32_t k = lowest <= cellTop_[cell] + pad ? start_[cell] : start_[cell + 1]; k < start_[cell + 1]; ++k) {
-            const Triangle& tri = triangles_[items_[k]];
+        for (uint32_t k = lowest <= cellTop_[c] + pad ? grid_.start[c] : grid_.start[c + 1]; k < grid_.start[c + 1]; ++k) {
+            const Triangle& tri = triangles_[grid_.items[k]];
             // Moller and Trumbore.
             glm::dvec3 pv = glm::cross(v, tri.e2);
             double det = glm::dot(tri.e1, pv);
@@ -136,10 +190,10 @@ bool RaySurface::hit(const glm::dvec3& eye, const glm::dvec3& v, double& tHit, b
         enter = exit;
         if (tx < ty) {
             i += si, tx += dx;
-            if (i < 0 || i >= columns_) break;
+            if (i < 0 || i >= grid_.columns) break;
         } else {
             j += sj, ty += dy;
-            if (j < 0 || j >= rows_) break;
+            if (j < 0 || j >= grid_.rows) break;
         }
     }
     if (best == inf) return false;

@@ -130,7 +130,7 @@ void run(GLFWwindow* window, const ViewOptions& options, const Device& dev, Cont
         Camera cam;
         if (scripted) {
             if (frame >= options.frames) break;
-            cam = scriptedCamera(options.path, options.fixed.value_or(Camera{}), frame, options.frames);
+            cam = scriptedCamera(options.path, options.fixed.value_or(Camera{}), frame, options.frames, options.ground);
             if (options.resizeTo && frame == options.frames / 2)
                 glfwSetWindowSize(window, int(options.resizeTo->x), int(options.resizeTo->y));
             if (frame == options.frames - 1) presenter.screenshot = options.screenshot;
@@ -206,7 +206,7 @@ int runViewer(const ReadyScene& ready, const ViewOptions& options) {
     if (!window) throw InputError("view: cannot create a window: " + glfwLastError);
     ScopeExit closeWindow([&] { glfwDestroyWindow(window); });
 
-    Flight flight = createFlight(scene.scene, options.fixed);
+    Flight flight = createFlight(scene.scene, options.fixed, options.ground);
     WindowInput in{flight};
     glfwSetWindowUserPointer(window, &in);
     glfwSetKeyCallback(window, onKey);

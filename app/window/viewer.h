@@ -22,6 +22,7 @@ struct ViewOptions {
     std::string screenshot;
     std::optional<glm::uvec2> resizeTo;
     Projection projection; // --frustum, --reverse-z
+    GroundHeight ground;   // over terrain: its heights (the flight keeps above them)
 };
 
 // Whether a window can be opened at all (a display is set and GLFW can reach it); on

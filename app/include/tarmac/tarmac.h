@@ -188,8 +188,8 @@ struct ViewDesc {
     // pass runs (it may be the rendering's own depth attachment, then read-only:
     // DEPTH_STENCIL_READ_ONLY_OPTIMAL or DEPTH_READ_ONLY_OPTIMAL, depth writes off). Each
     // pixel's ground is the point that depth shows, its footprint the pixel's square on the
-    // surface's tangent plane there (the normal from the depths around it, on the same
-    // surface), mapped to x, y: markings are defined in x, y and hang vertically onto the
+    // surface there (fitted through the depths around it on the same surface, bends
+    // included), mapped to x, y: markings are defined in x, y and hang vertically onto the
     // surface. What that depth holds must be ground only, or the target's
     // groundStencilBits must mark the ground: markings drape on whatever depth shows.
     // Reversed-Z float depth keeps the ground point precise far away (METHOD.md). Every
