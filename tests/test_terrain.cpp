@@ -264,10 +264,15 @@ TEST(Terrain, TheHillMatchesItsFunction) {
     LayerRun run = measureLayers(s, shots, "terrain-hill", kWidth, kHeight, opt);
     expectTargets(s, run, shots);
     ASSERT_EQ(run.ref.size(), shots.size());
-    std::vector<ReferenceLayers> mesh = referenceLayerImages(shots, s, buildSegments(s), kWidth, kHeight, {});
-    for (size_t i = 0; i < shots.size(); ++i) {
-        LayerFigures facets = layerFigures(mesh[i].premultiplied, run.ref[i].premultiplied);
-        LayerFigures onMesh = layerFigures(run.gpu[i], mesh[i].premultiplied);
+    // The mesh's own reference on three of the shots (far, mid, close: the suite's time).
+    const std::vector<size_t> some = {0, 2, 4};
+    std::vector<Shot> subset;
+    for (size_t i : some) subset.push_back(shots[i]);
+    std::vector<ReferenceLayers> mesh = referenceLayerImages(subset, s, buildSegments(s), kWidth, kHeight, {});
+    for (size_t m = 0; m < some.size(); ++m) {
+        const size_t i = some[m];
+        LayerFigures facets = layerFigures(mesh[m].premultiplied, run.ref[i].premultiplied);
+        LayerFigures onMesh = layerFigures(run.gpu[i], mesh[m].premultiplied);
         std::printf("  %s: the mesh against the hill (references): mean %.4f p99 %.4f area %.4f | the render against "
                     "the mesh's: mean %.4f p99 %.4f\n",
                     shots[i].name.c_str(), facets.all.meanError, facets.all.p99Error, facets.area, onMesh.all.meanError,

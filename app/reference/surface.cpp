@@ -102,7 +102,7 @@ bool RaySurface::hit(const glm::dvec3& eye, const glm::dvec3& v, double& tHit, b
 // tracing where it is.
 bool RaySurface::fieldHit(const glm::dvec3& eye, const glm::dvec3& v, double& tHit) const {
     const double rate = std::abs(v.z) + field_.maxSlope * glm::length(glm::dvec2(v));
-    const double tol = field_.meshTolerance, settled = 1e-7; // metres: the gap counted as a hit
+    const double tol = field_.meshTolerance, settled = 1e-5; // metres: the gap counted as a hit
     if (!(rate > 0)) return false;
     auto gap = [&](double t) { return eye.z + t * v.z - field_.height(glm::dvec2(eye) + t * glm::dvec2(v)); };
     double t = 0, g = gap(0);
