@@ -57,16 +57,17 @@ void surfaceParabola(vec3 r0, vec3 r1, vec3 r2, out vec3 tangent, out vec3 secon
 bool surfaceStep(FrameUniforms frame, ivec2 q, ivec2 step, float z0, vec3 r0, out vec3 along, out vec3 second,
                  inout vec3 beyond, inout bool farGround) {
     along = second = vec3(0.0);
-    vec3 near[2], far[2];
-    float bend[2];
-    bool ground[2], farther[2];
+    vec3 near[2];
+    float bend[2], second2[2];
+    bool ground[2], steady[2];
     for (int k = 0; k < 2; ++k) {
         int side = 2 * k - 1;
         ivec2 q1 = q + side * step, q2 = q + 2 * side * step;
-        near[k] = far[k] = r0;
+        near[k] = r0;
         ground[k] = inView(frame, q1);
         bend[k] = 1e30;
-        farther[k] = false;
+        second2[k] = frame.depthFar;
+        steady[k] = false;
         if (!ground[k]) continue;
         float z1 = texelFetch(surfaceDepth, q1, 0).r;
         ground[k] = surfacePoint(frame, q1, z1, near[k]) && near[k] != r0;
@@ -80,18 +81,19 @@ bool surfaceStep(FrameUniforms frame, ivec2 q, ivec2 step, float z0, vec3 r0, ou
             bend[k] = 1e29;
             continue;
         }
-        float z2 = texelFetch(surfaceDepth, q2, 0).r;
-        bend[k] = abs(2.0 * z1 - z2 - z0);
+        second2[k] = texelFetch(surfaceDepth, q2, 0).r;
+        bend[k] = abs(2.0 * z1 - second2[k] - z0);
         // The floor: along a row of level ground an upright view's depth does not change.
-        farther[k] = surfacePoint(frame, q2, z2, far[k]) && bend[k] <= 0.5 * max(abs(z1 - z0), 1e-6 * abs(z0));
+        steady[k] = bend[k] <= 0.5 * max(abs(z1 - z0), 1e-6 * abs(z0));
     }
     if (!ground[0] && !ground[1]) return false;
-    bool plus = ground[1] && (!ground[0] || bend[1] < bend[0]);
-    vec3 next = plus ? near[1] : near[0], past = plus ? far[1] : far[0];
-    float side = plus ? 1.0 : -1.0;
-    along = side * normalize(next - r0);
-    if (plus ? farther[1] : farther[0]) {
-        surfaceParabola(r0, next, past, along, second);
+    int k = ground[1] && (!ground[0] || bend[1] < bend[0]) ? 1 : 0;
+    float side = float(2 * k - 1);
+    along = side * normalize(near[k] - r0);
+    // The second point only on the chosen side, and only where its depths do not jump.
+    vec3 past;
+    if (steady[k] && surfacePoint(frame, q + 2 * (2 * k - 1) * step, second2[k], past)) {
+        surfaceParabola(r0, near[k], past, along, second);
         along *= side;
     }
     return true;

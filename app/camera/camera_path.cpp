@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -193,6 +194,8 @@ void writePathFile(const std::string& path, const CameraPath& p) {
     std::string text = out.str();
     writeFileAtomically(path, [&](FILE* f, std::string&) { return std::fwrite(text.data(), 1, text.size(), f) == text.size(); });
 }
+
+double pathEyeFloor(const GroundHeight& ground) { return ground ? -std::numeric_limits<double>::infinity() : kEyeHeightFloor; }
 
 void liftCamera(Camera& c, const GroundHeight& ground) {
     if (!ground) return;

@@ -37,6 +37,9 @@ using GroundHeight = std::function<double(glm::dvec2)>;
 // `ground`: its eye keeps its height above the ground under it, and its target sits as
 // high over the ground under that.
 void liftCamera(Camera& c, const GroundHeight& ground);
+// evaluatePath's eye floor for a path over `ground`: over terrain its keys say where the
+// eye is (-infinity), else kEyeHeightFloor.
+double pathEyeFloor(const GroundHeight& ground);
 
 // `approach`: a 3 degree glide slope from 10 km to the aiming point, flare, touchdown and
 // rollout to taxi speed on the scene's first runway (else along the long axis of its

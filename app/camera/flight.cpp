@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "scene/scene.h"
 
@@ -11,9 +10,6 @@ namespace tarmac {
 namespace {
 
 constexpr double kDegrees = 180 / M_PI;
-
-// Over terrain a path's keys say where the eye is (the flight's own floor follows the ground).
-double pathFloor(const GroundHeight& ground) { return ground ? -std::numeric_limits<double>::infinity() : kEyeHeightFloor; }
 
 void keepSane(Flight& f) {
     if (!(std::isfinite(f.eye.x) && std::isfinite(f.eye.y) && std::isfinite(f.eye.z) && std::isfinite(f.yawDeg) &&
@@ -85,7 +81,7 @@ void scrollSpeed(Flight& f, double clicks) {
 void advanceFlight(Flight& f, const FlightKeys& keys, double dt) {
     if (f.playing) {
         f.playTime += dt;
-        setFlightCamera(f, evaluatePath(f.approach, f.playTime, pathFloor(f.ground)));
+        setFlightCamera(f, evaluatePath(f.approach, f.playTime, pathEyeFloor(f.ground)));
         if (f.playTime > f.approach.duration()) f.playing = false;
     } else {
         Camera c = flightCamera(f);
@@ -110,7 +106,7 @@ Camera scriptedCamera(const std::optional<CameraPath>& path, const Camera& fixed
                       const GroundHeight& ground) {
     if (!path) return fixed;
     double t = frames > 1 ? double(frame) / (frames - 1) : 1.0;
-    return evaluatePath(*path, path->keys.front().time + t * path->duration(), pathFloor(ground));
+    return evaluatePath(*path, path->keys.front().time + t * path->duration(), pathEyeFloor(ground));
 }
 
 } // namespace tarmac

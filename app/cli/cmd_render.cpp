@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 
 #include "bench/measure.h"
 #include "bench/progress.h"
@@ -129,7 +128,8 @@ int runRender(const std::vector<std::string>& args) {
     if (sequence) path = pathByName(*p.value("--path"), scene.scene);
     // The cameras placed for the scene (its default, --approach, the built-in paths) are
     // placed over z = 0: over terrain they keep their heights above the ground.
-    placeOverGround(groundHeights(scene.scene), cam, &path, p.value("--path"));
+    const GroundHeight terrain = groundHeights(scene.scene);
+    placeOverGround(terrain, cam, &path, p.value("--path"));
     if (!sequence) cam = cameraOptions(p, cam);
     if (sequence) {
         std::error_code ec;
@@ -242,8 +242,7 @@ int runRender(const std::vector<std::string>& args) {
         });
         for (int i = 0; i < frames && clean(); ++i) {
             double t = frames > 1 ? path.duration() * i / (frames - 1) : 0.0;
-            Camera c = evaluatePath(path, path.keys.front().time + t,
-                                    info.terrain ? -std::numeric_limits<double>::infinity() : kEyeHeightFloor);
+            Camera c = evaluatePath(path, path.keys.front().time + t, pathEyeFloor(terrain));
             renderFrame(*loop, writeFiles, recordViews(*ctx, target, *loop, {viewOf(c)}));
         }
         finishFrames(*loop, writeFiles);

@@ -54,6 +54,9 @@ void addTerrain(Scene& scene, const std::string& path) {
     }
 }
 
+// SCENE alone, without --terrain.
+Scene loadSceneFile(const ParsedArgs& p, std::vector<std::string>* details);
+
 } // namespace
 
 Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details) {
@@ -61,6 +64,8 @@ Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details) {
     if (auto terrain = p.value("--terrain")) addTerrain(scene, *terrain);
     return scene;
 }
+
+namespace {
 
 Scene loadSceneFile(const ParsedArgs& p, std::vector<std::string>* details) {
     if (p.positional.size() > 1) throw InputError("expected at most one SCENE, got " + std::to_string(p.positional.size()));
@@ -94,6 +99,8 @@ Scene loadSceneFile(const ParsedArgs& p, std::vector<std::string>* details) {
     else std::fprintf(stderr, "tarmac: %s\n", summary.c_str()); // the one report of what was skipped
     return std::move(imp.scene);
 }
+
+} // namespace
 
 GridOptions gridOptions(const ParsedArgs& p) {
     GridOptions g;

@@ -22,7 +22,6 @@ std::string extensionOf(const std::string& path);
 // `details` (with the datum) when given. --terrain FILE.glb adds that file's triangles
 // as the ground surface the markings drape onto.
 Scene loadScene(const ParsedArgs& p, std::vector<std::string>* details = nullptr);
-Scene loadSceneFile(const ParsedArgs& p, std::vector<std::string>* details = nullptr); // without --terrain
 GridOptions gridOptions(const ParsedArgs& p);
 // The same as the library's preparation options.
 PrepareOptions prepareOptions(const ParsedArgs& p);

@@ -37,7 +37,6 @@ struct PipelineDesc {
     uint32_t stencilBits = 0;
 };
 
-
 VkPipeline build(const Device& dev, VkPipelineLayout layout, const PipelineDesc& d, VkFormat format,
                  VkSampleCountFlagBits samples, VkFormat depthFormat) {
     VkShaderModule vert = createModule(dev, d.vert, d.vertBytes);
