@@ -339,7 +339,12 @@ struct FrameUniforms {
     uint firstFillLevel;
     uint fillLevelCount;
     uint longestFillList;
-    uint pad0, pad1, pad2;
+    // Draped on a multisampled target: 1, the host's depth is one sample of each pixel (a
+    // resolve's sample 0), and where it shows no ground other samples may.
+    uint surfaceOneSample;
+    // Draped: where in each pixel the host's ground depth was taken, from its corner (the
+    // centre, 0.5; a depth resolved from samples with SAMPLE_ZERO: sample 0's position).
+    vec2 surfaceSample;
     // Draped (markings.frag built with TM_DRAPE): where the host's depth z at framebuffer position f lies along
     // the ray d through f: eye + s d with s = depthRow2.w / (z dot(depthRow3.xyz, d) -
     // dot(depthRow2.xyz, d)), from the projection's depth and w rows (exact for any

@@ -5,10 +5,12 @@
 
 layout(set = 2, binding = kBindingSurfaceDepth) uniform sampler2D surfaceDepth;
 
-// The eye-relative point the depth z shows through framebuffer pixel q's centre; false
+// The eye-relative point the depth z shows through framebuffer pixel q (at the position
+// in it where the host's depth was taken: its centre, or a resolve's sample 0); false
 // where the host drew nothing there (its depth at infinity).
 bool surfacePoint(FrameUniforms frame, ivec2 q, float z, out vec3 r) {
-    vec3 d = frame.rayBase.xyz + (float(q.x) + 0.5) * frame.rayDx.xyz + (float(q.y) + 0.5) * frame.rayDy.xyz;
+    vec2 f = vec2(q) + frame.surfaceSample;
+    vec3 d = frame.rayBase.xyz + f.x * frame.rayDx.xyz + f.y * frame.rayDy.xyz;
     float s = frame.depthRow2.w / (z * dot(frame.depthRow3.xyz, d) - dot(frame.depthRow2.xyz, d));
     r = s * d;
     return z != frame.depthFar && s > 0.0 && !isinf(s);
@@ -113,7 +115,22 @@ bool drapeOnSurface(FrameUniforms frame, vec2 fragCoord) {
     drapePlane.farGround = false;
     float z0 = texelFetch(surfaceDepth, q, 0).r;
     vec3 r0;
-    if (!surfacePoint(frame, q, z0, r0)) return false;
+    if (!surfacePoint(frame, q, z0, r0)) {
+        // The one sample missed the ground but the pixel's others need not have (a horizon,
+        // the terrain's edge; the stencil keeps the markings off those that did): the
+        // surface is then the nearest neighbour's that has ground, below it first.
+        if (frame.surfaceOneSample == 0u) return false;
+        const ivec2 around[4] = ivec2[4](ivec2(0, 1), ivec2(0, -1), ivec2(1, 0), ivec2(-1, 0));
+        bool found = false;
+        for (int k = 0; k < 4 && !found; ++k) {
+            ivec2 n = q + around[k];
+            if (!inView(frame, n)) continue;
+            z0 = texelFetch(surfaceDepth, n, 0).r;
+            found = surfacePoint(frame, n, z0, r0);
+            if (found) q = n;
+        }
+        if (!found) return false;
+    }
     vec3 tx, ty, sx, sy, n = vec3(0.0, 0.0, 1.0);
     // A lone pixel of ground (both neighbours on either axis off it) keeps the level plane.
     bool bends = false;

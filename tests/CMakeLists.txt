@@ -222,6 +222,8 @@ gtest_discover_tests(tarmac_bitmap_tests PROPERTIES LABELS render)
 # flight, and the host's own polylines. It links the shared library, as a host does.
 add_executable(tarmac_api_tests test_api.cpp)
 target_link_libraries(tarmac_api_tests PRIVATE tarmac_example_device GTest::gtest_main)
+target_compile_definitions(tarmac_api_tests PRIVATE
+  TARMAC_TEST_APT_DAT="${PROJECT_SOURCE_DIR}/tests/data/apt/xplane_airports_test_apt.dat")
 target_compile_options(tarmac_api_tests PRIVATE ${TARMAC_WARNINGS})
 gtest_discover_tests(tarmac_api_tests PROPERTIES LABELS render)
 

@@ -3,9 +3,10 @@
 # that a developer's checkout (and CI's clone) has beside it. Without a second build and
 # run of the whole suite (CI's own fresh clone already proves the tracked files build):
 # 1. no source, build file, script or test names that folder;
-# 2. the tests that read data files (unit, sanitized, goldens, apt.dat, the shared glTF
-#    files) pass with the folder hidden: a mount namespace binds an empty folder over it,
-#    so the same paths reach nothing.
+# 2. the tests that read data files (unit, goldens, apt.dat, the shared glTF files; not
+#    the sanitized builds of the same unit tests, which read the same files) pass with the
+#    folder hidden: a mount namespace binds an empty folder over it, so the same paths
+#    reach nothing.
 # Usage: standalone_check.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$(cd "$1" && pwd)
@@ -20,9 +21,9 @@ if [ -n "$named" ]; then
     exit 1
 fi
 echo "standalone_check: no file names the shared folder"
-# Both runs: every unit and sanitized test, and the render tests that read data files.
+# Both runs: every unit test, and the render tests that read data files.
 run_data_tests='
-    ctest --test-dir "$1" -E "^Standalone\." --output-on-failure -L "unit|sanitized"
+    ctest --test-dir "$1" -E "^Standalone\." --output-on-failure -L "^unit$"
     ctest --test-dir "$1" -E "^Standalone\." --output-on-failure -R "^(Golden|Apt|Cli\.EveryShared|Loader)"
 '
 shared="$(dirname "$src")/shared"

@@ -7,8 +7,10 @@
 #include <atomic>
 #include <chrono>
 #include <cstring>
-#include <functional>
 #include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
 #include <thread>
 
 #include "example_device.h"
@@ -224,6 +226,10 @@ TEST_F(ApiHost, BadViewsAndPolylinesAreRefused) {
     draped.groundDepth = reinterpret_cast<VkImageView>(uintptr_t(1));
     msg = messageOf<tarmac::InputError>([&] { ctx->recordMarkings(cmd, frames.target, draped); });
     EXPECT_NE(msg.find("drape"), std::string::npos) << msg;
+    draped.groundDepthPosition = {1.5f, 0.5f}; // outside the pixel
+    msg = messageOf<tarmac::InputError>([&] { ctx->recordMarkings(cmd, frames.target, draped); });
+    EXPECT_NE(msg.find("groundDepthPosition"), std::string::npos) << msg;
+    EXPECT_THROW(tarmac::sampleZeroPosition(VK_SAMPLE_COUNT_16_BIT), tarmac::InputError);
     ctx->endFrame(cmd);
     example::endSubmitWait(d, cmd);
 }
@@ -244,6 +250,47 @@ TEST_F(ApiHost, HostPolylinesRenderWhereTheyLie) {
     // 1 m x 10 m seen from 22 m: a few hundred pixels of ink.
     EXPECT_GT(frames.ink(s), 100);
     EXPECT_LT(frames.ink(s), 3000);
+}
+
+// Every airport of the shared apt.dat test file (copied into tests/data) loads, prepares
+// and renders in one context, as a host that switches airports does: one device, the
+// pipelines built once, each scene replaced with the frame before still in flight. Seen
+// from 2 km straight above the datum (the first runway's or pad's first point), each
+// airport with markings shows some of them. `tarmac render` of a few of them is AptCli's.
+TEST_F(ApiHost, EverySharedAptDatAirportRendersInOneContext) {
+    const std::string path = TARMAC_TEST_APT_DAT;
+    std::ifstream in(path);
+    ASSERT_TRUE(in) << path;
+    std::vector<std::string> codes;
+    for (std::string line; std::getline(in, line);) {
+        std::istringstream row(line);
+        std::string code, field;
+        // Land airport, seaplane base, heliport: code, elevation, two unused, ICAO.
+        if (!(row >> code) || (code != "1" && code != "16" && code != "17")) continue;
+        for (int i = 0; i < 4; ++i) row >> field;
+        codes.push_back(field);
+    }
+    ASSERT_EQ(codes.size(), 32u);
+    auto ctx = tarmac::Context::create(example::hostDevice(d, 2));
+    Frames frames(d, *ctx, 2);
+    tarmac::ViewDesc above;
+    above.view = tarmac::lookAt({0, 0, 2000}, {0, 0.01, 0});
+    above.projection = tarmac::perspective(60, double(kWidth) / kHeight, 1, true);
+    above.viewport = {{0, 0}, {kWidth, kHeight}};
+    int drawn = 0;
+    for (const std::string& code : codes) {
+        tarmac::SceneData scene = tarmac::SceneData::load(path, code);
+        ctx->setScene(tarmac::prepareScene(scene));
+        uint32_t s = frames.render(above);
+        // Water runways draw nothing and place no datum.
+        if (scene.markingCount() == 0) continue;
+        EXPECT_TRUE(scene.datum().known) << code;
+        // (A 12 m helipad 2 km below covers a tenth of a pixel: some ink is all it promises.)
+        EXPECT_GT(frames.ink(s), 0.0) << code;
+        ++drawn;
+    }
+    // The other 15 have nothing tarmac draws: water, grass and dirt runways, bare pads.
+    EXPECT_EQ(drawn, 17) << "airports with markings";
 }
 
 // A scene replaced before every frame while the frames before are still on the GPU:

@@ -96,13 +96,16 @@ TEST(AptCli, EveryCommandHasHelpNamingAirport) {
     }
 }
 
-// Every airport of the file renders headless (default camera, validated), including
-// heliports and seaplane bases that have nothing tarmac draws.
-TEST(AptCli, All32SharedAirportsRender) {
+// Airports of the file render headless (default camera, validated): the first land
+// airport, a heliport and a seaplane base (which have nothing tarmac draws) and the last.
+// All 32 render in one process in ApiHost.EverySharedAptDatAirportRendersInOneContext
+// (a process each cost 35 s of the suite).
+TEST(AptCli, SharedAirportsOfEveryKindRender) {
     std::string dir = test::outputDir("apt-cli-all");
     std::ifstream in(sharedFile(), std::ios::binary);
-    std::vector<std::string> codes = aptDatAirports(in, sharedFile());
-    ASSERT_EQ(codes.size(), 32u);
+    std::vector<std::string> all = aptDatAirports(in, sharedFile());
+    ASSERT_EQ(all.size(), 32u);
+    const std::vector<std::string> codes = {all[0], all[2], all[6], all[31]};
     for (const std::string& code : codes) {
         test::RunResult r = test::runTarmac(
             {"render", sharedFile(), "--airport", code, "--size", "96x64", "--out", dir + "/" + code + ".png"});

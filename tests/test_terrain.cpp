@@ -285,7 +285,8 @@ TEST(Terrain, TheHillMatchesItsFunction) {
 }
 
 // An aircraft-shaped block (fuselage and wings) 3 m over the runway: no marking or region
-// paints on it (the ground's stencil bit), and around it the markings keep their error.
+// paints on it (the ground's stencil bit, per sample), and around it, edges included, the
+// markings keep their error.
 TEST(Terrain, NothingDrapesOnAnAircraft) {
     const Height h = [](glm::dvec2 p) { return 0.02 * p.x; };
     Scene s = airportOn(h);
@@ -300,6 +301,10 @@ TEST(Terrain, NothingDrapesOnAnAircraft) {
     std::vector<Shot> shots = {{"low 6 m", low}, {"approach 300 m", behind}};
     LayerRun run = measureLayers(s, shots, "terrain-aircraft", kWidth, kHeight);
     expectTargets(s, run, shots);
+    // Its edges too: the frame is multisampled (the scene has raised geometry), the ground
+    // drawn and its depth resolved before the aircraft, whose samples then keep the
+    // markings off themselves. Single-sampled the p99 was 0.293 at 300 m (0.063 now).
+    for (size_t i = 0; i < run.figures.size(); ++i) EXPECT_LE(run.figures[i].all.p99Error, 0.2) << shots[i].name;
     ASSERT_EQ(run.gpu.size(), shots.size());
     // Pixels whose rays all meet the aircraft: nothing at all.
     RaySurface surface(s);

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <deque>
+#include <map>
 #include <mutex>
+#include <tuple>
 
 #include "api/bridge.h"
 #include "gpu/memory_pool.h"
@@ -20,7 +23,10 @@ namespace {
 struct SceneGpu {
     std::shared_ptr<const ReadyScene::Impl> ready; // the method renderer reads it
     MethodRenderer method;
-    std::vector<PassPipelines> pipelines; // per target, by TargetId
+    // Per target, by TargetId: the context's shared pipelines, or for the bitmap (whose
+    // layout is its own) those in ownPipelines.
+    std::vector<const PassPipelines*> pipelines;
+    std::deque<PassPipelines> ownPipelines;
     DeferredUploads uploads;
     bool uploaded = false;
     uint64_t uploadFrame = UINT64_MAX; // the frame that ran the uploads
@@ -39,7 +45,7 @@ void destroyUploads(const Device& dev, SceneGpu& s) {
 }
 
 void destroySceneGpu(const Device& dev, SceneGpu& s) {
-    for (PassPipelines& p : s.pipelines) destroyPassPipelines(dev, p);
+    for (PassPipelines& p : s.ownPipelines) destroyPassPipelines(dev, p);
     destroyMethodRenderer(dev, s.method);
     destroyUploads(dev, s);
 }
@@ -106,6 +112,48 @@ struct Context::Impl {
         std::unique_ptr<SceneGpu> scene;
     };
     std::vector<Retired> retired;
+
+    // Layouts and pipelines every scene of a shader shares (all but the bitmap's), made
+    // at the first scene that needs them and kept to the end: a host that switches
+    // airports compiles no pipeline after the first (on lavapipe ten pipelines took
+    // 0.9 s a scene). Scenes are made on worker threads too, hence the lock.
+    struct PipelineKey {
+        MarkingShader shader;
+        size_t target;
+        bool clipBelowGround, terrain;
+        bool operator<(const PipelineKey& o) const {
+            return std::tie(shader, target, clipBelowGround, terrain) <
+                   std::tie(o.shader, o.target, o.clipBelowGround, o.terrain);
+        }
+    };
+    std::mutex sharedLock;
+    std::map<MarkingShader, PassLayouts> sharedLayouts;
+    std::map<PipelineKey, PassPipelines> sharedPipelines;
+
+    const PassLayouts* layoutsFor(Method method) {
+        if (method == Method::Bitmap) return nullptr;
+        std::lock_guard<std::mutex> hold(sharedLock);
+        MarkingShader shader = markingShader(method);
+        auto it = sharedLayouts.find(shader);
+        if (it == sharedLayouts.end()) it = sharedLayouts.emplace(shader, createPassLayouts(dev, shader)).first;
+        return &it->second;
+    }
+
+    // The scene's pipelines for the next target of `formats` it has none for.
+    void addPipelines(SceneGpu& s, const std::vector<TargetFormat>& formats) {
+        const size_t target = s.pipelines.size();
+        const Renderer& r = s.method.renderer;
+        if (r.ownsLayouts) {
+            s.ownPipelines.push_back(createPassPipelines(dev, r, formats[target]));
+            s.pipelines.push_back(&s.ownPipelines.back());
+            return;
+        }
+        std::lock_guard<std::mutex> hold(sharedLock);
+        PipelineKey key{r.shader, target, r.clipBelowGround, !r.terrainDraws.empty()};
+        auto it = sharedPipelines.find(key);
+        if (it == sharedPipelines.end()) it = sharedPipelines.emplace(key, createPassPipelines(dev, r, formats[target])).first;
+        s.pipelines.push_back(&it->second);
+    }
     uint64_t frames = 0; // frames begun
     int slot = -1;       // the slot of the frame being recorded, -1 between frames
     bool statsThisFrame = false;
@@ -124,6 +172,7 @@ struct Context::Impl {
         MethodOptions mo;
         mo.texelSize = options.bitmapTexel;
         Method method = internalMethod(options.method);
+        mo.layouts = layoutsFor(method);
         try {
             if (method == Method::Bitmap) {
                 createMethodRenderer(dev, scene, method, mo, s->method, framesInFlight);
@@ -147,7 +196,7 @@ struct Context::Impl {
                 createMethodRenderer(*worker, scene, method, mo, s->method, framesInFlight);
                 VK_CHECK(vkEndCommandBuffer(s->uploads.commands));
             }
-            for (const TargetFormat& t : forTargets) s->pipelines.push_back(createPassPipelines(dev, s->method.renderer, t));
+            while (s->pipelines.size() < forTargets.size()) addPipelines(*s, forTargets);
         } catch (...) {
             destroySceneGpu(dev, *s);
             throw;
@@ -189,8 +238,7 @@ struct Context::Impl {
 
     void adopt(std::unique_ptr<SceneGpu> s) {
         // Targets added while a worker built it.
-        while (s->pipelines.size() < targets.size())
-            s->pipelines.push_back(createPassPipelines(dev, s->method.renderer, targets[s->pipelines.size()]));
+        while (s->pipelines.size() < targets.size()) addPipelines(*s, targets);
         retire(std::move(current));
         current = std::move(s);
     }
@@ -291,6 +339,8 @@ Context::~Context() {
     vkDeviceWaitIdle(m.dev.device); // teardown: the host's frames that used tarmac must end
     m.retire(std::move(m.current));
     for (auto& r : m.retired) destroySceneGpu(m.dev, *r.scene);
+    for (auto& [key, p] : m.sharedPipelines) destroyPassPipelines(m.dev, p);
+    for (auto& [shader, l] : m.sharedLayouts) destroyPassLayouts(m.dev, l);
     vkDestroyCommandPool(m.dev.device, m.dev.commandPool, m.dev.allocator);
     m.dev.memoryPool.reset(); // its blocks: after every object in them
 }
@@ -319,8 +369,13 @@ TargetId Context::addTarget(const TargetDesc& t) {
     if (t.groundStencilBits != 0 && (!hasStencil(t.depthFormat) || t.groundStencilBits > 0xFF))
         throw InputError("tarmac target: groundStencilBits needs a depth format with 8 stencil bits, and bits within them");
     TargetFormat f{t.colorFormat, t.depthFormat, t.samples, internalOutput(t.output), t.groundStencilBits, t.drape};
-    if (m.current) m.current->pipelines.push_back(createPassPipelines(m.dev, m.current->method.renderer, f));
     m.targets.push_back(f);
+    try {
+        if (m.current) m.addPipelines(*m.current, m.targets);
+    } catch (...) {
+        m.targets.pop_back();
+        throw;
+    }
     return TargetId(m.targets.size() - 1);
 }
 
@@ -389,20 +444,25 @@ void recordView(Context::Impl& m, SceneGpu& s, TargetId target, const ViewDesc& 
     // The ground pass draws no tiles; a draped view's tile proofs would need the surface.
     setup.uniforms.tilesListed = marking && v.skipEmptyTiles && !v.groundDepth ? 1u : 0u;
     setup.uniforms.showSkippedTiles = v.showSkippedTiles ? 1u : 0u;
+    setup.uniforms.surfaceSample = glm::vec2(v.groundDepthPosition[0], v.groundDepthPosition[1]);
+    setup.uniforms.surfaceOneSample = t.samples != VK_SAMPLE_COUNT_1_BIT ? 1u : 0u;
     m.statsThisFrame |= v.collectStats;
     Renderer& renderer = s.method.renderer; // its slot's uniforms are the frame's
     uint32_t offset = writeView(renderer, uint32_t(m.slot), setup.uniforms);
-    record(renderer, s.pipelines[target], offset, setup.reversedDepth);
+    record(renderer, *s.pipelines[target], offset, setup.reversedDepth);
 }
 
 } // namespace
 
-void Context::recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc& view) {
+void Context::recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc& view, GroundParts parts) {
     Impl& m = *impl_;
     SceneGpu* s = m.drawable(target, "recordGround");
     if (!s) return;
+    const GroundDraws draws = parts == GroundParts::Surface  ? GroundDraws::Surface
+                              : parts == GroundParts::Raised ? GroundDraws::Raised
+                                                             : GroundDraws::All;
     recordView(m, *s, target, view, false, [&](Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {
-        recordGroundPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed);
+        recordGroundPass(cmd, r, p, uint32_t(m.slot), offset, view.viewport, reversed, draws);
     });
 }
 
@@ -411,9 +471,11 @@ void Context::recordMarkings(VkCommandBuffer cmd, TargetId target, const ViewDes
     SceneGpu* s = m.drawable(target, "recordMarkings");
     if (!s) return;
     if (view.groundDepth) {
+        for (float f : view.groundDepthPosition)
+            if (!(f >= 0.0f && f <= 1.0f)) throw InputError("recordMarkings: groundDepthPosition must lie in the pixel (0 to 1)");
         if (!m.targets[target].drape)
             throw InputError("recordMarkings: the view drapes on groundDepth, but its target was not added with drape");
-        if (!s->method.renderer.surfaceLayout)
+        if (!s->method.renderer.layouts.surfaceLayout)
             throw InputError("recordMarkings: only tarmac's method and brute force drape on a host's ground");
     }
     recordView(m, *s, target, view, true, [&](Renderer& r, const PassPipelines& p, uint32_t offset, bool reversed) {

@@ -167,4 +167,15 @@ Matrix perspective(double fovYDeg, double aspect, double near, bool reversedDept
     return toMatrix(frustumProjection(-t * aspect, t * aspect, -t, t, near, reversedDepth));
 }
 
+std::array<float, 2> sampleZeroPosition(VkSampleCountFlagBits samples) {
+    // The Vulkan specification's standard sample locations ("Multisampling"), sample 0.
+    switch (samples) {
+    case VK_SAMPLE_COUNT_1_BIT: return {0.5f, 0.5f};
+    case VK_SAMPLE_COUNT_2_BIT: return {0.75f, 0.75f};
+    case VK_SAMPLE_COUNT_4_BIT: return {0.375f, 0.125f};
+    case VK_SAMPLE_COUNT_8_BIT: return {0.5625f, 0.3125f};
+    default: throw InputError("sampleZeroPosition: " + std::to_string(samples) + " samples are not 1, 2, 4 or 8");
+    }
+}
+
 } // namespace tarmac

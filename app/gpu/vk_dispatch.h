@@ -31,6 +31,7 @@ extern "C" VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetInstanceProcAddr(VkInst
     X(vkGetPhysicalDeviceFeatures) \
     X(vkGetPhysicalDeviceFeatures2) \
     X(vkGetPhysicalDeviceFormatProperties) \
+    X(vkGetPhysicalDeviceImageFormatProperties) \
     X(vkGetPhysicalDeviceMemoryProperties) \
     X(vkGetPhysicalDeviceProperties) \
     X(vkGetPhysicalDeviceProperties2) \
@@ -222,6 +223,7 @@ void registerDevice(VkInstance instance, VkDevice device);
 #define vkGetPhysicalDeviceFeatures(handle, ...) (::tarmac::vkd::of(handle).vkGetPhysicalDeviceFeatures(handle __VA_OPT__(, ) __VA_ARGS__))
 #define vkGetPhysicalDeviceFeatures2(handle, ...) (::tarmac::vkd::of(handle).vkGetPhysicalDeviceFeatures2(handle __VA_OPT__(, ) __VA_ARGS__))
 #define vkGetPhysicalDeviceFormatProperties(handle, ...) (::tarmac::vkd::of(handle).vkGetPhysicalDeviceFormatProperties(handle __VA_OPT__(, ) __VA_ARGS__))
+#define vkGetPhysicalDeviceImageFormatProperties(handle, ...) (::tarmac::vkd::of(handle).vkGetPhysicalDeviceImageFormatProperties(handle __VA_OPT__(, ) __VA_ARGS__))
 #define vkGetPhysicalDeviceMemoryProperties(handle, ...) (::tarmac::vkd::of(handle).vkGetPhysicalDeviceMemoryProperties(handle __VA_OPT__(, ) __VA_ARGS__))
 #define vkGetPhysicalDeviceProperties(handle, ...) (::tarmac::vkd::of(handle).vkGetPhysicalDeviceProperties(handle __VA_OPT__(, ) __VA_ARGS__))
 #define vkGetPhysicalDeviceProperties2(handle, ...) (::tarmac::vkd::of(handle).vkGetPhysicalDeviceProperties2(handle __VA_OPT__(, ) __VA_ARGS__))

@@ -68,18 +68,28 @@ FrameLoopSettings hostedLoopSettings(const Device& dev, const Context& ctx, VkEx
     // single-sampled the ground pass costs a quarter of what it did with 4 samples.
     s.samples = ctx.sceneInfo().raisedGeometry ? multisampleCount(dev) : VK_SAMPLE_COUNT_1_BIT;
     s.reversedDepth = reversedDepth;
-    // Draped, the marking pass reads the ground's depth per pixel: one sample (a depth
-    // resolve would do for multisampling; not done yet), and the ground's stencil bit.
+    // Draped, the marking pass reads the ground's depth per pixel, and the ground's stencil
+    // bit. With raised geometry the frame is multisampled, as above: the ground's surface
+    // is drawn first and its depth resolved at sample 0 (at its standard position), and
+    // the raised geometry's samples (and the stencil bit they clear) then hide the markings
+    // sample by sample at its edges.
     s.drape = ctx.sceneInfo().terrain;
     if (s.drape) {
         // Float depth (reversed Z) keeps the ground point precise far away; Vulkan promises
         // D32S8 or D24S8 as a depth attachment, not both, and not as a sampled image.
-        s.depthFormat = VK_FORMAT_D32_SFLOAT_S8_UINT, s.samples = VK_SAMPLE_COUNT_1_BIT;
+        s.depthFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;
         VkFormatProperties fp;
         vkGetPhysicalDeviceFormatProperties(dev.physical, s.depthFormat, &fp);
         const VkFormatFeatureFlags want = VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
         if ((fp.optimalTilingFeatures & want) != want)
             throw UnsupportedError("this device cannot render and sample D32_SFLOAT_S8_UINT depth, which draping on terrain needs");
+        VkImageFormatProperties ifp{};
+        const bool multisampled =
+            s.samples != VK_SAMPLE_COUNT_1_BIT && dev.properties.limits.standardSampleLocations &&
+            vkGetPhysicalDeviceImageFormatProperties(dev.physical, s.depthFormat, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL,
+                                                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, 0, &ifp) == VK_SUCCESS &&
+            (ifp.sampleCounts & s.samples);
+        if (!multisampled) s.samples = VK_SAMPLE_COUNT_1_BIT;
     }
     std::array<float, 3> g = s.drape ? ctx.skyColor() : ctx.groundColor();
     s.clearColor = output == HostedOutput::Coverage        ? glm::vec4(0, 0, 0, 1)
@@ -100,11 +110,18 @@ TargetDesc hostedTarget(const FrameLoopSettings& s, HostedOutput output) {
 
 FrameRecorder recordViews(Context& ctx, TargetId target, const FrameLoop& loop, std::vector<ViewDesc> views) {
     return [&ctx, &loop, target, views = std::move(views)](VkCommandBuffer cmd, uint32_t slot, FramePhase phase) mutable {
-        for (ViewDesc& v : views) v.groundDepth = loop.slots[slot].target.depthSampled;
+        const bool split = splitsGround(loop.settings);
+        for (ViewDesc& v : views) {
+            v.groundDepth = loop.slots[slot].target.depthSampled;
+            v.groundDepthPosition = sampleZeroPosition(split ? loop.settings.samples : VK_SAMPLE_COUNT_1_BIT);
+        }
         switch (phase) {
         case FramePhase::Begin: ctx.beginFrame(cmd, slot); break;
         case FramePhase::Ground:
-            for (const ViewDesc& v : views) ctx.recordGround(cmd, target, v);
+            for (const ViewDesc& v : views) ctx.recordGround(cmd, target, v, split ? GroundParts::Surface : GroundParts::All);
+            break;
+        case FramePhase::Raised:
+            for (const ViewDesc& v : views) ctx.recordGround(cmd, target, v, GroundParts::Raised);
             break;
         case FramePhase::Markings:
             for (const ViewDesc& v : views) ctx.recordMarkings(cmd, target, v);

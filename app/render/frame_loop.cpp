@@ -32,8 +32,11 @@ void createTargets(FrameLoop& loop) {
         t.samples = s.samples;
         if (s.samples != VK_SAMPLE_COUNT_1_BIT)
             t.msaa = createColorImage(*loop.dev, s.extent, s.outputFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 1, s.samples);
-        t.depth = createDepthImage(*loop.dev, s.extent, s.depthFormat, s.samples, s.drape ? VK_IMAGE_USAGE_SAMPLED_BIT : 0);
-        if (s.drape) t.depthSampled = createDepthSampleView(*loop.dev, t.depth);
+        const bool split = splitsGround(s);
+        t.depth = createDepthImage(*loop.dev, s.extent, s.depthFormat, s.samples,
+                                   s.drape && !split ? VK_IMAGE_USAGE_SAMPLED_BIT : 0);
+        if (split) t.groundDepth = createDepthImage(*loop.dev, s.extent, s.depthFormat, VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_USAGE_SAMPLED_BIT);
+        if (s.drape) t.depthSampled = createDepthSampleView(*loop.dev, split ? t.groundDepth : t.depth);
         t.output = createColorImage(*loop.dev, s.extent, s.outputFormat,
                                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
         slot.readback = createHostBuffer(*loop.dev, readbackSize(s.extent, s.outputFormat), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -46,6 +49,7 @@ void destroyTargets(FrameLoop& loop) {
         destroyImage(*loop.dev, s.target.output);
         vkDestroyImageView(loop.dev->device, s.target.depthSampled, loop.dev->allocator);
         s.target.depthSampled = VK_NULL_HANDLE;
+        destroyImage(*loop.dev, s.target.groundDepth);
         destroyImage(*loop.dev, s.target.depth);
         destroyImage(*loop.dev, s.target.msaa);
     }
@@ -83,6 +87,14 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     const VkImageLayout depthLayout =
         stencil ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     const bool drape = t.depthSampled != VK_NULL_HANDLE;
+    // Split (draped, multisampled): the marking rendering reads groundDepth, not the
+    // attachment, which stays writable for the raised geometry drawn there.
+    const bool split = t.groundDepth.image != VK_NULL_HANDLE;
+    const bool readsAttachment = drape && !split;
+    // A depth resolve runs at the end of the rendering: the specification puts it in the
+    // colour output stage with colour writes; both stages are named here.
+    const VkPipelineStageFlags2 resolveStage = attach | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    const VkAccessFlags2 resolveWrite = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     record(cmd, slot, FramePhase::Begin);
     vkCmdResetQueryPool(cmd, loop.timestamps, q, kTimestampsPerSlot);
     // Last frame's copy or blit read the output; this frame overwrites every image, so
@@ -95,6 +107,9 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     if (msaa)
         transition(cmd, {{t.output.image, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED,
                           attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}});
+    if (split) // last frame's marking rendering sampled it
+        transition(cmd, {{t.groundDepth.image, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                          VK_IMAGE_LAYOUT_UNDEFINED, resolveStage, resolveWrite, depthLayout, depthAspect}});
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, loop.timestamps, q);
 
     VkRenderingAttachmentInfo colorInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -117,20 +132,32 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     ri.pColorAttachments = &colorInfo;
     ri.pDepthAttachment = &depthInfo;
     if (stencil) ri.pStencilAttachment = &depthInfo;
+    if (split) { // the surface's depth alone, at sample 0 (a resolve every device has)
+        depthInfo.resolveMode = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+        depthInfo.resolveImageView = t.groundDepth.view;
+        depthInfo.resolveImageLayout = depthLayout;
+    }
     vkCmdBeginRendering(cmd, &ri);
     record(cmd, slot, FramePhase::Ground);
     vkCmdEndRendering(cmd);
+    depthInfo.resolveMode = VK_RESOLVE_MODE_NONE;
+    depthInfo.resolveImageView = VK_NULL_HANDLE;
     vkCmdWriteTimestamp2(cmd, attach, loop.timestamps, q + 1);
 
     // The marking rendering blends over the ground's colour and tests against its depth;
     // draped, it also reads that depth in its fragment shader (read-only both ways).
-    const VkImageLayout markingDepthLayout = drape ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL : depthLayout;
+    // Split, the raised geometry drawn there writes it, and the resolved ground is read.
+    const VkImageLayout markingDepthLayout = readsAttachment ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL : depthLayout;
     transition(cmd, {{color, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                       attach, colorRW, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
                      {t.depth.image, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthLayout,
-                      tests | (drape ? VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT : VK_PIPELINE_STAGE_2_NONE),
-                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | (drape ? VK_ACCESS_2_SHADER_SAMPLED_READ_BIT : VK_ACCESS_2_NONE),
+                      tests | (readsAttachment ? VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT : VK_PIPELINE_STAGE_2_NONE),
+                      (readsAttachment ? VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT
+                                       : depthRW),
                       markingDepthLayout, depthAspect}});
+    if (split)
+        transition(cmd, {{t.groundDepth.image, resolveStage, resolveWrite, depthLayout, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, depthAspect}});
     depthInfo.imageLayout = markingDepthLayout;
     colorInfo.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     if (msaa) {
@@ -140,8 +167,9 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
         colorInfo.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     }
     depthInfo.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    depthInfo.storeOp = drape ? VK_ATTACHMENT_STORE_OP_NONE : VK_ATTACHMENT_STORE_OP_DONT_CARE; // NONE: no write where it is also read
+    depthInfo.storeOp = readsAttachment ? VK_ATTACHMENT_STORE_OP_NONE : VK_ATTACHMENT_STORE_OP_DONT_CARE; // NONE: no write where it is also read
     vkCmdBeginRendering(cmd, &ri);
+    if (split) record(cmd, slot, FramePhase::Raised);
     record(cmd, slot, FramePhase::Markings);
     vkCmdEndRendering(cmd);
     vkCmdWriteTimestamp2(cmd, attach, loop.timestamps, q + 2);
@@ -160,8 +188,6 @@ VkSampleCountFlagBits multisampleCount(const Device& dev) {
 }
 
 void createFrameLoop(const Device& dev, const FrameLoopSettings& settings, FrameLoop& loop) {
-    if (settings.drape && settings.samples != VK_SAMPLE_COUNT_1_BIT)
-        throw std::logic_error("createFrameLoop: a draped loop samples its depth, so it is single-sampled");
     loop.dev = &dev;
     loop.settings = settings;
     VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};

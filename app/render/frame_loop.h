@@ -28,7 +28,11 @@ struct FrameTarget {
     VkExtent2D extent{};
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     Image msaa, depth, output;
-    VkImageView depthSampled = VK_NULL_HANDLE; // draped: depth's depth aspect, read by the marking rendering
+    // Draped and multisampled: the ground rendering's depth resolved (sample 0) before any
+    // raised geometry is drawn, so it holds the ground alone.
+    Image groundDepth;
+    // Draped: the depth aspect the marking rendering reads (depth's, or groundDepth's).
+    VkImageView depthSampled = VK_NULL_HANDLE;
 };
 
 struct FrameLoopSettings {
@@ -39,9 +43,17 @@ struct FrameLoopSettings {
     bool reversedDepth = false;     // clear depth to 0 (reversed Z) or 1
     glm::vec4 clearColor{0, 0, 0, 1}; // linear
     // The markings drape on the ground the ground rendering drew: the marking rendering
-    // reads its depth (read-only attachment, and sampled through depthSampled; single-sampled).
+    // reads its depth through depthSampled. Single-sampled, that is the depth attachment
+    // itself, read-only both ways. Multisampled, the ground rendering draws the ground's
+    // surface alone and resolves its depth (sample 0) into groundDepth; raised geometry is
+    // drawn at the start of the marking rendering (FramePhase::Raised), so its samples
+    // hide the markings at its edges, where a single sample could not.
     bool drape = false;
 };
+
+// The ground rendering draws the surface alone and the marking rendering the raised
+// geometry (FramePhase::Raised) first.
+inline bool splitsGround(const FrameLoopSettings& s) { return s.drape && s.samples != VK_SAMPLE_COUNT_1_BIT; }
 
 struct FrameLoopSlot {
     VkCommandBuffer commands = VK_NULL_HANDLE;
@@ -81,8 +93,9 @@ public:
 };
 
 // What the caller records into a frame, at each of its points: before the renderings,
-// inside the ground one, inside the marking one, after them.
-enum class FramePhase { Begin, Ground, Markings, End };
+// inside the ground one, inside the marking one (raised geometry first, where the loop
+// splitsGround), after them.
+enum class FramePhase { Begin, Ground, Raised, Markings, End };
 using FrameRecorder = std::function<void(VkCommandBuffer cmd, uint32_t slot, FramePhase phase)>;
 
 struct FrameLoop {

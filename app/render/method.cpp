@@ -7,21 +7,33 @@
 
 namespace tarmac {
 
+MarkingShader markingShader(Method method) {
+    switch (method) {
+    case Method::Tarmac:
+    case Method::Brute: return MarkingShader::Tarmac;
+    case Method::Empty: return MarkingShader::Empty;
+    case Method::Seed: return MarkingShader::Seed;
+    case Method::Bitmap: return MarkingShader::Bitmap;
+    }
+    return MarkingShader::Tarmac;
+}
+
 void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method method, const MethodOptions& options,
                           MethodRenderer& m, uint32_t framesInFlight) {
     m.method = method;
     m.scene = &scene;
     RendererOptions ro;
     ro.framesInFlight = framesInFlight;
+    ro.shader = markingShader(method);
+    if (method != Method::Bitmap) ro.layouts = options.layouts;
     auto start = std::chrono::steady_clock::now();
     switch (method) {
     case Method::Tarmac: break;
     case Method::Brute: m.variant = gpu::kVariantBruteForce; break;
-    case Method::Empty: ro.shader = MarkingShader::Empty; break;
+    case Method::Empty: break;
     case Method::Seed: {
         m.ownScene = std::make_unique<PreparedScene>(prepareSeedScene(scene));
         m.scene = m.ownScene.get();
-        ro.shader = MarkingShader::Seed;
         char buf[64];
         std::snprintf(buf, sizeof buf, "chord-only cells of %g m", m.scene->grid.levels[0].cellSize);
         m.setting = buf;
@@ -29,7 +41,6 @@ void createMethodRenderer(const Device& dev, const PreparedScene& scene, Method 
     }
     case Method::Bitmap: {
         createBitmap(dev, scene, options.texelSize, m.bitmap);
-        ro.shader = MarkingShader::Bitmap;
         ro.extraLayout = m.bitmap.layout;
         ro.extraSet = m.bitmap.set;
         m.gpuBytes += m.bitmap.bytes;

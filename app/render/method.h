@@ -16,7 +16,13 @@ enum class Method { Seed, Tarmac, Brute, Bitmap, Empty };
 
 struct MethodOptions {
     double texelSize = 0.1; // metres, the bitmap's finest texel
+    // Made by the caller for markingShader(method), kept past the renderer (not for the
+    // bitmap, whose set 2 is its own textures): see RendererOptions::layouts.
+    const PassLayouts* layouts = nullptr;
 };
+
+// The marking shader a method's pass runs.
+MarkingShader markingShader(Method method);
 
 // One method's GPU objects. `scene` is what it renders: the caller's, or its own (the
 // seed lists segments by chord alone, so it prepares a grid of its own).

@@ -13,6 +13,70 @@
 
 namespace tarmac {
 
+PassLayouts createPassLayouts(const Device& dev, MarkingShader shader, VkDescriptorSetLayout extraLayout) {
+    PassLayouts l;
+    try {
+    const uint32_t bindingIds[] = {gpu::kBindingFrame,    gpu::kBindingSegments, gpu::kBindingMarkings,
+                                   gpu::kBindingCellTable, gpu::kBindingCellLists, gpu::kBindingLevels,
+                                   gpu::kBindingStats,     gpu::kBindingTileLists, gpu::kBindingFillPieces,
+                                   gpu::kBindingFillRegions};
+    constexpr uint32_t kSetBindings = std::size(bindingIds);
+    VkDescriptorSetLayoutBinding bindings[kSetBindings]{};
+    for (uint32_t i = 0; i < kSetBindings; ++i) {
+        bindings[i].binding = bindingIds[i];
+        bool frame = bindingIds[i] == gpu::kBindingFrame;
+        bindings[i].descriptorType = frame ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        bindings[i].descriptorCount = 1;
+        // The tiles' vertex shader reads the frame and the tile lists.
+        bool vertex = frame || bindingIds[i] == gpu::kBindingTileLists;
+        bindings[i].stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT | (vertex ? VK_SHADER_STAGE_VERTEX_BIT : 0);
+    }
+    VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    li.bindingCount = kSetBindings;
+    li.pBindings = bindings;
+    VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &l.setLayout));
+    VkDescriptorSetLayoutBinding texture{gpu::kBindingMaterialTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    li.bindingCount = 1;
+    li.pBindings = &texture;
+    VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &l.materialLayout));
+    // Tarmac's own pass has no extra set: its set 2 is the draped pass's host depth.
+    VkDescriptorSetLayout extra = extraLayout;
+    if (!extra && shader == MarkingShader::Tarmac) {
+        VkDescriptorSetLayoutBinding depth{gpu::kBindingSurfaceDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                           VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+        li.pBindings = &depth;
+        VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &l.surfaceLayout));
+        extra = l.surfaceLayout;
+        VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+        si.magFilter = si.minFilter = VK_FILTER_NEAREST;
+        si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        VK_CHECK(vkCreateSampler(dev.device, &si, dev.allocator, &l.surfaceSampler));
+    }
+    VkDescriptorSetLayout layouts[3] = {l.setLayout, l.materialLayout, extra};
+    VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GroundPush)};
+    VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    pli.setLayoutCount = extra ? 3 : 2;
+    pli.pSetLayouts = layouts;
+    pli.pushConstantRangeCount = 1;
+    pli.pPushConstantRanges = &push;
+    VK_CHECK(vkCreatePipelineLayout(dev.device, &pli, dev.allocator, &l.pipelineLayout));
+    } catch (...) {
+        destroyPassLayouts(dev, l);
+        throw;
+    }
+    return l;
+}
+
+void destroyPassLayouts(const Device& dev, PassLayouts& l) {
+    vkDestroyPipelineLayout(dev.device, l.pipelineLayout, dev.allocator);
+    vkDestroySampler(dev.device, l.surfaceSampler, dev.allocator);
+    vkDestroyDescriptorSetLayout(dev.device, l.surfaceLayout, dev.allocator);
+    vkDestroyDescriptorSetLayout(dev.device, l.materialLayout, dev.allocator);
+    vkDestroyDescriptorSetLayout(dev.device, l.setLayout, dev.allocator);
+    l = {};
+}
+
 void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, const RendererOptions& options) {
     const VkBufferUsageFlags ssbo = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     // Each buffer is bound whole: refuse, before anything is made, a scene this device
@@ -54,60 +118,17 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
     const VkDeviceSize align = std::max<VkDeviceSize>(dev.properties.limits.minUniformBufferOffsetAlignment, 16);
     r.uniformStride = (sizeof(gpu::FrameUniforms) + align - 1) / align * align;
 
-    const uint32_t bindingIds[] = {gpu::kBindingFrame,    gpu::kBindingSegments, gpu::kBindingMarkings,
-                                   gpu::kBindingCellTable, gpu::kBindingCellLists, gpu::kBindingLevels,
-                                   gpu::kBindingStats,     gpu::kBindingTileLists, gpu::kBindingFillPieces,
-                                   gpu::kBindingFillRegions};
-    constexpr uint32_t kSetBindings = std::size(bindingIds);
-    VkDescriptorSetLayoutBinding bindings[kSetBindings]{};
-    for (uint32_t i = 0; i < kSetBindings; ++i) {
-        bindings[i].binding = bindingIds[i];
-        bool frame = bindingIds[i] == gpu::kBindingFrame;
-        bindings[i].descriptorType = frame ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        bindings[i].descriptorCount = 1;
-        // The tiles' vertex shader reads the frame and the tile lists.
-        bool vertex = frame || bindingIds[i] == gpu::kBindingTileLists;
-        bindings[i].stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT | (vertex ? VK_SHADER_STAGE_VERTEX_BIT : 0);
-    }
-    VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    li.bindingCount = kSetBindings;
-    li.pBindings = bindings;
-    VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &r.setLayout));
-    VkDescriptorSetLayoutBinding texture{gpu::kBindingMaterialTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    li.bindingCount = 1;
-    li.pBindings = &texture;
-    VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &r.materialLayout));
-    // Tarmac's own pass has no extra set: its set 2 is the draped pass's host depth.
-    VkDescriptorSetLayout extra = options.extraLayout;
-    if (!extra && options.shader == MarkingShader::Tarmac) {
-        VkDescriptorSetLayoutBinding depth{gpu::kBindingSurfaceDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                           VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-        li.pBindings = &depth;
-        VK_CHECK(vkCreateDescriptorSetLayout(dev.device, &li, dev.allocator, &r.surfaceLayout));
-        extra = r.surfaceLayout;
-        VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-        si.magFilter = si.minFilter = VK_FILTER_NEAREST;
-        si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-        VK_CHECK(vkCreateSampler(dev.device, &si, dev.allocator, &r.surfaceSampler));
-    }
-    VkDescriptorSetLayout layouts[3] = {r.setLayout, r.materialLayout, extra};
-    VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GroundPush)};
-    VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    pli.setLayoutCount = extra ? 3 : 2;
-    pli.pSetLayouts = layouts;
-    pli.pushConstantRangeCount = 1;
-    pli.pPushConstantRanges = &push;
-    VK_CHECK(vkCreatePipelineLayout(dev.device, &pli, dev.allocator, &r.pipelineLayout));
+    r.layouts = options.layouts ? *options.layouts : createPassLayouts(dev, options.shader, options.extraLayout);
+    r.ownsLayouts = !options.layouts;
     r.extraSet = options.extraSet;
-    createGround(dev, scene, r.materialLayout, r.ground);
+    createGround(dev, scene, r.layouts.materialLayout, r.ground);
     r.flatDraws = scene.flatDraws;
     r.raisedDraws = scene.raisedDraws;
     r.terrainDraws = scene.terrainDraws;
     r.clipBelowGround = r.terrainDraws.empty(); // over terrain, its depth hides what is under it
     r.discardBelowGround = r.clipBelowGround && !dev.clipDistance;
 
-    const uint32_t surfaceSets = r.surfaceLayout ? slots * kMaxViewsPerFrame : 0;
+    const uint32_t surfaceSets = r.layouts.surfaceLayout ? slots * kMaxViewsPerFrame : 0;
     VkDescriptorPoolSize sizes[3] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, slots},
                                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * slots},
                                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, surfaceSets}};
@@ -124,11 +145,11 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
         VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
         ai.descriptorPool = r.descriptorPool;
         ai.descriptorSetCount = 1;
-        ai.pSetLayouts = &r.setLayout;
+        ai.pSetLayouts = &r.layouts.setLayout;
         VK_CHECK(vkAllocateDescriptorSets(dev.device, &ai, &slot.set));
-        if (r.surfaceLayout) {
+        if (r.layouts.surfaceLayout) {
             VkDescriptorSetLayout same[kMaxViewsPerFrame];
-            std::fill(std::begin(same), std::end(same), r.surfaceLayout);
+            std::fill(std::begin(same), std::end(same), r.layouts.surfaceLayout);
             ai.descriptorSetCount = kMaxViewsPerFrame;
             ai.pSetLayouts = same;
             VK_CHECK(vkAllocateDescriptorSets(dev.device, &ai, slot.surfaceSets));
@@ -149,7 +170,7 @@ void createRenderer(const Device& dev, const PreparedScene& scene, Renderer& r, 
             writes[i].dstSet = slot.set;
             writes[i].dstBinding = buffers[i].first;
             writes[i].descriptorCount = 1;
-            writes[i].descriptorType = bindings[i].descriptorType;
+            writes[i].descriptorType = frame ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
             writes[i].pBufferInfo = &infos[i];
         }
         vkUpdateDescriptorSets(dev.device, n, writes, 0, nullptr);
@@ -181,11 +202,7 @@ void destroyRenderer(const Device& dev, Renderer& r) {
     }
     vkDestroyDescriptorPool(dev.device, r.descriptorPool, dev.allocator);
     destroyGround(dev, r.ground);
-    vkDestroyPipelineLayout(dev.device, r.pipelineLayout, dev.allocator);
-    vkDestroySampler(dev.device, r.surfaceSampler, dev.allocator);
-    vkDestroyDescriptorSetLayout(dev.device, r.surfaceLayout, dev.allocator);
-    vkDestroyDescriptorSetLayout(dev.device, r.materialLayout, dev.allocator);
-    vkDestroyDescriptorSetLayout(dev.device, r.setLayout, dev.allocator);
+    if (r.ownsLayouts) destroyPassLayouts(dev, r.layouts);
     destroyBuffer(dev, r.fillRegions);
     destroyBuffer(dev, r.fillPieces);
     destroyBuffer(dev, r.levels);
@@ -205,21 +222,21 @@ PassPipelines createPassPipelines(const Device& dev, const Renderer& r, const Ta
     PassPipelines p;
     p.target = target;
     try {
-        p.flat = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Flat, target);
-        p.raised = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Raised, target, r.clipBelowGround);
-        if (!r.terrainDraws.empty()) p.terrain = createGroundPipeline(dev, r.pipelineLayout, GroundKind::Terrain, target);
-        if (target.drape && r.surfaceLayout)
-            p.markingDraped = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Draped);
-        p.marking = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Reached);
+        p.flat = createGroundPipeline(dev, r.layouts.pipelineLayout, GroundKind::Flat, target);
+        p.raised = createGroundPipeline(dev, r.layouts.pipelineLayout, GroundKind::Raised, target, r.clipBelowGround);
+        if (!r.terrainDraws.empty()) p.terrain = createGroundPipeline(dev, r.layouts.pipelineLayout, GroundKind::Terrain, target);
+        if (target.drape && r.layouts.surfaceLayout)
+            p.markingDraped = createMarkingPipeline(dev, r.layouts.pipelineLayout, target, r.shader, TileClass::Draped);
+        p.marking = createMarkingPipeline(dev, r.layouts.pipelineLayout, target, r.shader, TileClass::Reached);
         if (r.shader == MarkingShader::Tarmac) {
-            p.markingUnreached = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Unreached);
-            p.markingSky = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Sky);
-            p.markingFilled = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::Filled);
-            p.markingFillsWhole = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedFillsWhole);
+            p.markingUnreached = createMarkingPipeline(dev, r.layouts.pipelineLayout, target, r.shader, TileClass::Unreached);
+            p.markingSky = createMarkingPipeline(dev, r.layouts.pipelineLayout, target, r.shader, TileClass::Sky);
+            p.markingFilled = createMarkingPipeline(dev, r.layouts.pipelineLayout, target, r.shader, TileClass::Filled);
+            p.markingFillsWhole = createMarkingPipeline(dev, r.layouts.pipelineLayout, target, r.shader, TileClass::ReachedFillsWhole);
             if (pointTiles(dev, target.samples)) {
-                p.markingPoints = createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedPoints);
+                p.markingPoints = createMarkingPipeline(dev, r.layouts.pipelineLayout, target, r.shader, TileClass::ReachedPoints);
                 p.markingFillsWholePoints =
-                    createMarkingPipeline(dev, r.pipelineLayout, target, r.shader, TileClass::ReachedFillsWholePoints);
+                    createMarkingPipeline(dev, r.layouts.pipelineLayout, target, r.shader, TileClass::ReachedFillsWholePoints);
             }
         }
     } catch (...) {
@@ -291,7 +308,7 @@ void bindView(VkCommandBuffer cmd, const Renderer& r, uint32_t slot, uint32_t vi
     VkCompareOp op = marking ? (reversedDepth ? VK_COMPARE_OP_GREATER_OR_EQUAL : VK_COMPARE_OP_LESS_OR_EQUAL)
                              : (reversedDepth ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS);
     vkCmdSetDepthCompareOp(cmd, op);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &r.slots[slot].set, 1,
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layouts.pipelineLayout, 0, 1, &r.slots[slot].set, 1,
                             &viewOffset);
 }
 
@@ -301,9 +318,9 @@ void drawGround(VkCommandBuffer cmd, const Renderer& r, const std::vector<Ground
         gpu::GroundPush push = r.ground.materialPush[m];
         push.raised = raised ? 1u : 0u;
         push.clipBelowGround = raised && r.discardBelowGround ? 1u : 0u;
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 1, 1, &r.ground.materialSets[m], 0,
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layouts.pipelineLayout, 1, 1, &r.ground.materialSets[m], 0,
                                 nullptr);
-        vkCmdPushConstants(cmd, r.pipelineLayout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+        vkCmdPushConstants(cmd, r.layouts.pipelineLayout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
         vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, 0, 0);
     }
 }
@@ -311,22 +328,23 @@ void drawGround(VkCommandBuffer cmd, const Renderer& r, const std::vector<Ground
 } // namespace
 
 void recordGroundPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelines& p, uint32_t slot, uint32_t viewOffset,
-                      const VkRect2D& viewport, bool reversedDepth) {
-    if (r.flatDraws.empty() && r.raisedDraws.empty() && r.terrainDraws.empty()) return;
+                      const VkRect2D& viewport, bool reversedDepth, GroundDraws parts) {
+    const bool surface = parts != GroundDraws::Raised, raised = parts != GroundDraws::Surface;
+    if ((!surface || (r.flatDraws.empty() && r.terrainDraws.empty())) && (!raised || r.raisedDraws.empty())) return;
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &r.ground.vertices.buffer, &offset);
     vkCmdBindIndexBuffer(cmd, r.ground.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-    if (!r.flatDraws.empty()) {
+    if (surface && !r.flatDraws.empty()) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.flat);
         bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, false);
         drawGround(cmd, r, r.flatDraws, false);
     }
-    if (!r.raisedDraws.empty()) {
+    if (raised && !r.raisedDraws.empty()) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.raised);
         bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, false);
         drawGround(cmd, r, r.raisedDraws, true);
     }
-    if (!r.terrainDraws.empty()) {
+    if (surface && !r.terrainDraws.empty()) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.terrain);
         bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, false);
         drawGround(cmd, r, r.terrainDraws, true);
@@ -338,16 +356,21 @@ void recordMarkingPass(VkCommandBuffer cmd, const Device& dev, Renderer& r, cons
     if (surface.depth) {
         // The slot's set for this view: the slot's last frame is done with it (beginSlot).
         VkDescriptorSet set = r.slots.at(slot).surfaceSets[viewOffset / r.uniformStride];
-        writeImageDescriptor(dev, set, gpu::kBindingSurfaceDepth, r.surfaceSampler, surface.depth, surface.layout);
+        writeImageDescriptor(dev, set, gpu::kBindingSurfaceDepth, r.layouts.surfaceSampler, surface.depth, surface.layout);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingDraped);
         bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, true);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 2, 1, &set, 0, nullptr);
+        // Where the target's stencil marks the ground, it alone says where ground shows.
+        // Multisampled, a pixel's samples lie at other depths than its centre (a tenth of
+        // the distance apart on a grazing slope): tested against the centre's depth, its
+        // nearer samples would lose their markings.
+        if (p.target.groundStencil != 0) vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_ALWAYS);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layouts.pipelineLayout, 2, 1, &set, 0, nullptr);
         return vkCmdDraw(cmd, 3, 1, 0, 0);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.marking);
     bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, true);
     if (r.extraSet)
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 2, 1, &r.extraSet, 0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layouts.pipelineLayout, 2, 1, &r.extraSet, 0, nullptr);
     if (!p.markingUnreached) return vkCmdDraw(cmd, 3, 1, 0, 0);
     // The view's tiles: those a marking may reach through the whole pass, the rest (listed
     // after them) through its variant without lookups. Unlisted (statistics, brute force,

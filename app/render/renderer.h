@@ -44,6 +44,19 @@ struct FrameSlot {
     VkDescriptorSet surfaceSets[kMaxViewsPerFrame]{};
 };
 
+// A pass's layouts: set 0 (frame and scene), set 1 (a material's texture), set 2 (the
+// draped pass's host depth, or the caller's extra set). The same for every scene of a
+// shader, so a context makes them once and its scenes share pipelines made with them.
+struct PassLayouts {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE, materialLayout = VK_NULL_HANDLE, surfaceLayout = VK_NULL_HANDLE;
+    VkSampler surfaceSampler = VK_NULL_HANDLE; // unused by texelFetch, but a combined sampler needs one
+    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+};
+// `extraLayout`: set 2 for a shader that reads more than the scene (the bitmap's
+// textures); without one, tarmac's shader gets the draped pass's host depth there.
+PassLayouts createPassLayouts(const Device& dev, MarkingShader shader, VkDescriptorSetLayout extraLayout = VK_NULL_HANDLE);
+void destroyPassLayouts(const Device& dev, PassLayouts& l);
+
 struct RendererOptions {
     MarkingShader shader = MarkingShader::Tarmac;
     // Set 2 of the marking pass, for a shader that reads more than the scene (the
@@ -51,17 +64,17 @@ struct RendererOptions {
     VkDescriptorSetLayout extraLayout = VK_NULL_HANDLE;
     VkDescriptorSet extraSet = VK_NULL_HANDLE;
     uint32_t framesInFlight = 2;
+    // Layouts made for `shader` (without an extra layout) by the caller, who keeps them
+    // past the renderer: its pipelines then serve every renderer made with them.
+    const PassLayouts* layouts = nullptr;
 };
 
 struct Renderer {
     Buffer segments, markings, cellTable, cellLists, levels, fillPieces, fillRegions;
     GroundResources ground;
     MarkingShader shader = MarkingShader::Tarmac;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;      // set 0: frame and scene
-    VkDescriptorSetLayout materialLayout = VK_NULL_HANDLE; // set 1: material texture
-    VkDescriptorSetLayout surfaceLayout = VK_NULL_HANDLE;  // set 2 of tarmac's draped pass: the host's depth
-    VkSampler surfaceSampler = VK_NULL_HANDLE;             // unused by texelFetch, but a combined sampler needs one
-    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+    PassLayouts layouts;
+    bool ownsLayouts = true; // false: RendererOptions::layouts, the caller's
     VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
     std::vector<FrameSlot> slots;
     VkDeviceSize uniformStride = 0;
@@ -110,8 +123,12 @@ uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniform
 // Inside a rendering whose attachments match p.target: the scene's ground triangles, and
 // the marking pass over them. `viewport` is the view's rectangle in the attachments;
 // `reversedDepth` says which way the view's depth runs (the compare op).
+// `parts`: all of the scene's ground, its surface alone (flat and terrain: what markings
+// drape on) or its raised geometry alone (drawn after it, that hides markings and clears
+// the ground's stencil bits).
+enum class GroundDraws { All, Surface, Raised };
 void recordGroundPass(VkCommandBuffer cmd, const Renderer& r, const PassPipelines& p, uint32_t slot, uint32_t viewOffset,
-                      const VkRect2D& viewport, bool reversedDepth);
+                      const VkRect2D& viewport, bool reversedDepth, GroundDraws parts = GroundDraws::All);
 // `surface`: the host's ground depth the view drapes on (p.markingDraped), readable by
 // the fragment shader in `surfaceLayout`; null: the ground z = 0.
 struct SurfaceImage {

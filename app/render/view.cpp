@@ -73,6 +73,7 @@ ViewSetup viewSetup(const Renderer& r, const ViewMatrices& v, uint32_t outputKin
     // where a depth lies along a pixel's ray from them (layout.h).
     u.depthRow2 = glm::vec4(glm::vec3(glm::transpose(toEye) * row3(P, 2)), float(P[3][2]));
     u.depthRow3 = glm::vec4(glm::vec3(glm::transpose(toEye) * row3(P, 3)), 0);
+    u.surfaceSample = glm::vec2(0.5f); // the pixel's centre, unless the host's depth says otherwise
     u.imageSize = glm::uvec2(v.viewport.extent.width, v.viewport.extent.height);
     u.outputKind = outputKind;
     u.variant = variant;

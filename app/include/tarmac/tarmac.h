@@ -196,7 +196,25 @@ struct ViewDesc {
     // screen tile runs the whole pass. Null: the ground is the plane z = 0, as before.
     VkImageView groundDepth = VK_NULL_HANDLE;
     VkImageLayout groundDepthLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+    // Where in each pixel groundDepth's depth was taken, from the pixel's top-left corner:
+    // its centre for a single-sampled ground, or for a multisampled one resolved with
+    // VK_RESOLVE_MODE_SAMPLE_ZERO_BIT into a single-sampled image, sample 0's position
+    // (sampleZeroPosition). Resolve the ground alone, before raised geometry is drawn, and
+    // render the markings into the multisampled target: the target's stencil and depth
+    // then keep them off each sample of an aircraft's edge pixels.
+    std::array<float, 2> groundDepthPosition{0.5f, 0.5f};
 };
+
+// Sample 0's position in a pixel (from its top-left corner) with Vulkan's standard sample
+// locations (VkPhysicalDeviceLimits::standardSampleLocations): ViewDesc::groundDepthPosition
+// for a depth resolved with VK_RESOLVE_MODE_SAMPLE_ZERO_BIT. Throws InputError for a
+// count that is not 1, 2, 4 or 8.
+TARMAC_API std::array<float, 2> sampleZeroPosition(VkSampleCountFlagBits samples);
+
+// What recordGround draws of the scene's own ground: all of it, or its surface (pavement,
+// grass and terrain: what markings drape on) and its raised geometry (buildings, aircraft)
+// in calls of their own, so that a host can resolve a ground-only depth between them.
+enum class GroundParts { All, Surface, Raised };
 
 enum class OutputMode {
     BlendOver,     // premultiplied colour blended over the host's colour (ONE, ONE_MINUS_SRC_ALPHA)
@@ -220,7 +238,8 @@ struct TargetDesc {
     // Stencil bits of depthFormat (a format with stencil) that mark the host's ground:
     // tarmac paints (markings, regions, the sky) only where they are all set, and its own
     // ground pass (recordGround) sets them where ground shows and clears them where
-    // raised geometry does. 0: no stencil test.
+    // raised geometry does. On draped views they alone decide, without the depth test (a
+    // multisampled pixel's samples lie nearer and farther than its centre). 0: no stencil test.
     uint32_t groundStencilBits = 0;
 };
 using TargetId = uint32_t;
@@ -278,7 +297,7 @@ public:
     // grass, raised geometry), when the host wants it drawn, and the markings. Into a
     // Premultiplied or Coverage target the ground writes depth only: it hides markings
     // behind raised geometry, and the output holds the markings alone.
-    void recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc& view);
+    void recordGround(VkCommandBuffer cmd, TargetId target, const ViewDesc& view, GroundParts parts = GroundParts::All);
     void recordMarkings(VkCommandBuffer cmd, TargetId target, const ViewDesc& view);
     // After the frame's last rendering: makes the statistics readable by the host.
     void endFrame(VkCommandBuffer cmd);
