@@ -56,7 +56,7 @@ scaling.csv and the plots speed_error.png, scaling_segments.png, scaling_size.pn
   --out-dir DIR      where the CSV files and plots go (default bench-results)
   --quick            a run of under a minute, to check the instrument, not to quote:
                      160x90 views and error pass, 3 repeats, texel 0.5, scaling at
-                     100 and 1000 segments at 160x90
+                     100 and 1000 segments at 160x90 (brute force at 100 only)
   --cell-size M, --filter-margin M, --no-cell-split, --no-overlap-shares
                      the grid's options, as for render
 
@@ -89,7 +89,7 @@ int runBench(const std::vector<std::string>& args) {
         o.errorSize = {160, 90};
         o.texels = {0.5};
         o.segmentCounts = {100, 1000};
-        o.bruteUpTo = 1000;
+        o.bruteUpTo = 100; // a brute-force frame of 1000 segments takes 1.5 s at 160x90
         o.imageSizes = {{160, 90}, {320, 180}};
         o.scalingFrames = {{160, 90}, 1, 3};
     } else {
