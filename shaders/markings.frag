@@ -277,6 +277,7 @@ void main() {
     vec3 color = vec3(0.0); // premultiplied, mean over the slices
     float alpha = 0.0, coverage = 0.0;
     uint evaluated = 0u, sliceCount = 0u, listed = 0u;
+    uint grounded = 0u; // slices whose ray meets the ground
     if (kEvaluateMarkings) {
         vec2 jx, jy;
         footprintAxes(frame, h, jx, jy);
@@ -311,6 +312,7 @@ void main() {
             float offset = (float(i) + 0.5) / float(n) - 0.5;
             GroundHit s = n == 1u ? h : groundHit(frame, gl_FragCoord.xy + (alongX ? vec2(offset, 0.0) : vec2(0.0, offset)));
             if (!s.hit) continue; // this part of the pixel sees the sky
+            ++grounded;
             vec2 sx, sy;
             footprintAxes(frame, s, sx, sy);
             if (alongX) sx /= float(n); else sy /= float(n);
@@ -389,7 +391,11 @@ void main() {
             alpha += sliceAlpha;
             coverage += mix(a.overCoverage, min(a.sumCoverage, 1.0), a.farWeight);
         }
-        float inv = n > 0u ? 1.0 / float(n) : 0.0;
+        // The mean over the slices, those seeing sky counting nothing; draped on one sample
+        // of a multisampled ground, over those seeing ground: the stencil already keeps
+        // the pixel's sky samples out, and the resolve weighs by the rest.
+        uint slicesOver = kDrape && frame.surfaceOneSample != 0u && grounded > 0u ? grounded : n;
+        float inv = n > 0u ? 1.0 / float(slicesOver) : 0.0;
         color = max(color, vec3(0.0)) * inv; // a core's rim correction is negative where its rim is not listed
         alpha *= inv;
         coverage *= inv;
