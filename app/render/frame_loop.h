@@ -3,7 +3,8 @@
 // readback buffer, timestamps). A frame waits for its slot, hands the slot's previous
 // frame to the presenter, and records: the caller's begin (outside any rendering), a
 // ground rendering (cleared colour and depth) with the caller's ground draws, a marking
-// rendering (loaded, resolved when multisampled) with the caller's marking draws, then
+// rendering (loaded, resolved when multisampled) with the caller's marking draws (after
+// its raised geometry where the loop drapes multisampled: splitsGround), then
 // the presenter's commands; so while one frame is on the GPU the CPU records the next,
 // or writes the last one's PNG. The caller's draws go through tarmac's API, like any
 // host's.
