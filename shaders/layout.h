@@ -339,8 +339,9 @@ struct FrameUniforms {
     uint firstFillLevel;
     uint fillLevelCount;
     uint longestFillList;
-    // Draped on a multisampled target: 1, the host's depth is one sample of each pixel (a
-    // resolve's sample 0), and where it shows no ground other samples may.
+    // Draped on a multisampled target with ground stencil bits: 1, the host's depth is one
+    // sample of each pixel (a resolve's sample 0), where it shows no ground other samples
+    // may, and the stencil keeps the markings off those that see none.
     uint surfaceOneSample;
     // Draped: where in each pixel the host's ground depth was taken, from its corner (the
     // centre, 0.5; a depth resolved from samples with SAMPLE_ZERO: sample 0's position).

@@ -264,7 +264,8 @@ void main() {
         return;
     }
     // Whatever the host drew in front of the ground (raised geometry, an aircraft) hides
-    // the markings: the depth test against its depth buffer.
+    // the markings: the depth test against its depth buffer (draped on a multisampled
+    // target, the ground's stencil bits instead, sample by sample).
     gl_FragDepth = groundDepth(frame, h);
     if (kFillsOnly) {
         vec2 jx, jy;

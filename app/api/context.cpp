@@ -445,7 +445,10 @@ void recordView(Context::Impl& m, SceneGpu& s, TargetId target, const ViewDesc& 
     setup.uniforms.tilesListed = marking && v.skipEmptyTiles && !v.groundDepth ? 1u : 0u;
     setup.uniforms.showSkippedTiles = v.showSkippedTiles ? 1u : 0u;
     setup.uniforms.surfaceSample = glm::vec2(v.groundDepthPosition[0], v.groundDepthPosition[1]);
-    setup.uniforms.surfaceOneSample = t.samples != VK_SAMPLE_COUNT_1_BIT ? 1u : 0u;
+    // One sample of a multisampled ground, whose stencil keeps the markings off the samples
+    // that see no ground (the draped pass then takes a neighbour's ground where sample 0
+    // sees none, and weighs only the slices that meet the ground).
+    setup.uniforms.surfaceOneSample = t.samples != VK_SAMPLE_COUNT_1_BIT && t.groundStencil != 0 ? 1u : 0u;
     m.statsThisFrame |= v.collectStats;
     Renderer& renderer = s.method.renderer; // its slot's uniforms are the frame's
     uint32_t offset = writeView(renderer, uint32_t(m.slot), setup.uniforms);

@@ -150,7 +150,9 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     const VkImageLayout markingDepthLayout = readsAttachment ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL : depthLayout;
     transition(cmd, {{color, attach, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                       attach, colorRW, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
-                     {t.depth.image, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthLayout,
+                     // Split, the resolve read it too, in the colour output stage.
+                     {t.depth.image, tests | (split ? attach : VK_PIPELINE_STAGE_2_NONE),
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, depthLayout,
                       tests | (readsAttachment ? VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT : VK_PIPELINE_STAGE_2_NONE),
                       (readsAttachment ? VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT
                                        : depthRW),

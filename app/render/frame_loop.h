@@ -65,6 +65,8 @@ struct FrameLoopSlot {
     uint64_t frame = 0;    // number of the frame last submitted from this slot
 };
 
+// Where the loop splitsGround, the raised geometry is drawn in the marking rendering and
+// counts in markingMs.
 struct PassTimes {
     double groundMs, markingMs;
 };

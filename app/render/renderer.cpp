@@ -266,7 +266,8 @@ void beginSlot(Renderer& r, uint32_t slot) {
 uint32_t writeView(Renderer& r, uint32_t slot, const gpu::FrameUniforms& uniforms) {
     FrameSlot& s = r.slots.at(slot);
     if (s.views >= kMaxViewsPerFrame)
-        throw InputError("more than " + std::to_string(kMaxViewsPerFrame) + " views in one frame slot");
+        throw InputError("more than " + std::to_string(kMaxViewsPerFrame) +
+                         " recordGround and recordMarkings calls in one frame slot");
     uint32_t offset = uint32_t(r.uniformStride * s.views++);
     gpu::FrameUniforms u = uniforms;
     const bool listed = u.tilesListed != 0 && r.shader == MarkingShader::Tarmac && u.variant == gpu::kVariantGrid;
@@ -359,11 +360,13 @@ void recordMarkingPass(VkCommandBuffer cmd, const Device& dev, Renderer& r, cons
         writeImageDescriptor(dev, set, gpu::kBindingSurfaceDepth, r.layouts.surfaceSampler, surface.depth, surface.layout);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.markingDraped);
         bindView(cmd, r, slot, viewOffset, viewport, reversedDepth, true);
-        // Where the target's stencil marks the ground, it alone says where ground shows.
-        // Multisampled, a pixel's samples lie at other depths than its centre (a tenth of
-        // the distance apart on a grazing slope): tested against the centre's depth, its
-        // nearer samples would lose their markings.
-        if (p.target.groundStencil != 0) vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_ALWAYS);
+        // Multisampled, where the target's stencil marks the ground, it alone says where
+        // ground shows: a pixel's samples lie at other depths than its centre (a tenth of
+        // the distance apart on a grazing slope), and tested against the centre's depth its
+        // nearer samples would lose their markings. Single-sampled the depth test stays
+        // (the terrain figures are the same either way, measured).
+        if (p.target.groundStencil != 0 && p.target.samples != VK_SAMPLE_COUNT_1_BIT)
+            vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_ALWAYS);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.layouts.pipelineLayout, 2, 1, &set, 0, nullptr);
         return vkCmdDraw(cmd, 3, 1, 0, 0);
     }

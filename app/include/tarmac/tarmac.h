@@ -200,8 +200,9 @@ struct ViewDesc {
     // its centre for a single-sampled ground, or for a multisampled one resolved with
     // VK_RESOLVE_MODE_SAMPLE_ZERO_BIT into a single-sampled image, sample 0's position
     // (sampleZeroPosition). Resolve the ground alone, before raised geometry is drawn, and
-    // render the markings into the multisampled target: the target's stencil and depth
-    // then keep them off each sample of an aircraft's edge pixels.
+    // render the markings into the multisampled target, with groundStencilBits that the
+    // raised geometry clears: the stencil then keeps them off each sample of an
+    // aircraft's edge pixels.
     std::array<float, 2> groundDepthPosition{0.5f, 0.5f};
 };
 
@@ -238,8 +239,9 @@ struct TargetDesc {
     // Stencil bits of depthFormat (a format with stencil) that mark the host's ground:
     // tarmac paints (markings, regions, the sky) only where they are all set, and its own
     // ground pass (recordGround) sets them where ground shows and clears them where
-    // raised geometry does. On draped views they alone decide, without the depth test (a
-    // multisampled pixel's samples lie nearer and farther than its centre). 0: no stencil test.
+    // raised geometry does. On draped views of a multisampled target they alone decide,
+    // without the depth test (a pixel's samples lie nearer and farther than its centre):
+    // raised geometry must clear them. 0: no stencil test.
     uint32_t groundStencilBits = 0;
 };
 using TargetId = uint32_t;
