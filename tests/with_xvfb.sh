@@ -7,17 +7,20 @@
 # screen size: CI once had Xvfb report :0 and the window then fail to open :0 (a server
 # that died at once, or another machine-wide server answering on :0's abstract socket).
 # So the server is checked, and on failure started again on a random high display, with
-# its log printed.
+# its log printed. A parallel suite (ctest -j) then failed so once more (2026-12-24): each
+# server now has a screen size of its own, so that the check cannot be answered by another
+# test's server, and starts on a random high display from the first attempt (never :0).
 # usage: with_xvfb.sh COMMAND [ARGS...]
 set -u
-geometry="1600 1200"
+width=$((1600 + RANDOM % 400)) height=$((1200 + RANDOM % 400))
+geometry="$width $height"
 log=$(mktemp /tmp/tarmac-xvfb-log.XXXXXX) || exit 1
 server=""
 start_server() { # [DISPLAY]: sets $display and $server, or returns 1
     local fifo
     fifo=$(mktemp -u /tmp/tarmac-xvfb.XXXXXX)
     mkfifo "$fifo" || return 1
-    Xvfb ${1:-} -displayfd 3 -screen 0 1600x1200x24 -nolisten tcp 3>"$fifo" 2>"$log" &
+    Xvfb "$1" -displayfd 3 -screen 0 "${width}x${height}x24" -nolisten tcp 3>"$fifo" 2>"$log" &
     server=$!
     display=""
     read -r -t 20 display <"$fifo"
@@ -37,7 +40,7 @@ stop_server() {
 }
 started=""
 for attempt in 1 2 3; do
-    if [ $attempt -eq 1 ]; then start_server; else start_server ":$((100 + RANDOM % 800))"; fi && { started=1; break; }
+    start_server ":$((100 + RANDOM % 800))" && { started=1; break; }
     echo "with_xvfb.sh: attempt $attempt: Xvfb did not answer on :${display:-?}; its log:" >&2
     cat "$log" >&2
     stop_server
