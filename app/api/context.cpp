@@ -117,13 +117,13 @@ struct Context::Impl {
     // at the first scene that needs them and kept to the end: a host that switches
     // airports compiles no pipeline after the first (on lavapipe ten pipelines took
     // 0.9 s a scene). Scenes are made on worker threads too, hence the lock.
+    // (Over terrain raised geometry is not cut at z = 0: clipBelowGround follows terrain.)
     struct PipelineKey {
         MarkingShader shader;
         size_t target;
-        bool clipBelowGround, terrain;
+        bool terrain;
         bool operator<(const PipelineKey& o) const {
-            return std::tie(shader, target, clipBelowGround, terrain) <
-                   std::tie(o.shader, o.target, o.clipBelowGround, o.terrain);
+            return std::tie(shader, target, terrain) < std::tie(o.shader, o.target, o.terrain);
         }
     };
     std::mutex sharedLock;
@@ -139,20 +139,22 @@ struct Context::Impl {
         return &it->second;
     }
 
-    // The scene's pipelines for the next target of `formats` it has none for.
+    // The scene's pipelines for every target of `formats` it has none for yet.
     void addPipelines(SceneGpu& s, const std::vector<TargetFormat>& formats) {
-        const size_t target = s.pipelines.size();
         const Renderer& r = s.method.renderer;
-        if (r.ownsLayouts) {
-            s.ownPipelines.push_back(createPassPipelines(dev, r, formats[target]));
-            s.pipelines.push_back(&s.ownPipelines.back());
-            return;
+        for (size_t target = s.pipelines.size(); target < formats.size(); ++target) {
+            if (r.ownsLayouts) {
+                s.ownPipelines.push_back(createPassPipelines(dev, r, formats[target]));
+                s.pipelines.push_back(&s.ownPipelines.back());
+                continue;
+            }
+            std::lock_guard<std::mutex> hold(sharedLock);
+            PipelineKey key{r.shader, target, !r.terrainDraws.empty()};
+            auto it = sharedPipelines.find(key);
+            if (it == sharedPipelines.end())
+                it = sharedPipelines.emplace(key, createPassPipelines(dev, r, formats[target])).first;
+            s.pipelines.push_back(&it->second);
         }
-        std::lock_guard<std::mutex> hold(sharedLock);
-        PipelineKey key{r.shader, target, r.clipBelowGround, !r.terrainDraws.empty()};
-        auto it = sharedPipelines.find(key);
-        if (it == sharedPipelines.end()) it = sharedPipelines.emplace(key, createPassPipelines(dev, r, formats[target])).first;
-        s.pipelines.push_back(&it->second);
     }
     uint64_t frames = 0; // frames begun
     int slot = -1;       // the slot of the frame being recorded, -1 between frames
@@ -196,7 +198,7 @@ struct Context::Impl {
                 createMethodRenderer(*worker, scene, method, mo, s->method, framesInFlight);
                 VK_CHECK(vkEndCommandBuffer(s->uploads.commands));
             }
-            while (s->pipelines.size() < forTargets.size()) addPipelines(*s, forTargets);
+            addPipelines(*s, forTargets);
         } catch (...) {
             destroySceneGpu(dev, *s);
             throw;
@@ -238,7 +240,7 @@ struct Context::Impl {
 
     void adopt(std::unique_ptr<SceneGpu> s) {
         // Targets added while a worker built it.
-        while (s->pipelines.size() < targets.size()) addPipelines(*s, targets);
+        addPipelines(*s, targets);
         retire(std::move(current));
         current = std::move(s);
     }

@@ -89,7 +89,7 @@ void recordFrame(VkCommandBuffer cmd, const FrameLoop& loop, uint32_t slot, cons
     const bool drape = t.depthSampled != VK_NULL_HANDLE;
     // Split (draped, multisampled): the marking rendering reads groundDepth, not the
     // attachment, which stays writable for the raised geometry drawn there.
-    const bool split = t.groundDepth.image != VK_NULL_HANDLE;
+    const bool split = splitsGround(loop.settings);
     const bool readsAttachment = drape && !split;
     // A depth resolve runs at the end of the rendering: the specification puts it in the
     // colour output stage with colour writes; both stages are named here.

@@ -13,9 +13,10 @@
 
 namespace tarmac {
 
-PassLayouts createPassLayouts(const Device& dev, MarkingShader shader, VkDescriptorSetLayout extraLayout) {
-    PassLayouts l;
-    try {
+namespace {
+
+// Into `l`, which holds what was made if a call throws.
+void makePassLayouts(const Device& dev, MarkingShader shader, VkDescriptorSetLayout extraLayout, PassLayouts& l) {
     const uint32_t bindingIds[] = {gpu::kBindingFrame,    gpu::kBindingSegments, gpu::kBindingMarkings,
                                    gpu::kBindingCellTable, gpu::kBindingCellLists, gpu::kBindingLevels,
                                    gpu::kBindingStats,     gpu::kBindingTileLists, gpu::kBindingFillPieces,
@@ -61,6 +62,14 @@ PassLayouts createPassLayouts(const Device& dev, MarkingShader shader, VkDescrip
     pli.pushConstantRangeCount = 1;
     pli.pPushConstantRanges = &push;
     VK_CHECK(vkCreatePipelineLayout(dev.device, &pli, dev.allocator, &l.pipelineLayout));
+}
+
+} // namespace
+
+PassLayouts createPassLayouts(const Device& dev, MarkingShader shader, VkDescriptorSetLayout extraLayout) {
+    PassLayouts l;
+    try {
+        makePassLayouts(dev, shader, extraLayout, l);
     } catch (...) {
         destroyPassLayouts(dev, l);
         throw;
